@@ -1,0 +1,133 @@
+"""`forma check`: the committed ports are what the transpiler emits now, every source
+validates, and every port renders what the page renders at the plate's tuples."""
+from __future__ import annotations
+
+import difflib
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from harness import images, render
+from harness.targets import PORTS, TARGETS, Target
+from transpile import glslang
+from transpile.backends.common import Options
+from transpile.errors import FormaError
+from transpile.plate import Plate
+
+
+@dataclass
+class Row:
+    plate: str
+    target: str
+    tuple: str           # "#3" or "golden", "validate"
+    values: dict
+    metrics: dict
+    verdict: str         # ok / FAIL
+    note: str = ""
+
+    def as_dict(self) -> dict:
+        return {"plate": self.plate, "target": self.target, "tuple": self.tuple,
+                "values": self.values, "metrics": self.metrics, "verdict": self.verdict,
+                "note": self.note}
+
+
+@dataclass
+class Report:
+    rows: list = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return all(r.verdict == "ok" for r in self.rows)
+
+
+def thresholds(plate: Plate) -> dict:
+    """The defaults, with any the plate sets in its header (each with a reason)."""
+    out = dict(images.THRESHOLDS)
+    for key, spec in plate.header.get("THRESHOLDS", {}).items():
+        if key not in out or not isinstance(spec, dict) or "WHY" not in spec:
+            raise FormaError(f"THRESHOLDS.{key} must be one of {', '.join(out)} given as "
+                             '{"VALUE": x, "WHY": "reason"}', file=str(plate.path))
+        out[key] = spec["VALUE"]
+    return out
+
+
+def golden_diff(target: Target, plate: Plate, emitted: str, ports: Path) -> str | None:
+    path = target.path(plate, ports)
+    committed = path.read_text(encoding="utf-8") if path.exists() else ""
+    if committed == emitted:
+        return None
+    diff = difflib.unified_diff(committed.splitlines(), emitted.splitlines(),
+                                f"{path} (committed)", f"{path} (emitted now)", lineterm="")
+    return "\n".join(list(diff)[:40])
+
+
+def fmt_row(r: Row) -> str:
+    m = r.metrics
+    nums = (f"{m['mean']:8.4f} {m['ch1']:7.4f} {m['px16']:7.4f} {m['max']:6.1f} {m['nonfinite']:4d}"
+            if m else " " * 37)
+    return f"{r.plate:<12} {r.target:<6} {r.tuple:<9} {nums}  {r.verdict:<4} {r.note}"
+
+
+HEAD = f"{'plate':<12} {'target':<6} {'tuple':<9} {'mean':>8} {'ch>1%':>7} {'px>16%':>7} " \
+       f"{'max':>6} {'nan':>4}  verdict"
+
+
+class Checker:
+    def __init__(self, out_dir: Path, ports: Path = PORTS, stream=sys.stdout, quiet=False):
+        self.out_dir = out_dir
+        self.ports = ports
+        self.stream = stream
+        self.quiet = quiet
+        self.report = Report()
+
+    def add(self, row: Row):
+        self.report.rows.append(row)
+        if not self.quiet:
+            print(fmt_row(row), file=self.stream, flush=True)
+
+    def plate(self, plate: Plate, targets: list[Target]):
+        glslang.check_es(plate.source, str(plate.path))
+        limits = thresholds(plate)
+        for target in targets:
+            if self.static(plate, target):
+                self.renders(plate, target, limits)
+
+    def static(self, plate: Plate, target: Target) -> bool:
+        emitted = target.emit(plate, Options())
+        diff = golden_diff(target, plate, emitted, self.ports)
+        if diff is not None:
+            self.add(Row(plate.name, target.name, "golden", {}, {}, "FAIL",
+                         f"{target.path(plate, self.ports)} is not what forma emits now "
+                         f"(run 'forma port'):\n{diff}"))
+            return False
+        try:
+            target.validate(emitted, str(target.path(plate, self.ports)))
+        except FormaError as e:
+            self.add(Row(plate.name, target.name, "validate", {}, {}, "FAIL", e.headline()))
+            return False
+        self.add(Row(plate.name, target.name, "static", {}, {}, "ok", "golden text, validates"))
+        return True
+
+    def renders(self, plate: Plate, target: Target, limits: dict):
+        tuples = plate.tuples()
+        for i, values in enumerate(tuples):
+            t = values.pop("u_t", 0.0) if "u_t" in values else 0.0
+            canon, _ = render.render_canonical(plate, values, render.CARD, t)
+            port, _ = target.render(plate, values, render.CARD, t)
+            agreement = images.compare(canon, port)
+            fails = agreement.failures(limits)
+            note = ""
+            if fails:
+                note = "; ".join(fails) + " — images in " + str(self.keep(plate, target, i, canon, port))
+            self.add(Row(plate.name, target.name, f"#{i + 1}/{len(tuples)}", values,
+                         agreement.as_dict(), "FAIL" if fails else "ok", note))
+
+    def keep(self, plate, target, i, canon, port) -> Path:
+        """A failing render leaves canonical, port and diff images for a person to look at."""
+        d = self.out_dir / plate.name / target.name / f"tuple-{i + 1}"
+        images.write_image(canon, d / "canonical.exr")
+        images.write_image(canon, d / "canonical.png")
+        images.write_image(port, d / "port.exr")
+        images.write_image(port, d / "port.png")
+        images.write_image(images.diff_image(canon, port), d / "diff.png")
+        return d

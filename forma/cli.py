@@ -1,0 +1,237 @@
+"""The `forma` command: port, render, diff, check, kit."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from transpile.errors import FormaError
+
+ROOT = Path(__file__).resolve().parent.parent
+SHADERS = ROOT / "shaders"
+
+
+def plate_paths(names: list[str]) -> list[Path]:
+    """Plates by name (`mandelbulb`) or path; none named means every plate in shaders/."""
+    if not names:
+        return sorted(p for p in SHADERS.glob("*.glsl"))
+    out = []
+    for n in names:
+        p = Path(n)
+        if not p.suffix and not p.exists():
+            p = SHADERS / f"{n}.glsl"
+        out.append(p)
+    return out
+
+
+def load(path: Path):
+    """Our front end first (its errors have columns and speak of plates), then glslang,
+    which stays the judge: a plate it rejects fails however well we parsed it."""
+    from transpile import glslang
+    from transpile.plate import load_plate
+    plate = load_plate(path)
+    glslang.check_es(plate.source, str(path))
+    return plate
+
+
+def parse_values(pairs: list[str]) -> dict:
+    out = {}
+    for pair in pairs or []:
+        name, sep, value = pair.partition("=")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            sep = ""
+        if not sep:
+            raise FormaError(f"--set takes NAME=NUMBER, not {pair!r}")
+    return out
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(x) for x in text.lower().split("x"))
+        if w > 0 and h > 0:
+            return w, h
+    except ValueError:
+        pass
+    raise FormaError(f"--size takes WIDTHxHEIGHT, not {text!r}")
+
+
+def targets(names: str):
+    from harness.targets import TARGETS
+    chosen = list(TARGETS) if names == "all" else names.split(",")
+    for n in chosen:
+        if n not in TARGETS:
+            raise FormaError(f"unknown target '{n}' (known: {', '.join(TARGETS)}, all)")
+    return [TARGETS[n] for n in chosen]
+
+
+# ---- subcommands ---------------------------------------------------------------------
+
+def cmd_port(args) -> int:
+    """Emit every port of every plate; write them only when all of them validate."""
+    from harness.images import _atomic
+    from transpile.backends.common import Options
+    out = {}
+    for path in plate_paths(args.plates):
+        plate = load(path)
+        for t in targets(args.target):
+            text = t.emit(plate, Options())
+            t.validate(text, str(t.path(plate, args.ports)))
+            out[t.path(plate, args.ports)] = text
+    for path, text in out.items():
+        if path.exists() and path.read_text(encoding="utf-8") == text:
+            continue
+        _atomic(path, lambda tmp, text=text: Path(tmp).write_text(text, encoding="utf-8"))
+        print(f"wrote {path}")
+    print(f"{len(out)} ports up to date")
+    return 0
+
+
+def cmd_render(args) -> int:
+    from harness import images, render
+    from harness.targets import TARGETS
+    plate = load(plate_paths([args.plate])[0])
+    values = dict(plate.defaults(), **parse_values(args.set))
+    unknown = set(values) - set(plate.defaults())
+    if unknown:
+        raise FormaError(f"{plate.name} has no param {', '.join(sorted(unknown))}")
+    size = parse_size(args.size)
+    if args.target == "canonical":
+        img, times = render.render_canonical(plate, values, size, args.t)
+    else:
+        if args.target == "td":
+            print(render.td_version()[1], file=sys.stderr)
+        img, times = TARGETS[args.target].render(plate, values, size, args.t)
+    out = Path(args.output or f"{plate.name}.{args.target}.exr")
+    images.write_image(img, out)
+    png = out.with_suffix(".png")
+    if out.suffix.lower() == ".exr":
+        images.write_image(img, png)
+    print(f"wrote {out}" + (f" and {png}" if png != out else "") +
+          f" ({size[0]}x{size[1]}, {render.nonfinite(img)} non-finite values)")
+    return 0
+
+
+def cmd_diff(args) -> int:
+    from harness import images
+    a, b = images.read_image(Path(args.a)), images.read_image(Path(args.b))
+    if a.shape[:2] != b.shape[:2]:
+        raise FormaError(f"{args.a} is {a.shape[1]}x{a.shape[0]} but {args.b} is "
+                         f"{b.shape[1]}x{b.shape[0]}")
+    agreement = images.compare(a, b)
+    if args.output:
+        images.write_image(images.diff_image(a, b), Path(args.output))
+    if args.json:
+        print(json.dumps(agreement.as_dict(), indent=2, sort_keys=True))
+    else:
+        m = agreement
+        print(f"mean {m.mean:.4f} levels, ch>1 {m.ch1:.4f} %, px>16 {m.px16:.4f} %, "
+              f"max {m.max:.1f}, non-finite {m.nonfinite} (OIIO mean {m.oiio_mean:.4f})")
+    fails = agreement.failures(images.THRESHOLDS)
+    if fails:
+        print("outside the default thresholds: " + "; ".join(fails))
+    return 1 if fails else 0
+
+
+def cmd_check(args) -> int:
+    from forma.check import HEAD, Checker
+    from harness import render
+    checker = Checker(Path(args.out), args.ports, quiet=args.json)
+    if not args.json:
+        print(f"device: {render.context().device.renderer}; {render.td_version()[1]}")
+        print(HEAD)
+    for path in plate_paths(args.plates):
+        try:
+            plate = load(path)
+            checker.plate(plate, targets(args.target))
+        except FormaError as e:
+            from forma.check import Row
+            checker.add(Row(path.stem, "-", "load", {}, {}, "FAIL", e.headline()))
+    rows = checker.report.rows
+    if args.json:
+        print(json.dumps([r.as_dict() for r in rows], indent=2, sort_keys=True))
+    else:
+        bad = sum(r.verdict != "ok" for r in rows)
+        print(f"{len(rows) - bad} passed, {bad} failed")
+    return 0 if checker.report.ok else 1
+
+
+def cmd_kit(args) -> int:
+    """Restamp shaders/kit/*.glsl into every plate, between its @kit markers."""
+    from harness.images import _atomic
+    from transpile.plate import KIT_PARTS, kit_text, read_source
+    for path in plate_paths(args.plates):
+        text = read_source(path)
+        lines = text.split("\n")
+        for part in KIT_PARTS:
+            kit = kit_text(part).rstrip("\n").split("\n")
+            starts = [i for i, l in enumerate(lines) if l.startswith(f"// @kit {part}")]
+            if len(starts) != 1:
+                raise FormaError(f"expected one '// @kit {part}' line", file=str(path))
+            s = starts[0]
+            ends = [i for i in range(s + 1, len(lines)) if lines[i].startswith("// @kit end")]
+            if not ends:
+                raise FormaError(f"'// @kit {part}' has no '// @kit end'", file=str(path))
+            lines[s: ends[0] + 1] = kit
+        new = "\n".join(lines)
+        if new != text:
+            _atomic(path, lambda tmp, new=new: Path(tmp).write_text(new, encoding="utf-8"))
+            print(f"restamped {path}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="forma", description="FORMA shader ports: "
+                                 "canonical GLSL ES 3.00 -> TouchDesigner and BlinkScript")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    ports = ROOT / "ports"
+
+    p = sub.add_parser("port", help="emit the ports of plates into ports/")
+    p.add_argument("plates", nargs="*", help="plate names or paths (default: all in shaders/)")
+    p.add_argument("--target", default="all", help="td, or all")
+    p.add_argument("--ports", type=Path, default=ports, help=argparse.SUPPRESS)
+    p.set_defaults(fn=cmd_port)
+
+    p = sub.add_parser("render", help="render a plate through one path to EXR + PNG")
+    p.add_argument("plate")
+    p.add_argument("--target", default="canonical", help="canonical or td")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE", help="a param's value")
+    p.add_argument("--size", default="318x256", help="WIDTHxHEIGHT (default: the card, 318x256)")
+    p.add_argument("--t", type=float, default=0.0, help="u_t, in seconds")
+    p.add_argument("-o", "--output", help="image path (.exr also writes a .png beside it)")
+    p.set_defaults(fn=cmd_render)
+
+    p = sub.add_parser("diff", help="agreement metrics between two images, and a diff image")
+    p.add_argument("a")
+    p.add_argument("b")
+    p.add_argument("-o", "--output", help="write the diff image here")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(fn=cmd_diff)
+
+    p = sub.add_parser("check", help="the CI check: golden ports, validation, render agreement")
+    p.add_argument("plates", nargs="*")
+    p.add_argument("--target", default="all")
+    p.add_argument("--json", action="store_true", help="rows as JSON on stdout")
+    p.add_argument("--out", default="check-out", help="where failing renders leave images")
+    p.add_argument("--ports", type=Path, default=ports, help=argparse.SUPPRESS)
+    p.set_defaults(fn=cmd_check)
+
+    p = sub.add_parser("kit", help="restamp shaders/kit/ into every plate")
+    p.add_argument("plates", nargs="*")
+    p.set_defaults(fn=cmd_kit)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.fn(args)
+    except FormaError as e:
+        print(e.render(), file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

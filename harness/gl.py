@@ -1,0 +1,90 @@
+"""Render a fragment shader with moderngl on a headless EGL context, read back float32.
+
+One full-screen triangle; images come back top row first (the page's orientation),
+RGBA float32. Works on whatever EGL offers: llvmpipe here, a GPU where there is one.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from transpile.errors import FormaError
+
+ES_VERTEX = """#version 300 es
+in vec2 a_pos;
+void main(){ gl_Position = vec4(a_pos, 0.0, 1.0); }
+"""
+# TouchDesigner's own vertex stage hands the pixel shader vUV (origin bottom-left).
+TD_VERTEX = """#version {version}
+in vec2 a_pos;
+layout(location = 0) out vec3 vUV;
+void main(){{ vUV = vec3(a_pos * 0.5 + 0.5, 0.0); gl_Position = vec4(a_pos, 0.0, 1.0); }}
+"""
+TRIANGLE = np.array([-1.0, -1.0, 3.0, -1.0, -1.0, 3.0], dtype="f4")
+
+
+@dataclass
+class Device:
+    renderer: str
+    version: str
+    glsl: int          # highest desktop GLSL version the context offers, e.g. 450
+
+
+class GL:
+    def __init__(self):
+        import moderngl
+        try:
+            self.ctx = moderngl.create_standalone_context(backend="egl")
+        except Exception as e:  # no EGL, no driver: say what to install
+            raise FormaError(f"no headless EGL context ({e}); install Mesa's EGL "
+                             "(Debian: libegl1 libgl1-mesa-dri)")
+        self.vbo = self.ctx.buffer(TRIANGLE.tobytes())
+        self.programs: dict = {}
+
+    @property
+    def device(self) -> Device:
+        info = self.ctx.info
+        return Device(info["GL_RENDERER"], info["GL_VERSION"], self.ctx.version_code)
+
+    def program(self, vertex: str, fragment: str, what: str):
+        key = (vertex, fragment)
+        if key not in self.programs:
+            try:
+                self.programs[key] = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
+            except Exception as e:
+                first = str(e).strip().splitlines()
+                raise FormaError(f"the GL driver rejected the {what}: "
+                                 f"{' '.join(first[:4])}")
+        return self.programs[key]
+
+    def render(self, vertex: str, fragment: str, size: tuple[int, int], uniforms: dict,
+               what: str = "shader", repeat: int = 1) -> tuple[np.ndarray, list[float]]:
+        """Render `repeat` times; the image of the last and each frame's seconds."""
+        prog = self.program(vertex, fragment, what)
+        for name, value in uniforms.items():
+            if name in prog:
+                prog[name].value = value
+        vao = self.ctx.vertex_array(prog, [(self.vbo, "2f", "a_pos")])
+        fbo = self.ctx.simple_framebuffer(size, components=4, dtype="f4")
+        fbo.use()
+        times = []
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            fbo.clear(0.0, 0.0, 0.0, 0.0)
+            vao.render()
+            self.ctx.finish()
+            times.append(time.perf_counter() - t0)
+        data = fbo.read(components=4, dtype="f4")
+        img = np.frombuffer(data, dtype="f4").reshape(size[1], size[0], 4)[::-1].copy()
+        vao.release()
+        fbo.release()
+        return img, times
+
+
+@lru_cache(maxsize=1)
+def context() -> GL:
+    """One context per process: creating an EGL context costs more than a card frame."""
+    return GL()

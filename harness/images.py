@@ -1,0 +1,104 @@
+"""Images in and out through OpenImageIO, and the agreement metrics of
+../shared/docs/measuring.md between two renders."""
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import OpenImageIO as oiio
+
+# measuring.md's defaults; a plate may override one in its header with a reason
+THRESHOLDS = {"mean": 0.05, "ch>1": 0.5, "px>16": 0.05, "nonfinite": 0}
+
+
+@dataclass
+class Agreement:
+    mean: float        # mean absolute channel difference, levels of 255
+    ch1: float         # % of channels differing by more than 1 level
+    px16: float        # % of pixels whose largest channel difference exceeds 16 levels
+    max: float         # largest channel difference, levels
+    nonfinite: int     # NaN/Inf values in either render
+    oiio_mean: float   # OpenImageIO's compare() mean error, levels (a cross-check)
+    oiio_max: float
+
+    def failures(self, limits: dict) -> list[str]:
+        out = []
+        for key, value in (("mean", self.mean), ("ch>1", self.ch1), ("px>16", self.px16),
+                           ("nonfinite", self.nonfinite)):
+            if value > limits[key]:
+                out.append(f"{key} {value:.4g} > {limits[key]:g}")
+        return out
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def _rgb8(img: np.ndarray) -> np.ndarray:
+    rgb = np.nan_to_num(img[..., :3].astype(np.float64), nan=0.0, posinf=1.0, neginf=0.0)
+    return np.clip(rgb, 0.0, 1.0) * 255.0
+
+
+def buf(img: np.ndarray) -> oiio.ImageBuf:
+    h, w, c = img.shape
+    b = oiio.ImageBuf(oiio.ImageSpec(w, h, c, oiio.FLOAT))
+    b.set_pixels(oiio.ROI(0, w, 0, h, 0, 1, 0, c), np.ascontiguousarray(img, dtype=np.float32))
+    return b
+
+
+def compare(a: np.ndarray, b: np.ndarray) -> Agreement:
+    bad = int(np.count_nonzero(~np.isfinite(a[..., :3])) + np.count_nonzero(~np.isfinite(b[..., :3])))
+    x, y = _rgb8(a), _rgb8(b)
+    d = np.abs(x - y)
+    res = oiio.ImageBufAlgo.compare(buf((x / 255.0).astype(np.float32)),
+                                    buf((y / 255.0).astype(np.float32)), 1.0 / 255.0, 1.0 / 255.0)
+    return Agreement(
+        mean=float(d.mean()), ch1=float((d > 1.0).mean() * 100.0),
+        px16=float((d.max(axis=2) > 16.0).mean() * 100.0), max=float(d.max()),
+        nonfinite=bad, oiio_mean=float(res.meanerror * 255.0), oiio_max=float(res.maxerror * 255.0))
+
+
+def _atomic(path: Path, write) -> None:
+    """Write through a temporary file beside `path`, then rename: never half a file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=path.suffix)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def write_image(img: np.ndarray, path: Path) -> None:
+    """EXR keeps the float data; PNG (8 bits, clamped) is for looking at."""
+    path = Path(path)
+    if path.suffix.lower() == ".exr":
+        data = np.ascontiguousarray(img, dtype=np.float32)
+        fmt = oiio.FLOAT
+    else:
+        data = np.round(np.clip(np.nan_to_num(img), 0.0, 1.0) * 255.0).astype(np.uint8)
+        fmt = oiio.UINT8
+
+    def write(tmp):
+        if not buf(data.astype(np.float32) / (255.0 if fmt == oiio.UINT8 else 1.0)).write(tmp, fmt):
+            raise OSError(f"OpenImageIO could not write {path}: {oiio.geterror()}")
+    _atomic(path, write)
+
+
+def read_image(path: Path) -> np.ndarray:
+    b = oiio.ImageBuf(str(path))
+    if b.has_error:
+        raise OSError(f"OpenImageIO could not read {path}: {b.geterror()}")
+    return b.get_pixels(oiio.FLOAT)
+
+
+def diff_image(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """|a - b| in RGB, scaled so one level of 255 shows as 16 (a visible tint)."""
+    d = np.abs(_rgb8(a) - _rgb8(b)) * (16.0 / 255.0)
+    out = np.ones(a.shape[:2] + (4,), dtype=np.float32)
+    out[..., :3] = np.clip(d, 0.0, 1.0)
+    return out

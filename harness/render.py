@@ -1,0 +1,56 @@
+"""The render paths a check compares: the canonical source as the page runs it, and
+each port as a user pastes it, behind an emulation of what its host declares."""
+from __future__ import annotations
+
+import numpy as np
+
+from transpile.backends import td
+from transpile.backends.common import kit_value
+from transpile.plate import Plate
+
+from .gl import ES_VERTEX, TD_VERTEX, context
+
+CARD = (318, 256)      # the plate's card frame
+DRAWER = (890, 593)    # the plate's drawer
+
+
+def canonical_uniforms(plate: Plate, values: dict, size: tuple[int, int], t: float = 0.0) -> dict:
+    """What the page sets: the kit's uniforms and every param at `values`."""
+    u = {"u_res": (float(size[0]), float(size[1])), "u_t": float(t),
+         "u_phase": float(plate.header["PHASE"])}
+    for n in ("u_pal_a", "u_pal_b", "u_pal_c", "u_pal_d"):
+        u[n] = tuple(float(x) for x in kit_value(plate, n))
+    for p in plate.params:
+        v = values.get(p.name, p.default)
+        u[p.name] = int(v) if p.type.name == "int" else float(v)
+    return u
+
+
+def render_canonical(plate: Plate, values: dict, size=CARD, t: float = 0.0, repeat: int = 1):
+    """The canonical file unmodified, as #version 300 es."""
+    return context().render(ES_VERTEX, plate.source, size, canonical_uniforms(plate, values, size, t),
+                            what=f"canonical source {plate.path.name}", repeat=repeat)
+
+
+def td_version() -> tuple[str, str]:
+    """TouchDesigner compiles GLSL 4.60; a driver that offers less gets its own highest
+    version, and the note says so."""
+    offered = context().device.glsl
+    if offered >= 460:
+        return td.VERSION, "TD port compiled as GLSL 4.60, as in TouchDesigner"
+    return (f"#version {offered}",
+            f"TD port compiled as GLSL {offered / 100:.2f}: the driver offers no 4.60")
+
+
+def render_td(port_text: str, size=CARD, t: float = 0.0, repeat: int = 1, what="TD port"):
+    """The TD port exactly as pasted, behind TouchDesigner's declarations."""
+    version, _ = td_version()
+    fragment = version + "\n" + td.DECLARED + port_text
+    vertex = TD_VERTEX.format(version=version.split()[1])
+    uniforms = {"uTDOutputInfo.res": (1.0 / size[0], 1.0 / size[1], float(size[0]), float(size[1])),
+                "u_t": float(t)}
+    return context().render(vertex, fragment, size, uniforms, what=what, repeat=repeat)
+
+
+def nonfinite(img: np.ndarray) -> int:
+    return int(np.count_nonzero(~np.isfinite(img[..., :3])))

@@ -1,0 +1,238 @@
+#version 300 es
+precision highp float;
+/*{
+  "FORMA": 1,
+  "PLATE": 148,
+  "TITLE": "Mandelbulb",
+  "ORDER": "FRACTALS / ESCAPE TIME / TRIPLEX POWER",
+  "CREDIT": "Daniel White & Paul Nylander, 2007–2009 · after Rudy Rucker, 1988",
+  "SOURCE": "https://ff1.fractalforums.org/index.php?topic=742.0",
+  "STANDING": "Written from the published mathematics, not adapted from any code.",
+  "FORMULA": [
+    "vₖ₊₁ = vₖⁿ + c, v₀ = 0, c ∈ ℝ³",
+    "vⁿ = rⁿ(cos nθ·cos nφ, sin nθ·cos nφ, −sin nφ), r = |v|",
+    "θ = atan2(y, x), φ = atan(z / √(x²+y²)), n = 8",
+    "dr → n·rⁿ⁻¹·dr + 1, d = r·ln r / (2·dr) — heuristic, not a bound",
+    "sphere trace: t → t + 0.75·d(o + t·û), n̂ = ∇d / |∇d|"
+  ],
+  "PALETTE": "FRACTALS",
+  "PHASE": 0.3758,
+  "CHECK": {
+    "SWEEP": {"p_power": [2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]},
+    "DRAWS": 9,
+    "SEED": 148,
+    "JITTER": ["p_elev", "p_az", "p_lightaz", "p_iter", "p_steps"]
+  }
+}*/
+
+// @kit head — shaders/kit/head.glsl, shared by every plate; `forma kit` restamps it
+uniform vec2 u_res;     // the canvas backing resolution, in pixels
+uniform float u_t;      // seconds; 0 is the still frame
+uniform float u_phase;  // this plate's own grid phase, 0..1
+// the plate's order accent as cosine-gradient coefficients
+uniform vec3 u_pal_a;
+uniform vec3 u_pal_b;
+uniform vec3 u_pal_c;
+uniform vec3 u_pal_d;
+
+/* The order's ramp — the same cosine formulation the JS kit uses, so a
+   plate keeps its classification colour in either language. */
+vec3 ramp(float t){
+    return clamp(u_pal_a + u_pal_b * cos(6.28318530718 * (u_pal_c * t + u_pal_d)), 0.0, 1.0);
+}
+
+/* Sawtooth and triangle on this plate's phase, mirroring the JS kit. */
+float cycle(float t, float period){ return fract(t / period + u_phase); }
+float pingpong(float t, float period){
+    float u = cycle(t, period);
+    return u < 0.5 ? u * 2.0 : 2.0 - u * 2.0;
+}
+// @kit end
+
+// The plate's params: the page sets each from its slider; the comment is the
+// metadata (ISF's INPUTS keys; NAME and TYPE are the declaration's own).
+uniform float p_power;    // {"LABEL": "n — power of the triplex map", "DEFAULT": 8, "MIN": 2, "MAX": 12}
+uniform float p_elev;     // {"LABEL": "view elevation °", "DEFAULT": 22, "MIN": -75, "MAX": 75}
+uniform float p_az;       // {"LABEL": "view azimuth °", "DEFAULT": 28, "MIN": -180, "MAX": 180}
+uniform float p_lightaz;  // {"LABEL": "key light azimuth °", "DEFAULT": -36, "MIN": -180, "MAX": 180}
+uniform float p_iter;     // {"LABEL": "iteration ceiling", "DEFAULT": 12, "MIN": 4, "MAX": 16}
+uniform float p_steps;    // {"LABEL": "march step budget", "DEFAULT": 160, "MIN": 48, "MAX": 192}
+
+// The same march, at the canvas own backing resolution and in one pass.
+// Every helper is bulb_ prefixed and nothing is declared at file scope, so
+// a composition of this plate with itself still links.
+float bulb_de(vec3 pos, out float trap){
+    float n = floor(p_power + 0.5);
+    float it = floor(p_iter + 0.5);
+    vec3 v = pos;
+    float dr = 1.0;
+    float r = length(v);
+    float mn = r;
+    // 16 is the declared ceiling of p_iter -- mandelbrot fashion: a constant
+    // loop bound at the slider own maximum, breaking on the live value.
+    for (int i = 0; i < 16; i++){
+        if (float(i) >= it) break;
+        if (r > 4.0) break;
+        float rho = sqrt(v.x * v.x + v.y * v.y);
+        // The two degenerate directions, handled without an epsilon: on the
+        // vertical axis the azimuth is 0 by convention, and at r = 0 the radius
+        // factor is 0 so the direction cannot matter.
+        float axis = rho > 0.0 ? 0.0 : 1.0;
+        float orig = r > 0.0 ? 0.0 : 1.0;
+        float azx = (v.x + axis) / (rho + axis);
+        float azy = v.y / (rho + axis);
+        float elx = rho / (r + orig);
+        float ely = v.z / (r + orig);
+        // de Moivre: n complex multiplies give cos(n.theta), sin(n.theta) and
+        // cos(n.phi), sin(n.phi) with no trigonometry at all, and r^n alongside.
+        // 12 is p_power's own ceiling.
+        float cn = 1.0;
+        float sn = 0.0;
+        float cm = 1.0;
+        float sm = 0.0;
+        float rn = 1.0;
+        for (int j = 0; j < 12; j++){
+            if (float(j) >= n) break;
+            float pa = cn * azx - sn * azy;
+            sn = cn * azy + sn * azx;
+            cn = pa;
+            float pb = cm * elx - sm * ely;
+            sm = cm * ely + sm * elx;
+            cm = pb;
+            rn *= r;
+        }
+        dr = n * (rn / (r + orig)) * dr + 1.0;
+        v = vec3(rn * cn * cm, rn * sn * cm, -rn * sm) + pos;
+        r = length(v);
+        mn = min(mn, r);
+    }
+    trap = mn;
+    return 0.5 * r * log(max(r, 1.0000001)) / dr;
+}
+
+float bulb_bound(float n){ return pow(2.0, 1.0 / (n - 1.0)); }
+
+float bulb_eps(float tt, float pxa){ return max(2.0e-6, 0.30 * tt * pxa); }
+
+float bulb_march(vec3 ro, vec3 rd, float t0, float t1, float pxa, out float trap){
+    float tt = t0, hit = -1.0;
+    trap = 0.0;
+    for (int i = 0; i < 192; i++){
+        if (float(i) >= p_steps) break;
+        float tr;
+        float d = bulb_de(ro + rd * tt, tr);
+        if (d < bulb_eps(tt, pxa)){ trap = tr; hit = tt; break; }
+        tt += d * 0.75;
+        if (tt > t1) break;
+    }
+    return hit;
+}
+
+vec3 bulb_normal(vec3 pos, float e){
+    float tr;
+    float gx = bulb_de(pos + vec3(e, 0.0, 0.0), tr) - bulb_de(pos - vec3(e, 0.0, 0.0), tr);
+    float gy = bulb_de(pos + vec3(0.0, e, 0.0), tr) - bulb_de(pos - vec3(0.0, e, 0.0), tr);
+    float gz = bulb_de(pos + vec3(0.0, 0.0, e), tr) - bulb_de(pos - vec3(0.0, 0.0, e), tr);
+    return normalize(vec3(gx, gy, gz));
+}
+
+float bulb_shadow(vec3 pos, vec3 l, float t0, float t1){
+    float k = 1.0, tt = t0;
+    for (int i = 0; i < 16; i++){
+        float tr;
+        float d = bulb_de(pos + l * tt, tr);
+        if (d < 2.0e-6){ k = 0.0; break; }
+        k = min(k, 11.0 * d / tt);
+        tt += d * 0.75;
+        if (tt > t1) break;
+    }
+    return clamp(k, 0.0, 1.0);
+}
+
+float bulb_obscurance(vec3 pos, vec3 n, float e, float R){
+    vec3 u0 = vec3(0.0, 0.0, 1.0);
+    if (abs(n.z) > 0.9) u0 = vec3(1.0, 0.0, 0.0);
+    vec3 tg = normalize(cross(n, u0));
+    vec3 bt = cross(n, tg);
+    float sum = 0.0;
+    for (int i = 0; i < 4; i++){
+        float fi = (float(i) + 0.5) / 4.0;
+        float rr = sqrt(fi), ph = float(i) * 2.39996323;
+        vec3 d = normalize(tg * (rr * cos(ph)) + bt * (rr * sin(ph)) + n * sqrt(max(0.0, 1.0 - fi)));
+        float tt = 2.0 * e, hit = R;
+        for (int q = 0; q < 6; q++){
+            float tr;
+            float dd = bulb_de(pos + d * tt, tr);
+            if (dd < e){ hit = tt; break; }
+            tt += max(dd, e);
+            if (tt >= R){ hit = R; break; }
+        }
+        sum += min(1.0, hit / R);
+    }
+    return sum / 4.0;
+}
+
+vec3 plate(vec2 uv){
+    float DEG = 0.017453292519943295;
+    float htan = 0.4142135623730951; // tan of half a 45 degree field
+    float n = floor(p_power + 0.5);
+    float bound = bulb_bound(n);
+    float dist = bound * 2.9;
+    float az = p_az * DEG, el = p_elev * DEG;
+    vec3 ro = vec3(dist * cos(el) * cos(az), dist * cos(el) * sin(az), dist * sin(el));
+    vec3 fw = -ro / dist;
+    // The world up axis is the map own polar axis, so the poles the theory
+    // warns about are the top and bottom of the frame.
+    vec3 rt = normalize(vec3(fw.y, -fw.x, 0.0));
+    vec3 up = cross(rt, fw);
+    float la = p_lightaz * DEG;
+    vec3 kc = vec3(sin(la) * 0.7762, 0.6305, -cos(la) * 0.7762);
+    vec3 key = rt * kc.x + up * kc.y + fw * kc.z;
+    vec3 fil = rt * 0.9048 + up * -0.2088 + fw * -0.3712;
+    float asp = u_res.x / u_res.y;
+    float pxa = 2.0 * htan / u_res.y;
+    float sx = uv.x * 2.0 - 1.0, sy = 1.0 - uv.y * 2.0;
+    vec3 rd = normalize(fw + rt * (sx * htan * asp) + up * (sy * htan));
+    vec3 col = vec3(4.0, 6.0, 10.0) / 255.0;
+    float bq = dot(ro, rd);
+    float cq = dot(ro, ro) - bound * bound;
+    float disc = bq * bq - cq;
+    if (disc > 0.0){
+        float sq = sqrt(disc);
+        float t0 = max(0.0, -bq - sq), t1 = -bq + sq;
+        if (t1 > 0.0){
+            float trap;
+            float th = bulb_march(ro, rd, t0, t1, pxa, trap);
+            if (th > 0.0){
+                vec3 pos = ro + rd * th;
+                float e = bulb_eps(th, pxa);
+                vec3 nm = bulb_normal(pos, 1.2 * e);
+                float ndl = max(0.0, dot(nm, key));
+                float sh = 0.0;
+                if (ndl > 0.0) sh = bulb_shadow(pos + nm * (3.0 * e), key, 3.0 * e, bound * 2.0);
+                float ndf = max(0.0, dot(nm, fil));
+                float ao = bulb_obscurance(pos, nm, e, 0.09 * bound);
+                vec3 hv = normalize(key - rd);
+                float spec = pow(max(0.0, dot(nm, hv)), 36.0) * ndl * sh;
+                // trap^(n-1)/2 is the closest approach measured on the escape
+                // criterion own scale, so the colouring means the same thing at
+                // every power rather than needing a window measured at one.
+                vec3 al = ramp(0.82 + 0.30 * clamp(pow(trap, n - 1.0) * 0.5, 0.0, 1.0));
+                col = al * (0.86 * ndl * sh + 0.18 * ndf)
+                    + al * vec3(0.4, 0.6, 1.0) * (0.25 * ao)
+                    + vec3(1.0) * (0.30 * spec);
+            }
+        }
+    }
+    return col;
+}
+
+// @kit main — shaders/kit/main.glsl, shared by every plate; `forma kit` restamps it
+out vec4 fragColor;
+void main(){
+    // FORMA's uv runs y-down, matching its canvas; gl_FragCoord runs up and
+    // already stands at the pixel centre
+    vec2 uv = vec2(gl_FragCoord.x / u_res.x, 1.0 - gl_FragCoord.y / u_res.y);
+    fragColor = vec4(plate(uv), 1.0);
+}
+// @kit end

@@ -1,0 +1,108 @@
+"""The command line: bad input gets one located error line, exit 2, nothing written."""
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+from conftest import ROOT
+
+BULB = (ROOT / "shaders" / "mandelbulb.glsl").read_text(encoding="utf-8")
+
+
+def forma(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "forma.cli", *args], capture_output=True,
+                          text=True, cwd=cwd or ROOT)
+
+
+def line_of(text: str, needle: str) -> int:
+    return next(i for i, l in enumerate(text.splitlines(), 1) if needle in l)
+
+
+def edit(old: str, new: str) -> str:
+    assert old in BULB
+    return BULB.replace(old, new, 1)
+
+
+CASES = {
+    "syntax": (edit("float dist = bound * 2.9;", "float dist = bound * ;"),
+               "float dist = bound * ;", "expected an expression"),
+    "type": (edit("float dist = bound * 2.9;", "float dist = bound * 2;"),
+             "float dist = bound * 2;", "operator '*' cannot take float and int"),
+    "unknown-param-key": (edit('"MIN": 2, "MAX": 12}', '"MIN": 2, "MAX": 12, "STEP": 1}'),
+                          '"STEP"', "unknown param key 'STEP'"),
+    "malformed-param": (edit('"DEFAULT": 22,', '"DEFAULT": ,'), '"DEFAULT": ,',
+                        "malformed metadata"),
+    "default-out-of-range": (edit('"DEFAULT": 160,', '"DEFAULT": 400,'), '"DEFAULT": 400',
+                             "lies outside MIN..MAX"),
+    "no-metadata": (edit('uniform float p_iter;     // {"LABEL": "iteration ceiling", '
+                         '"DEFAULT": 12, "MIN": 4, "MAX": 16}', "uniform float p_iter;"),
+                    "uniform float p_iter;", "has no metadata"),
+    "no-plate": (edit("vec3 plate(vec2 uv){", "vec3 scene(vec2 uv){"), None,
+                 "no 'vec3 plate(vec2 uv)'"),
+    "kit-drift": (edit("    return u < 0.5 ? u * 2.0 : 2.0 - u * 2.0;",
+                       "    return u < 0.5 ? u * 2.0 : 1.0;"), "return u < 0.5 ? u * 2.0 : 1.0;",
+                  "kit stamp differs"),
+    "unknown-header-key": (edit('"PHASE": 0.3758,', '"PHASE": 0.3758, "COLOUR": 1,'),
+                           '"COLOUR"', "unknown header key"),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_bad_plate_is_one_located_error(case, tmp_path):
+    src, needle, message = CASES[case]
+    path = tmp_path / "bad.glsl"
+    path.write_text(src, encoding="utf-8")
+    ports = tmp_path / "ports"
+    r = forma("port", str(path), "--ports", str(ports))
+    assert r.returncode == 2
+    head = r.stderr.splitlines()[0]
+    assert head.startswith(f"{path}:") and ": error: " in head and message in head, r.stderr
+    assert r.stderr.count("error:") == 1
+    if needle is not None:
+        where = head[len(str(path)) + 1:].split(": error:")[0].split(":")
+        assert int(where[0]) == line_of(src, needle)
+    assert not ports.exists() or not any(ports.iterdir())
+
+
+@pytest.mark.parametrize("content, message", [
+    (b"", "empty file"), (b"\x7fELF\x02\x01\x01\x00\x00\x00garbage", "binary data"),
+    (b"#version 300 es\n\xff\xfe\xfa", "not UTF-8"), (None, "no such file"),
+])
+def test_not_a_shader_is_one_error(content, message, tmp_path):
+    path = tmp_path / "plate.glsl"
+    if content is not None:
+        path.write_bytes(content)
+    ports = tmp_path / "ports"
+    r = forma("port", str(path), "--ports", str(ports))
+    assert r.returncode == 2
+    assert r.stderr.startswith(f"{path}") and message in r.stderr.splitlines()[0]
+    assert not ports.exists()
+
+
+def test_good_plate_is_written(tmp_path):
+    ports = tmp_path / "ports"
+    r = forma("port", "mandelbulb", "--ports", str(ports))
+    assert r.returncode == 0, r.stderr
+    assert (ports / "mandelbulb.td.glsl").read_text(encoding="utf-8") == \
+        (ROOT / "ports" / "mandelbulb.td.glsl").read_text(encoding="utf-8")
+
+
+def test_render_and_diff(tmp_path):
+    a, b = tmp_path / "a.exr", tmp_path / "b.exr"
+    assert forma("render", "mandelbulb", "-o", str(a), "--size", "64x48").returncode == 0
+    r = forma("render", "mandelbulb", "--target", "td", "-o", str(b), "--size", "64x48")
+    assert r.returncode == 0 and "GLSL" in r.stderr
+    assert (tmp_path / "a.png").exists()
+    r = forma("diff", str(a), str(b), "-o", str(tmp_path / "d.png"), "--json")
+    assert r.returncode == 0 and '"mean"' in r.stdout and (tmp_path / "d.png").exists()
+    r = forma("render", "mandelbulb", "--set", "p_nope=1")
+    assert r.returncode == 2 and "no param p_nope" in r.stderr
+
+
+def test_check_json(tmp_path):
+    r = forma("check", "mandelbulb", "--json", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stdout[-2000:]
+    import json
+    rows = json.loads(r.stdout)
+    assert all(row["verdict"] == "ok" for row in rows) and len(rows) >= 21

@@ -1,0 +1,119 @@
+"""Parser, comments and type checker: the front end every back end shares."""
+from __future__ import annotations
+
+import pytest
+from conftest import ALL_SHADERS
+
+from transpile import ast as A
+from transpile.errors import FormaError
+from transpile.parser import parse
+from transpile.typecheck import check
+from transpile.writer import write
+
+
+@pytest.mark.parametrize("path", ALL_SHADERS, ids=lambda p: p.name)
+def test_print_reparse_round_trip(path):
+    """print -> reparse gives the same tree: structure, names, literals and comments."""
+    unit = parse(path.read_text(encoding="utf-8"))
+    printed = write(unit)
+    again = parse(printed)
+    assert again == unit
+    assert write(again) == printed  # and printing is a fixed point
+
+
+def test_round_trip_sees_a_lost_comment():
+    """The equality the round trip relies on does compare comments."""
+    a = parse("float f() { return 1.0; } // one\n")
+    b = parse("float f() { return 1.0; } // two\n")
+    assert a != b
+
+
+def test_comments_attach_to_what_they_annotate(bulb):
+    plate_fn = bulb.function("plate")
+    htan = plate_fn.body.stmts[1]
+    assert isinstance(htan, A.DeclStmt) and htan.decl.declarators[0].name == "htan"
+    assert [c.text for c in htan.trailing] == ["// tan of half a 45 degree field"]
+    rt = next(s for s in plate_fn.body.stmts if isinstance(s, A.DeclStmt)
+              and s.decl.declarators[0].name == "rt")
+    assert rt.comments[0].text.startswith("// The world up axis")
+    de = bulb.function("bulb_de")
+    assert de.comments[0].text.startswith("// The same march")
+
+
+def test_every_node_has_a_position(bulb):
+    for node in bulb.unit.walk():
+        if isinstance(node, (A.Expr, A.Stmt, A.FunctionDef, A.VarDecl, A.Declarator)):
+            assert node.pos is not None and node.pos.line > 0, node
+
+
+def test_every_expression_is_typed(bulb):
+    for node in bulb.unit.walk():
+        if isinstance(node, A.Expr):
+            assert node.ty is not None, node
+
+
+def types_of(src: str) -> dict:
+    unit = parse(src)
+    check(unit)
+    return {d.name: d.sym.type.name for n in unit.walk() if isinstance(n, A.DeclStmt)
+            for d in n.decl.declarators}
+
+
+def test_types_of_swizzles_matrices_overloads_and_structs():
+    t = types_of("""
+struct S { vec3 a; float b[2]; };
+float g(float x) { return x; }
+vec2 g(vec2 x) { return x; }
+void main() {
+    vec4 v = vec4(1.0);
+    mat3x2 m = mat3x2(1.0);
+    S s = S(v.xyz, float[2](1.0, 2.0));
+    float f = g(v.x);
+    vec2 w = g(v.zy);
+    vec2 mv = m * v.xyz;
+    vec3 vm = v.xy * m;
+    mat2 mm = m * mat2x3(1.0);
+    float e = s.b[1];
+    vec3 a = s.a.zyx;
+    bvec3 lt = lessThan(a, vec3(0.5));
+    uint u = 3u << 2;
+    int n = s.b.length();
+}""")
+    assert t == {"v": "vec4", "m": "mat3x2", "s": "S", "f": "float", "w": "vec2", "mv": "vec2",
+                 "vm": "vec3", "mm": "mat2", "e": "float", "a": "vec3", "lt": "bvec3",
+                 "u": "uint", "n": "int"}
+
+
+@pytest.mark.parametrize("src, message", [
+    ("void main() { float x = 1; }", "no implicit conversions"),
+    ("void main() { float x = 1.0 + 2; }", "operator '+' cannot take float and int"),
+    ("void main() { vec3 v = vec3(1.0); vec2 w = v.xq; }", "not a swizzle"),
+    ("void main() { float x = max(vec3(1.0), 2); }", "no overload of 'max' takes (vec3, int)"),
+    ("void main() { float x = y; }", "'y' is not declared"),
+    ("float f(out float a) { a = 1.0; return a; } void main() { float x = f(2.0); }",
+     "cannot be the target of an out argument"),
+    ("uniform float u; void main() { u = 1.0; }", "cannot be the target"),
+    ("float f() { return 1; } void main() {}", "returns float, but this returns int"),
+    ("void main() { vec3 v = vec3(1.0, 2.0); }", "2 components for 3"),
+    ("void main() { if (1.0) {} }", "a condition must be a bool"),
+])
+def test_type_errors_are_located(src, message):
+    with pytest.raises(FormaError) as e:
+        check(parse(src))
+    assert message in e.value.message
+    assert e.value.pos is not None and e.value.pos.line == 1 and e.value.pos.col > 0
+
+
+@pytest.mark.parametrize("src, message", [
+    ("void main() { float x = ; }", "expected an expression, found ';'"),
+    ("void main() { float x = 1.0 }", "expected ';' after a declaration, found '}'"),
+    ("void main() {", "expected '}' to close the block"),
+    ("#define X 1\nvoid main() {}", "'#define' is not supported"),
+    ("void main() { float x = 1.0; /* open", "unterminated /* comment"),
+    ("void main() { double d; }", "'double' is reserved in GLSL ES 3.00"),
+])
+def test_syntax_errors_are_located(src, message):
+    with pytest.raises(FormaError) as e:
+        parse(src)
+    assert message in e.value.message
+    assert e.value.pos.line >= 1

@@ -1,0 +1,79 @@
+"""Render agreement: every port against the canonical render at every tuple, and the
+published ports as baselines. Every image here was really rendered."""
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+from conftest import PLATES, SHARED
+
+from forma.check import Checker, thresholds
+from harness import images, render
+from harness.targets import TARGETS
+from transpile.backends import td
+from transpile.plate import load_plate
+
+
+@pytest.mark.parametrize("path", PLATES, ids=lambda p: p.stem)
+def test_check_passes_at_every_tuple(path, tmp_path):
+    plate = load_plate(path)
+    checker = Checker(tmp_path, quiet=True)
+    checker.plate(plate, list(TARGETS.values()))
+    rows = checker.report.rows
+    bad = [r for r in rows if r.verdict != "ok"]
+    assert not bad, "\n".join(f"{r.target} {r.tuple}: {r.note}" for r in bad)
+    assert sum(r.tuple.startswith("#") for r in rows) == len(plate.tuples()) * len(TARGETS)
+
+
+def test_bulb_tuples_are_the_seeds_twenty(bulb):
+    tuples = bulb.tuples()
+    assert len(tuples) == 20
+    assert [t["p_power"] for t in tuples[:11]] == list(range(2, 13))
+    for t in tuples[11:]:
+        assert t["p_power"] == 8
+        for name in ("p_elev", "p_az", "p_lightaz", "p_iter", "p_steps"):
+            p = bulb.param(name)
+            assert p.min <= t[name] <= p.max
+    assert tuples == load_plate(bulb.path).tuples()  # seeded
+
+
+def set_consts(text: str, values: dict) -> str:
+    """Set a tuple in a published TD port by replacing its const values (the test's own
+    substitution: the published text is not something our front end parses)."""
+    for name, v in values.items():
+        text, n = re.subn(rf"(const float {name} = )[^;]+;", rf"\g<1>{float(v)!r};", text)
+        assert n == 1, name
+    return text
+
+
+def test_published_td_port_is_a_baseline(bulb):
+    published = (SHARED / "reference" / "mandelbulb.td.glsl").read_text(encoding="utf-8")
+    limits = thresholds(bulb)
+    for values in bulb.tuples():
+        theirs, _ = render.render_td(set_consts(published, values), what="published TD port")
+        ours, _ = render.render_td(td.emit(bulb, td.Options(values=values)))
+        agreement = images.compare(ours, theirs)
+        assert agreement.failures(limits) == [], values
+
+
+def test_canonical_render_is_the_bulb(bulb):
+    """Not an empty frame: the bulb is lit, framed, and the background is the page's."""
+    img, _ = render.render_canonical(bulb, bulb.defaults())
+    assert img.shape == (256, 318, 4) and render.nonfinite(img) == 0
+    background = np.array([4.0, 6.0, 10.0]) / 255.0
+    lit = np.abs(img[..., :3] - background).max(axis=2) > 1e-3
+    assert 0.3 < lit.mean() < 0.6  # the seed measured 41 % of pixels lit at 2.9 radii
+    assert np.allclose(img[0, 0, :3], background, atol=1e-6)
+
+
+def test_a_wrong_port_fails_the_check(bulb, tmp_path):
+    """The check can fail: a port whose light moved is caught and its images kept."""
+    canon, _ = render.render_canonical(bulb, bulb.defaults())
+    wrong = td.emit(bulb).replace("vec3 kc = vec3(sin(la) * 0.7762", "vec3 kc = vec3(sin(la) * 0.6")
+    port, _ = render.render_td(wrong)
+    fails = images.compare(canon, port).failures(thresholds(bulb))
+    assert fails and any(f.startswith("mean") for f in fails)
+    d = Checker(tmp_path, quiet=True).keep(bulb, TARGETS["td"], 0, canon, port)
+    assert {p.name for p in d.iterdir()} >= {"canonical.png", "port.png", "diff.png", "port.exr"}
+    assert images.read_image(d / "port.exr").shape == (256, 318, 4)

@@ -1,0 +1,95 @@
+"""The TouchDesigner back end: golden text, what it carries, what it leaves out."""
+from __future__ import annotations
+
+import pytest
+from conftest import PLATES, ROOT
+
+from harness.targets import TARGETS
+from transpile.backends import td
+from transpile.backends.common import Options, fmt_float
+from transpile.errors import FormaError
+from transpile.plate import load_plate
+
+
+@pytest.mark.parametrize("path", PLATES, ids=lambda p: p.stem)
+@pytest.mark.parametrize("target", list(TARGETS))
+def test_committed_port_is_what_we_emit(path, target):
+    plate = load_plate(path)
+    t = TARGETS[target]
+    committed = t.path(plate).read_text(encoding="utf-8")
+    assert t.emit(plate, Options()) == committed, f"run 'forma port' and review {t.path(plate)}"
+
+
+def test_emission_is_deterministic(bulb):
+    again = load_plate(bulb.path)
+    assert td.emit(bulb) == td.emit(again)
+
+
+def test_header_says_how_to_paste(bulb):
+    text = td.emit(bulb)
+    head = text.split("\n\n")[0].splitlines()
+    assert head[0] == "// FORMA — PL. 148 · MANDELBULB — Daniel White & Paul Nylander, " \
+                      "2007–2009 · after Rudy Rucker, 1988"
+    assert head[1:6] == ["// " + f for f in bulb.header["FORMULA"]]
+    assert any("paste into a GLSL TOP's pixel shader" in l for l in head)
+    assert any("does not read time" in l for l in head)  # the bulb is a still
+    assert "#version" not in text and "precision" not in text
+
+
+def test_params_are_consts_with_label_and_range(bulb):
+    text = td.emit(bulb)
+    assert "const float p_power = 8.0;      // n — power of the triplex map · live 2 .. 12" in text
+    assert "const float p_lightaz = -36.0;" in text
+    baked = td.emit(bulb, Options(values={"p_power": 3.0}))
+    assert "const float p_power = 3.0;" in baked
+
+
+def test_only_what_plate_reaches_is_emitted(bulb):
+    text = td.emit(bulb)
+    # the kit's cycle/pingpong/u_t/u_phase are not reached by the bulb
+    for absent in ("cycle(", "pingpong(", "u_t", "u_phase", "@kit", "/*{"):
+        assert absent not in text
+    for present in ("vec3 ramp(float t)", "#define u_res (uTDOutputInfo.res.zw)",
+                    "const vec3 u_pal_a = vec3(0.46, 0.1389, 0.1912);", "bulb_obscurance("):
+        assert present in text
+
+
+def test_a_plate_that_reads_time_gets_u_t(tmp_path, bulb):
+    src = bulb.source.replace("float DEG = 0.017453292519943295;",
+                              "float DEG = 0.017453292519943295 + 0.0 * cycle(u_t, 4.0);")
+    p = tmp_path / "timed.glsl"
+    p.write_text(src, encoding="utf-8")
+    text = td.emit(load_plate(p))
+    assert "uniform float u_t;" in text and "absTime.seconds" in text
+    assert "float cycle(float t, float period)" in text
+    assert "const float u_phase = 0.3758;" in text
+    assert "pingpong(" not in text
+
+
+def test_main_turns_vuv_into_the_page_uv(bulb):
+    text = td.emit(bulb)
+    assert "vec2 uv = vec2(vUV.s, 1.0 - vUV.t);" in text
+    assert "fragColor = TDOutputSwizzle(vec4(plate(uv), 1.0));" in text
+
+
+def test_port_is_indented(bulb):
+    lines = td.emit(bulb).splitlines()
+    assert "        for (int j = 0; j < 12; j++) {" in lines
+    assert "                col = al * (0.86 * ndl * sh + 0.18 * ndf)" in lines
+    assert "                    + al * vec3(0.4, 0.6, 1.0) * (0.25 * ao)" in lines
+
+
+def test_port_validates_and_a_broken_one_does_not(bulb):
+    text = td.emit(bulb)
+    td.validate(text, "x.td.glsl")
+    with pytest.raises(FormaError) as e:
+        td.validate(text.replace("float asp = u_res.x / u_res.y;", "float asp = u_res;"),
+                    "x.td.glsl")
+    assert e.value.pos.line == text.splitlines().index(
+        "    float asp = u_res.x / u_res.y;") + 1
+
+
+@pytest.mark.parametrize("v, text", [(8, "8.0"), (-36, "-36.0"), (0.3758, "0.3758"),
+                                     (1e-7, "1e-07"), (160.0, "160.0")])
+def test_float_literals_read_back_exactly(v, text):
+    assert fmt_float(v) == text and float(text) == float(v)

@@ -1,0 +1,305 @@
+"""The one typed AST every stage shares.
+
+Positions and the checker's types are left out of equality, so a print -> reparse
+round trip compares structure, names, literals and comments, not where they stood.
+Comments are part of the tree: `comments` stand before a node, `trailing` after it on
+its last line; `blank` records an empty line before it, so a port keeps the plate's
+paragraphs.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+from typing import Any, Iterator, Optional
+
+from .errors import Pos
+
+
+def _meta(default: Any = None) -> Any:
+    return field(default=default, compare=False, repr=False, kw_only=True)
+
+
+@dataclass
+class Node:
+    pos: Optional[Pos] = field(default=None, compare=False, repr=False, kw_only=True)
+
+    def children(self) -> Iterator["Node"]:
+        for f in fields(self):
+            if not f.compare:
+                continue
+            v = getattr(self, f.name)
+            if isinstance(v, Node):
+                yield v
+            elif isinstance(v, list):
+                yield from (x for x in v if isinstance(x, Node))
+
+    def walk(self) -> Iterator["Node"]:
+        yield self
+        for c in self.children():
+            yield from c.walk()
+
+
+@dataclass
+class Layout:
+    """What a reader sees around a statement or declaration."""
+    comments: list = field(default_factory=list, kw_only=True)   # Comment before
+    trailing: list = field(default_factory=list, kw_only=True)   # Comment after, same line
+    blank: bool = field(default=False, kw_only=True)
+    gap: bool = field(default=False, kw_only=True)   # empty line after the comments
+
+
+# ---- types ---------------------------------------------------------------------------
+
+@dataclass
+class TypeSpec(Node):
+    name: str                            # float, vec3, a struct's name, ...
+    array: Optional["Expr"] = None       # float[3] written on the type
+    unsized_array: bool = False          # float[] (array constructors)
+    struct: Optional["StructSpec"] = None  # struct S { ... } written in place
+
+
+@dataclass
+class Field(Node):
+    type: TypeSpec
+    names: list                          # [Declarator] without initialisers
+    comments: list = field(default_factory=list)
+    trailing: list = field(default_factory=list)
+
+
+@dataclass
+class StructSpec(Node):
+    name: str
+    fields: list                         # [Field]
+
+
+# ---- expressions ---------------------------------------------------------------------
+
+@dataclass
+class Expr(Node):
+    ty: Any = _meta()                    # set by the type checker
+    const: bool = _meta(False)           # a constant expression (glslang folds these)
+
+
+@dataclass
+class Literal(Expr):
+    kind: str                            # float, int, uint, bool
+    text: str                            # as written; printers keep it
+
+
+@dataclass
+class Ident(Expr):
+    name: str
+    sym: Any = _meta()                   # the declaration it resolves to
+
+
+@dataclass
+class Binary(Expr):
+    op: str
+    left: Expr
+    right: Expr
+    wrap: bool = False                   # the operator began a new line in the source
+
+
+@dataclass
+class Unary(Expr):
+    op: str                              # - + ! ~ ++ -- (prefix)
+    operand: Expr
+
+
+@dataclass
+class Postfix(Expr):
+    op: str                              # ++ --
+    operand: Expr
+
+
+@dataclass
+class Assign(Expr):
+    op: str                              # = += -= ...
+    target: Expr
+    value: Expr
+
+
+@dataclass
+class Ternary(Expr):
+    cond: Expr
+    then: Expr
+    other: Expr
+
+
+@dataclass
+class Call(Expr):
+    name: str                            # function, builtin or constructor type name
+    args: list
+    array_ctor: Optional[TypeSpec] = None  # float[3](...) / float[](...)
+    fn: Any = _meta()                    # resolved FunctionDef, "builtin" or "ctor"
+
+
+@dataclass
+class Member(Expr):
+    base: Expr
+    name: str                            # a struct field or a swizzle
+
+
+@dataclass
+class Index(Expr):
+    base: Expr
+    index: Expr
+
+
+@dataclass
+class Method(Expr):
+    base: Expr
+    name: str                            # only .length() exists in ES 3.00
+
+
+@dataclass
+class Paren(Expr):
+    """Parentheses as written: kept so a port reads like the plate."""
+    inner: Expr
+
+
+@dataclass
+class Comma(Expr):
+    left: Expr
+    right: Expr
+
+
+# ---- declarations --------------------------------------------------------------------
+
+@dataclass
+class Declarator(Node):
+    name: str
+    array: Optional[Expr] = None
+    init: Optional[Expr] = None
+    sym: Any = _meta()
+
+
+@dataclass
+class VarDecl(Layout, Node):
+    quals: list                          # storage, precision, layout(...) as written
+    type: TypeSpec
+    declarators: list                    # [Declarator]; empty for a bare struct
+
+
+@dataclass
+class Param(Node):
+    quals: list                          # in / out / inout / const / precision
+    type: TypeSpec
+    name: Optional[str] = None
+    array: Optional[Expr] = None
+    sym: Any = _meta()
+
+
+@dataclass
+class FunctionDef(Layout, Node):
+    ret: TypeSpec
+    name: str
+    params: list                         # [Param]
+    body: Optional["Block"] = None       # None for a prototype
+    ret_quals: list = field(default_factory=list)
+
+
+@dataclass
+class Precision(Layout, Node):
+    precision: str
+    type: TypeSpec
+
+
+@dataclass
+class Preproc(Layout, Node):
+    text: str
+
+
+@dataclass
+class Unit(Node):
+    decls: list
+    end_comments: list = field(default_factory=list)
+
+
+# ---- statements ----------------------------------------------------------------------
+
+@dataclass
+class Stmt(Layout, Node):
+    pass
+
+
+@dataclass
+class Block(Stmt):
+    stmts: list
+    inline: bool = False                 # written on one line in the source
+    end_comments: list = field(default_factory=list)
+
+
+@dataclass
+class DeclStmt(Stmt):
+    decl: VarDecl
+
+
+@dataclass
+class ExprStmt(Stmt):
+    expr: Expr
+
+
+@dataclass
+class If(Stmt):
+    cond: Expr
+    then: Stmt
+    other: Optional[Stmt] = None
+    same_line: bool = False              # `if (c) stmt;` on one line
+
+
+@dataclass
+class For(Stmt):
+    init: Optional[Stmt]
+    cond: Optional[Expr]
+    step: Optional[Expr]
+    body: Stmt
+    same_line: bool = False
+
+
+@dataclass
+class While(Stmt):
+    cond: Expr
+    body: Stmt
+    same_line: bool = False
+
+
+@dataclass
+class DoWhile(Stmt):
+    body: Stmt
+    cond: Expr
+
+
+@dataclass
+class Return(Stmt):
+    value: Optional[Expr] = None
+
+
+@dataclass
+class Break(Stmt):
+    pass
+
+
+@dataclass
+class Continue(Stmt):
+    pass
+
+
+@dataclass
+class Discard(Stmt):
+    pass
+
+
+@dataclass
+class Switch(Stmt):
+    expr: Expr
+    body: Block
+
+
+@dataclass
+class Case(Stmt):
+    value: Optional[Expr] = None         # None is `default:`
+
+
+@dataclass
+class Empty(Stmt):
+    pass

@@ -1,0 +1,112 @@
+"""TouchDesigner back end: a pixel shader to paste into a GLSL TOP.
+
+TouchDesigner compiles GLSL 4.60 for Vulkan, so the canonical ES 3.00 text carries
+over almost as written; what differs is what TouchDesigner declares for you and how a
+value reaches the shader. Those facts are the TABLE below, each with its source
+(docs.derivative.ca/Write_a_GLSL_TOP, quoted in ../shared/docs/targets.md).
+"""
+from __future__ import annotations
+
+from ..parser import parse
+from ..plate import Plate
+from .common import (Options, PortWriter, body_decls, fmt_float, fmt_range, header_lines,
+                     kit_value, reachable, reached_kit_uniforms, reached_params, reads_time)
+
+TABLE = {
+    # TD inserts #version itself; a #version line in the DAT is an error (D).
+    "version": None,
+    # uTDOutputInfo.res is (1/w, 1/h, w, h) for the TOP's output (D).
+    "u_res": "#define u_res (uTDOutputInfo.res.zw)",
+    # A loose uniform takes its value from a Vectors-page entry of the same name (D).
+    "u_t": ("uniform float u_t;", "// absTime.seconds on the Vectors page; unset = still"),
+    # vUV.st is the texture coordinate, origin bottom-left; declare the output yourself
+    # and write colours through TDOutputSwizzle (D).
+    "entry": """out vec4 fragColor;
+void main(){
+    // FORMA's uv runs y-down, matching its canvas; TD's vUV runs up
+    vec2 uv = vec2(vUV.s, 1.0 - vUV.t);
+    fragColor = TDOutputSwizzle(vec4(plate(uv), 1.0));
+}
+""",
+}
+
+# What TouchDesigner declares before a pixel shader, as far as a port relies on it
+# (D: vUV, TDTexInfo, uTDOutputInfo, TDOutputSwizzle). Validation and the render
+# emulation put this, and a #version line, in front of the port's own text.
+DECLARED = """layout(location = 0) in vec3 vUV;
+struct TDTexInfo { vec4 res; vec4 depth; };
+uniform TDTexInfo uTDOutputInfo;
+vec4 TDOutputSwizzle(vec4 c) { return c; }
+"""
+VERSION = "#version 460"  # D: TouchDesigner compiles GLSL 4.60
+
+HOW_STILL = [
+    "TouchDesigner port — paste into a GLSL TOP's pixel shader. Set the",
+    "resolution on the TOP's Common page. As pasted it renders the published",
+    "constants; this plate does not read time, so it is a still frame.",
+]
+HOW_TIMED = [
+    "TouchDesigner port — paste into a GLSL TOP's pixel shader. Set the",
+    "resolution on the TOP's Common page. As pasted it renders the published",
+    "constants as a still frame; to animate, add a uniform named u_t on the",
+    "GLSL TOP's Vectors 1 page with the expression absTime.seconds.",
+]
+HOW_CONSTS = "Constants are consts — edit to tweak; comments give the measured range."
+
+
+class TDWriter(PortWriter):
+    """GLSL 4.60 prints as the plate's GLSL ES 3.00 does: no hooks differ."""
+
+
+def glsl_value(value) -> str:
+    if isinstance(value, (list, tuple)):
+        return f"vec{len(value)}(" + ", ".join(fmt_float(v) for v in value) + ")"
+    return fmt_float(value)
+
+
+def emit(plate: Plate, options: Options | None = None) -> str:
+    options = options or Options()
+    reach = reachable(plate.unit)
+    timed = reads_time(reach)
+    w = TDWriter()
+    for line in header_lines(plate, (HOW_TIMED if timed else HOW_STILL) + [HOW_CONSTS]):
+        w.emit(line)
+    w.blank()
+    declare_kit(w, plate, reach)
+    for p in reached_params(plate, reach):
+        value = options.values.get(p.name, p.default)
+        text = str(int(value)) if p.type.name == "int" else fmt_float(value)
+        w.emit_commented(f"const {p.type.name} {p.name} = {text};", "// " + fmt_range(p))
+    for d in body_decls(plate, reach):
+        w.decl(d)
+    w.blank()
+    for d in parse(TABLE["entry"]).decls:
+        w.decl(d)
+    return w.text()
+
+
+def declare_kit(w: TDWriter, plate: Plate, reach):
+    kit = reached_kit_uniforms(reach)
+    if "u_res" in kit:
+        w.emit(TABLE["u_res"])
+    if "u_t" in kit:
+        w.emit_commented(*TABLE["u_t"])
+    if "u_phase" in kit:
+        w.emit_commented(f"const float u_phase = {fmt_float(plate.header['PHASE'])};",
+                         "// this plate's own grid phase, 0..1")
+    pal = [n for n in kit if n.startswith("u_pal_")]
+    if pal:
+        w.emit("// " + plate.palette()["NOTE"])
+    for n in pal:
+        w.emit(f"const vec3 {n} = {glsl_value(kit_value(plate, n))};")
+
+
+def validate(text: str, file: str) -> None:
+    """glslang on the port behind TouchDesigner's declarations: as OpenGL GLSL 4.60, and
+    as Vulkan GLSL with relaxed rules (-V -R), which is how TouchDesigner compiles it.
+    --aml/--amb assign the locations and bindings TouchDesigner assigns itself."""
+    from .. import glslang
+    prelude = VERSION + "\n" + DECLARED
+    glslang.check(text, file, ["-S", "frag"], "TD port as GLSL 4.60", prelude)
+    glslang.check(text, file, ["-S", "frag", "-V", "-R", "--aml", "--amb", "-o", "/dev/null"],
+                  "TD port as Vulkan GLSL", prelude)

@@ -1,0 +1,54 @@
+"""One error type for every stage, so the CLI can print file:line:col and a caret."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Pos:
+    line: int
+    col: int  # 1-based; 0 when unknown
+
+
+class FormaError(Exception):
+    """A user-facing error: one line, with the place it points at."""
+
+    def __init__(self, message: str, file: str | None = None, pos: Pos | None = None,
+                 source: str | None = None):
+        super().__init__(message)
+        self.message = message
+        self.file = file
+        self.pos = pos
+        self.source = source
+
+    def located(self, file: str, source: str | None = None) -> "FormaError":
+        """Fill in the file (and source, for the caret) where a stage did not know it."""
+        if self.file is None:
+            self.file = file
+        if self.source is None:
+            self.source = source
+        return self
+
+    def headline(self) -> str:
+        where = self.file or "<input>"
+        if self.pos is not None:
+            where += f":{self.pos.line}"
+            if self.pos.col:
+                where += f":{self.pos.col}"
+        return f"{where}: error: {self.message}"
+
+    def render(self) -> str:
+        """The headline, then the source line and a caret where the column is known."""
+        out = [self.headline()]
+        if self.source is not None and self.pos is not None and self.pos.line > 0:
+            lines = self.source.splitlines()
+            if self.pos.line <= len(lines):
+                text = lines[self.pos.line - 1]
+                out.append("    " + text)
+                if self.pos.col:
+                    pad = "".join(c if c == "\t" else " " for c in text[: self.pos.col - 1])
+                    out.append("    " + pad + "^")
+        return "\n".join(out)
+
+    def __str__(self) -> str:
+        return self.headline()

@@ -1,0 +1,88 @@
+"""Reachability: what a port needs, starting from plate().
+
+A port carries only what plate() reaches — functions, kit helpers, uniforms, file-scope
+constants and struct types — so a plate that never reads u_t has no u_t knob, and a kit
+helper it does not call is not pasted into TouchDesigner or Nuke.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .. import ast as A
+from ..typecheck import FunctionInfo, Symbol
+
+
+class NodeSet(dict):
+    """A set of AST nodes by identity (nodes compare by value, so cannot hash)."""
+
+    def add(self, node):
+        self[id(node)] = node
+
+    def __contains__(self, node):
+        return dict.__contains__(self, id(node))
+
+    def __iter__(self):
+        return iter(self.values())
+
+
+@dataclass
+class Reach:
+    functions: NodeSet = field(default_factory=NodeSet)  # FunctionDefs (bodies, prototypes)
+    symbols: set = field(default_factory=set)     # global Symbols read or written
+    structs: set = field(default_factory=set)     # struct type names
+
+    def has_symbol(self, name: str) -> bool:
+        return any(s.name == name for s in self.symbols)
+
+    def keeps(self, decl) -> bool:
+        """Whether a top-level declaration is needed by the port."""
+        if isinstance(decl, A.FunctionDef):
+            return decl in self.functions
+        if isinstance(decl, A.VarDecl):
+            if decl.type.struct is not None and decl.type.struct.name in self.structs:
+                return True
+            return any(d.sym in self.symbols for d in decl.declarators)
+        return False
+
+
+def reachable(unit: A.Unit, root: str = "plate") -> Reach:
+    reach = Reach()
+    todo = [d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == root]
+    while todo:
+        node = todo.pop()
+        for n in node.walk():
+            if isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo):
+                for d in n.fn.defs:
+                    if d not in reach.functions:
+                        reach.functions.add(d)
+                        todo.append(d)
+            elif isinstance(n, A.Ident) and isinstance(n.sym, Symbol) and \
+                    n.sym.kind in ("uniform", "const", "global") and _is_global(unit, n.sym):
+                if n.sym not in reach.symbols:
+                    reach.symbols.add(n.sym)
+                    if n.sym.decl is not None and n.sym.decl.init is not None:
+                        todo.append(n.sym.decl.init)
+            elif isinstance(n, A.TypeSpec):
+                reach.structs.add(n.name)
+            elif isinstance(n, A.Call) and n.fn == "ctor":
+                reach.structs.add(n.name)
+        if isinstance(node, A.FunctionDef):
+            reach.functions.add(node)
+    _close_structs(unit, reach)
+    return reach
+
+
+def _is_global(unit: A.Unit, sym: Symbol) -> bool:
+    return any(isinstance(d, A.VarDecl) and sym.decl in d.declarators for d in unit.decls)
+
+
+def _close_structs(unit: A.Unit, reach: Reach):
+    """A struct used as a field of a needed struct is needed too."""
+    specs = {d.type.struct.name: d.type.struct for d in unit.decls
+             if isinstance(d, A.VarDecl) and d.type.struct is not None}
+    todo = [n for n in reach.structs if n in specs]
+    while todo:
+        for f in specs[todo.pop()].fields:
+            if f.type.name in specs and f.type.name not in reach.structs:
+                reach.structs.add(f.type.name)
+                todo.append(f.type.name)

@@ -1,0 +1,282 @@
+"""A plate: its canonical source, parsed and checked, with its metadata.
+
+The metadata lives in the GLSL file itself, in comments, so the page loads the file
+untouched:
+- the header is the first block comment that opens with `/*{`: a JSON object (ISF's
+  convention) with the plate's number, title, credit, formula lines, palette order,
+  grid phase and its check tuples;
+- each param is a `uniform` outside the kit whose trailing comment is a JSON object
+  with ISF's INPUTS keys LABEL, DEFAULT, MIN, MAX. NAME and TYPE are the declaration's
+  own, so the two can never disagree.
+The kit is stamped in verbatim between `// @kit head` / `// @kit main` and `// @kit end`
+(GLSL has no #include); loading checks the stamp against shaders/kit/.
+"""
+from __future__ import annotations
+
+import json
+import random
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Optional
+
+from . import ast as A
+from .errors import FormaError, Pos
+from .parser import parse
+from .typecheck import Checker, check
+from .types import Type
+
+KIT_DIR = Path(__file__).resolve().parent.parent / "shaders" / "kit"
+KIT_PARTS = ("head", "main")
+KIT_UNIFORMS = ("u_res", "u_t", "u_phase", "u_pal_a", "u_pal_b", "u_pal_c", "u_pal_d")
+PARAM_KEYS = {"LABEL", "DEFAULT", "MIN", "MAX"}
+HEADER_REQUIRED = {"FORMA": int, "PLATE": int, "TITLE": str, "CREDIT": str, "FORMULA": list,
+                   "PALETTE": str, "PHASE": (int, float)}
+HEADER_OPTIONAL = {"ORDER": str, "SOURCE": str, "STANDING": str, "CHECK": dict,
+                   "THRESHOLDS": dict}
+CHECK_KEYS = {"SWEEP", "DRAWS", "SEED", "JITTER"}
+PARAM_TYPES = {"float", "int"}
+
+
+@dataclass
+class Param:
+    name: str
+    type: Type
+    label: str
+    default: float
+    min: float
+    max: float
+    decl: A.VarDecl = field(repr=False, default=None)
+
+
+@dataclass
+class Plate:
+    path: Path
+    source: str
+    unit: A.Unit
+    checker: Checker
+    header: dict
+    params: list
+    kit_lines: list                     # [(first, last)] line ranges of the kit stamps
+
+    @property
+    def name(self) -> str:
+        return self.path.stem
+
+    @property
+    def number(self) -> int:
+        return self.header["PLATE"]
+
+    @property
+    def title(self) -> str:
+        return self.header["TITLE"]
+
+    def param(self, name: str) -> Param:
+        return next(p for p in self.params if p.name == name)
+
+    def defaults(self) -> dict:
+        return {p.name: p.default for p in self.params}
+
+    def is_kit(self, node: A.Node) -> bool:
+        return node.pos is not None and any(a <= node.pos.line <= b for a, b in self.kit_lines)
+
+    def function(self, name: str) -> Optional[A.FunctionDef]:
+        return next((d for d in self.unit.decls if isinstance(d, A.FunctionDef)
+                     and d.name == name and d.body is not None), None)
+
+    def palette(self) -> dict:
+        return load_palettes()[self.header["PALETTE"]]
+
+    def tuples(self) -> list[dict]:
+        """The parameter tuples a check renders: the sweep at the published constants,
+        then seeded draws of the jittered params across their live ranges."""
+        spec = self.header.get("CHECK", {})
+        out = [self.defaults()]
+        for name, values in spec.get("SWEEP", {}).items():
+            out = [dict(self.defaults(), **{name: float(v)}) for v in values]
+        rng = random.Random(spec.get("SEED", self.number))
+        jitter = spec.get("JITTER", [p.name for p in self.params])
+        for _ in range(spec.get("DRAWS", 0)):
+            t = self.defaults()
+            for name in jitter:
+                p = self.param(name)
+                t[name] = round(rng.uniform(p.min, p.max), 2)
+            out.append(t)
+        return out
+
+
+def load_palettes() -> dict:
+    return json.loads((KIT_DIR / "palettes.json").read_text(encoding="utf-8"))
+
+
+def kit_text(part: str) -> str:
+    return (KIT_DIR / f"{part}.glsl").read_text(encoding="utf-8")
+
+
+def read_source(path: Path) -> str:
+    """The file as text, or a one-line error saying why it is not a shader."""
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise FormaError("no such file", file=str(path))
+    except IsADirectoryError:
+        raise FormaError("is a directory, not a plate", file=str(path))
+    if not data.strip():
+        raise FormaError("empty file: a plate starts with '#version 300 es'", file=str(path),
+                         pos=Pos(1, 1))
+    if b"\0" in data:
+        line = data[: data.index(b"\0")].count(b"\n") + 1
+        raise FormaError("binary data (a NUL byte): not a GLSL source", file=str(path),
+                         pos=Pos(line, 0))
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data[: e.start].count(b"\n") + 1
+        col = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
+        raise FormaError("not UTF-8 text: not a GLSL source", file=str(path), pos=Pos(line, col))
+
+
+def _offset_pos(text: str, offset: int, base: Pos) -> Pos:
+    """The file position of `offset` within comment `text` that starts at `base`."""
+    before = text[:offset]
+    line = base.line + before.count("\n")
+    col = (base.col + offset) if "\n" not in before else offset - before.rfind("\n")
+    return Pos(line, col)
+
+
+def _json_in_comment(c, body_start: int) -> Any:
+    body = c.text[body_start:]
+    if c.text.startswith("/*"):
+        body = body[:-2]
+    try:
+        return json.loads(body)
+    except json.JSONDecodeError as e:
+        pos = _offset_pos(c.text, body_start + e.pos, c.pos)
+        raise FormaError(f"malformed metadata: {e.msg}", pos=pos)
+
+
+def _key_pos(c, key: str) -> Pos:
+    at = c.text.find(f'"{key}"')
+    return _offset_pos(c.text, max(at, 0), c.pos)
+
+
+def find_kit(source: str) -> list[tuple[int, int]]:
+    """The line ranges of the kit stamps, each checked against shaders/kit/."""
+    lines = source.split("\n")
+    ranges = []
+    for part in KIT_PARTS:
+        kit = kit_text(part).rstrip("\n").split("\n")
+        starts = [i for i, l in enumerate(lines) if l.startswith(f"// @kit {part}")]
+        if len(starts) != 1:
+            raise FormaError(f"expected one '// @kit {part}' stamp of shaders/kit/{part}.glsl, "
+                             f"found {len(starts)}", pos=Pos(1, 0))
+        s = starts[0]
+        for k, want in enumerate(kit):
+            got = lines[s + k] if s + k < len(lines) else None
+            if got != want:
+                raise FormaError(f"the kit stamp differs from shaders/kit/{part}.glsl here "
+                                 "(run 'forma kit' to restamp it)", pos=Pos(s + k + 1, 1))
+        ranges.append((s + 1, s + len(kit)))
+    return ranges
+
+
+def header_of(unit: A.Unit) -> tuple[dict, Any]:
+    for d in unit.decls:
+        for c in d.comments:
+            if c.text.startswith("/*{"):
+                return _json_in_comment(c, 2), c
+    raise FormaError("no plate header: the first block comment opening with '/*{' holds "
+                     "the plate's JSON metadata", pos=Pos(1, 0))
+
+
+def check_header(h: Any, c) -> dict:
+    if not isinstance(h, dict):
+        raise FormaError("the plate header must be a JSON object", pos=c.pos)
+    for key, value in h.items():
+        want = HEADER_REQUIRED.get(key) or HEADER_OPTIONAL.get(key)
+        if want is None:
+            raise FormaError(f"unknown header key '{key}' (known: "
+                             f"{', '.join(sorted({**HEADER_REQUIRED, **HEADER_OPTIONAL}))})",
+                             pos=_key_pos(c, key))
+        if not isinstance(value, want) or isinstance(value, bool):
+            raise FormaError(f"header key '{key}' has the wrong type", pos=_key_pos(c, key))
+    for key in HEADER_REQUIRED:
+        if key not in h:
+            raise FormaError(f"the plate header lacks '{key}'", pos=c.pos)
+    if h["PALETTE"] not in load_palettes():
+        raise FormaError(f"unknown palette order '{h['PALETTE']}' (shaders/kit/palettes.json)",
+                         pos=_key_pos(c, "PALETTE"))
+    if not 0 <= h["PHASE"] <= 1:
+        raise FormaError("PHASE is a grid phase in 0..1", pos=_key_pos(c, "PHASE"))
+    for key in h.get("CHECK", {}):
+        if key not in CHECK_KEYS:
+            raise FormaError(f"unknown CHECK key '{key}' (known: {', '.join(sorted(CHECK_KEYS))})",
+                             pos=_key_pos(c, key))
+    return h
+
+
+def param_of(d: A.VarDecl) -> Param:
+    decl = d.declarators[0]
+    if len(d.declarators) != 1:
+        raise FormaError("declare one param per uniform, so each carries its metadata", pos=d.pos)
+    if d.type.name not in PARAM_TYPES or decl.array is not None:
+        raise FormaError(f"param '{decl.name}' is {d.type.name}: a param is a float or int "
+                         "uniform", pos=d.pos)
+    c = next((c for c in d.trailing if c.text.startswith("//")), None)
+    if c is None or not c.text[2:].strip().startswith("{"):
+        raise FormaError(f"param '{decl.name}' has no metadata: end its line with "
+                         '// {"LABEL": ..., "DEFAULT": ..., "MIN": ..., "MAX": ...}', pos=decl.pos)
+    meta = _json_in_comment(c, 2)
+    if not isinstance(meta, dict):
+        raise FormaError("param metadata must be a JSON object", pos=c.pos)
+    for key in meta:
+        if key not in PARAM_KEYS:
+            raise FormaError(f"unknown param key '{key}' (known: {', '.join(sorted(PARAM_KEYS))})",
+                             pos=_key_pos(c, key))
+    for key in ("LABEL", "DEFAULT", "MIN", "MAX"):
+        if key not in meta:
+            raise FormaError(f"param '{decl.name}' lacks '{key}'", pos=c.pos)
+        ok = isinstance(meta[key], str) if key == "LABEL" else (
+            isinstance(meta[key], (int, float)) and not isinstance(meta[key], bool))
+        if not ok:
+            raise FormaError(f"param '{decl.name}': '{key}' has the wrong type", pos=_key_pos(c, key))
+    if not meta["MIN"] <= meta["DEFAULT"] <= meta["MAX"]:
+        raise FormaError(f"param '{decl.name}': DEFAULT {meta['DEFAULT']} lies outside "
+                         f"MIN..MAX {meta['MIN']} .. {meta['MAX']}", pos=_key_pos(c, "DEFAULT"))
+    return Param(decl.name, Type(d.type.name), meta["LABEL"], meta["DEFAULT"], meta["MIN"],
+                 meta["MAX"], d)
+
+
+def check_entry(unit: A.Unit):
+    for d in unit.decls:
+        if isinstance(d, A.FunctionDef) and d.name == "plate" and d.body is not None:
+            if d.ret.name == "vec3" and [p.type.name for p in d.params] == ["vec2"]:
+                return
+            raise FormaError("plate() must be 'vec3 plate(vec2 uv)'", pos=d.pos)
+    raise FormaError("no 'vec3 plate(vec2 uv)': every plate defines it", pos=Pos(1, 0))
+
+
+def load_plate(path: Path | str) -> Plate:
+    """Read, parse, type-check and read the metadata of one plate. Raises FormaError
+    located in the file."""
+    path = Path(path)
+    source = read_source(path)
+    try:
+        if not source.startswith("#version 300 es"):
+            raise FormaError("a plate starts with '#version 300 es' (WebGL2)", pos=Pos(1, 1))
+        unit = parse(source)
+        check_entry(unit)
+        checker = check(unit)
+        kit = find_kit(source)
+        header = check_header(*header_of(unit))
+        plate = Plate(path, source, unit, checker, header, [], kit)
+        for d in unit.decls:
+            if isinstance(d, A.VarDecl) and "uniform" in d.quals and not plate.is_kit(d):
+                plate.params.append(param_of(d))
+        names = {p.name for p in plate.params}
+        for group in header.get("CHECK", {}).get("SWEEP", {}), header.get("CHECK", {}).get("JITTER", []):
+            for n in group:
+                if n not in names:
+                    raise FormaError(f"CHECK names '{n}', which is not a param", pos=Pos(1, 0))
+        return plate
+    except FormaError as e:
+        raise e.located(str(path), source)
