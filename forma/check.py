@@ -89,7 +89,7 @@ class Checker:
         glslang.check_es(plate.source, str(plate.path))
         limits = thresholds(plate)
         for target in targets:
-            if self.static(plate, target):
+            if self.static(plate, target) and target.render is not None:
                 self.renders(plate, target, limits)
 
     def static(self, plate: Plate, target: Target) -> bool:

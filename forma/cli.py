@@ -101,9 +101,12 @@ def cmd_render(args) -> int:
     if args.target == "canonical":
         img, times = render.render_canonical(plate, values, size, args.t)
     else:
+        if args.target not in TARGETS or TARGETS[args.target].render is None:
+            raise FormaError(f"cannot render target '{args.target}' (canonical, td, blink)")
         if args.target == "td":
             print(render.td_version()[1], file=sys.stderr)
-        img, times = TARGETS[args.target].render(plate, values, size, args.t)
+        extra = {"double": True} if args.double and args.target == "blink" else {}
+        img, times = TARGETS[args.target].render(plate, values, size, args.t, **extra)
     out = Path(args.output or f"{plate.name}.{args.target}.exr")
     images.write_image(img, out)
     png = out.with_suffix(".png")
@@ -190,13 +193,14 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("port", help="emit the ports of plates into ports/")
     p.add_argument("plates", nargs="*", help="plate names or paths (default: all in shaders/)")
-    p.add_argument("--target", default="all", help="td, or all")
+    p.add_argument("--target", default="all", help="td, blink, nk (comma-separated), or all")
     p.add_argument("--ports", type=Path, default=ports, help=argparse.SUPPRESS)
     p.set_defaults(fn=cmd_port)
 
     p = sub.add_parser("render", help="render a plate through one path to EXR + PNG")
     p.add_argument("plate")
-    p.add_argument("--target", default="canonical", help="canonical or td")
+    p.add_argument("--target", default="canonical", help="canonical, td or blink")
+    p.add_argument("--double", action="store_true", help="blink: compile in double precision")
     p.add_argument("--set", action="append", metavar="NAME=VALUE", help="a param's value")
     p.add_argument("--size", default="318x256", help="WIDTHxHEIGHT (default: the card, 318x256)")
     p.add_argument("--t", type=float, default=0.0, help="u_t, in seconds")

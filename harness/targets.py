@@ -7,11 +7,13 @@ from typing import Callable
 
 import numpy as np
 
+from transpile.backends import blink as blink_port
 from transpile.backends import td
-from transpile.backends.common import Options
+from transpile.backends.blink import nk
+from transpile.backends.common import Options, reachable, reads_time
 from transpile.plate import Plate
 
-from . import render
+from . import blink, render
 
 ROOT = Path(__file__).resolve().parent.parent
 PORTS = ROOT / "ports"
@@ -24,8 +26,9 @@ class Target:
     ext: str
     emit: Callable[[Plate, Options], str]
     validate: Callable[[str, str], None]
-    # render the port of `plate` with params at `values`: (image, seconds per frame)
-    render: Callable[..., tuple[np.ndarray, list]]
+    # render the port of `plate` with params at `values`: (image, seconds per frame);
+    # None for a file that is checked as text only
+    render: Callable[..., tuple[np.ndarray, list]] | None
 
     def path(self, plate: Plate, ports: Path = PORTS) -> Path:
         return ports / f"{plate.name}{self.ext}"
@@ -37,6 +40,24 @@ def _render_td(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, rep
     return render.render_td(text, size, t, repeat, what=f"TD port of {plate.name}")
 
 
+def _render_blink(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, repeat: int = 1,
+                  double: bool = False):
+    # Blink params are knobs: one compile of the port, then each tuple is knob values
+    text = blink_port.emit(plate, Options())
+    binary = blink.compile_kernel(text, blink_port.kernel_name(plate), f"{plate.name}.blink", double)
+    knobs = dict(values)
+    if reads_time(reachable(plate.unit)):
+        knobs["u_t"] = t
+    return blink.run_kernel_timed(binary, size, knobs, repeat)
+
+
+def _emit_nk(plate: Plate, options: Options) -> str:
+    return nk.emit(plate, blink_port.emit(plate, options), options)
+
+
 TARGETS: dict[str, Target] = {
     "td": Target("td", "TouchDesigner GLSL TOP", ".td.glsl", td.emit, td.validate, _render_td),
+    "blink": Target("blink", "Nuke BlinkScript kernel", ".blink", blink_port.emit,
+                    blink_port.validate, _render_blink),
+    "nk": Target("nk", "Nuke BlinkScript node", ".nk", _emit_nk, nk.validate, None),
 }

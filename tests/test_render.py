@@ -23,7 +23,8 @@ def test_check_passes_at_every_tuple(path, tmp_path):
     rows = checker.report.rows
     bad = [r for r in rows if r.verdict != "ok"]
     assert not bad, "\n".join(f"{r.target} {r.tuple}: {r.note}" for r in bad)
-    assert sum(r.tuple.startswith("#") for r in rows) == len(plate.tuples()) * len(TARGETS)
+    rendered = [t for t in TARGETS.values() if t.render is not None]
+    assert sum(r.tuple.startswith("#") for r in rows) == len(plate.tuples()) * len(rendered)
 
 
 def test_bulb_tuples_are_the_seeds_twenty(bulb):

@@ -1,0 +1,108 @@
+"""The Blink render path: compile a kernel's own text, exactly as a user pastes it, as
+C++ against the strict emulation in harness/blink/, and run it pixelwise on all cores.
+
+The translation unit is blink.h, then `#line 1 "<port>"` and the kernel text, then
+runner.h; a compile error therefore points at the port's own line. Binaries are cached
+by the content hash of everything that goes into them.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from transpile.errors import FormaError, Pos
+
+HERE = Path(__file__).resolve().parent / "blink"
+CACHE = Path(os.environ.get("FORMA_CACHE", Path(__file__).resolve().parent.parent / ".cache"))
+# -fwrapv: Blink's signed arithmetic is assumed to wrap, as a uint32 hash needs
+FLAGS = ["-std=c++17", "-O2", "-fwrapv", "-pthread", "-w"]
+
+
+def compiler() -> list[str]:
+    """The machine's C++ compiler; without one, the `ziglang` package from PyPI carries
+    clang (`pip install ziglang`, then it is found here)."""
+    for name in (os.environ.get("CXX"), "g++", "clang++", "c++"):
+        if name and shutil.which(name):
+            return [name]
+    try:
+        import ziglang  # noqa: F401
+        return ["python3", "-m", "ziglang", "c++"]
+    except ImportError:
+        raise FormaError("no C++ compiler: install g++ or clang++, or `pip install ziglang`")
+
+
+def translation_unit(kernel_text: str, file: str) -> str:
+    return ((HERE / "blink.h").read_text() + f'\n#line 1 "{file}"\n' + kernel_text +
+            '\n#line 1 "forma-runner"\n' + (HERE / "runner.h").read_text())
+
+
+def compile_kernel(kernel_text: str, kernel_name: str, file: str, double: bool = False) -> Path:
+    """The binary for this kernel text (compiled once per text, flags and compiler)."""
+    tu = translation_unit(kernel_text, file)
+    cmd = compiler() + FLAGS + [f"-DFORMA_KERNEL={kernel_name}"] + (
+        ["-DFORMA_BLINK_DOUBLE"] if double else [])
+    key = hashlib.sha256("\0".join([tu, *cmd, _compiler_version(cmd[0])]).encode()).hexdigest()
+    binary = CACHE / "blink" / key[:24]
+    if binary.exists():
+        return binary
+    binary.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp) / "kernel.cpp"
+        src.write_text(tu, encoding="utf-8")
+        out = Path(tmp) / "kernel"
+        proc = subprocess.run(cmd + ["-x", "c++", str(src), "-o", str(out)],
+                              capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise compile_error(proc.stderr, file, kernel_text)
+        os.replace(out, binary)  # atomic: a cache entry is whole or absent
+    return binary
+
+
+def _compiler_version(exe: str) -> str:
+    try:
+        return subprocess.run([exe, "--version"], capture_output=True, text=True).stdout
+    except OSError:
+        return exe
+
+
+def compile_error(stderr: str, file: str, text: str) -> FormaError:
+    """The first error the compiler reports in the port itself, located."""
+    for line in stderr.splitlines():
+        if line.startswith(file + ":") and ": error:" in line:
+            loc, msg = line[len(file) + 1:].split(": error:", 1)
+            parts = loc.split(":")
+            pos = Pos(int(parts[0]), int(parts[1]) if len(parts) > 1 else 0)
+            return FormaError(f"does not compile as Blink: {msg.strip()}", file, pos, text)
+    first = next((l for l in stderr.splitlines() if "error" in l), stderr.strip()[:300])
+    return FormaError(f"does not compile as Blink: {first}", file, Pos(1, 0), text)
+
+
+def run_kernel(binary: Path, size: tuple[int, int], knobs: dict) -> np.ndarray:
+    """Render; the image comes back top row first (Nuke's rows run bottom-up)."""
+    w, h = size
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "out.raw"
+        args = [str(binary), str(w), str(h), str(out)] + [f"{k}={float(v)!r}" for k, v in knobs.items()]
+        proc = subprocess.run(args, capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise FormaError(f"the Blink kernel failed to run: {proc.stderr.strip()}")
+        img = np.fromfile(out, dtype="f4").reshape(h, w, 4)
+    return img[::-1].copy()
+
+
+def run_kernel_timed(binary: Path, size: tuple[int, int], knobs: dict, repeat: int = 1):
+    """Render `repeat` times: the last image and each run's seconds (the process
+    included: Nuke's own overhead is not emulated, so these are upper bounds)."""
+    import time
+    times, img = [], None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        img = run_kernel(binary, size, knobs)
+        times.append(time.perf_counter() - t0)
+    return img, times

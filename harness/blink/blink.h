@@ -1,0 +1,180 @@
+// A strict emulation of Nuke BlinkScript's kernel API, to compile a port's own text as
+// C++ and render it without Nuke.
+//
+// Strict means: only the types and maths functions Foundry documents
+// (../shared/docs/targets.md) exist here, so a kernel that uses something Blink lacks
+// fails to compile here as it would in Nuke:
+//   - no GLSL builtins Blink lacks (fract, mod, mix, step, smoothstep, tanh, ...): no C
+//     header is included before the kernel, so nothing leaks in from <math.h>;
+//   - no multi-component swizzles: vectors have .x .y .z .w and [i], nothing else;
+//   - min/max/clamp take operands of one type: the splat constructor is explicit, so a
+//     scalar bound against a vector does not convert;
+//   - abs is for int; a float takes fabs;
+//   - no unsigned type (`unsigned` is poisoned while the kernel compiles), no doubles.
+// What is not emulated: Blink's expression templates (Swizzle<float, N>), which make an
+// overload set on float2/float3 ambiguous for an expression argument in Nuke; the back
+// end writes its helpers as templates for that reason, as the published port does.
+//
+// Integer overflow: Blink's signed arithmetic is assumed to wrap (two's complement);
+// the harness compiles with -fwrapv so this emulation does too.
+//
+// FORMA_BLINK_DOUBLE compiles the same kernel in double precision: `float` is defined
+// to `double` while the kernel compiles (float literals keep their float32 values).
+#pragma once
+
+#ifdef FORMA_BLINK_DOUBLE
+typedef double forma_real;
+#else
+typedef float forma_real;
+#endif
+
+namespace forma_blink {
+
+// ---- maths on scalars, through compiler builtins (no header) -------------------------
+#ifdef FORMA_BLINK_DOUBLE
+#define FORMA_M(fn) __builtin_##fn
+#else
+#define FORMA_M(fn) __builtin_##fn##f
+#endif
+
+inline forma_real sin(forma_real x) { return FORMA_M(sin)(x); }
+inline forma_real cos(forma_real x) { return FORMA_M(cos)(x); }
+inline forma_real tan(forma_real x) { return FORMA_M(tan)(x); }
+inline forma_real asin(forma_real x) { return FORMA_M(asin)(x); }
+inline forma_real acos(forma_real x) { return FORMA_M(acos)(x); }
+inline forma_real atan(forma_real x) { return FORMA_M(atan)(x); }
+inline forma_real exp(forma_real x) { return FORMA_M(exp)(x); }
+inline forma_real log(forma_real x) { return FORMA_M(log)(x); }
+inline forma_real log2(forma_real x) { return FORMA_M(log2)(x); }
+inline forma_real log10(forma_real x) { return FORMA_M(log10)(x); }
+inline forma_real sqrt(forma_real x) { return FORMA_M(sqrt)(x); }
+inline forma_real rsqrt(forma_real x) { return forma_real(1) / FORMA_M(sqrt)(x); }
+inline forma_real floor(forma_real x) { return FORMA_M(floor)(x); }
+inline forma_real ceil(forma_real x) { return FORMA_M(ceil)(x); }
+inline forma_real round(forma_real x) { return FORMA_M(round)(x); }
+inline forma_real fabs(forma_real x) { return FORMA_M(fabs)(x); }
+inline forma_real rcp(forma_real x) { return forma_real(1) / x; }
+inline forma_real sign(forma_real x) { return x > 0 ? forma_real(1) : x < 0 ? forma_real(-1) : forma_real(0); }
+inline forma_real atan2(forma_real y, forma_real x) { return FORMA_M(atan2)(y, x); }
+inline forma_real pow(forma_real x, forma_real y) { return FORMA_M(pow)(x, y); }
+inline forma_real fmod(forma_real x, forma_real y) { return FORMA_M(fmod)(x, y); }
+inline forma_real min(forma_real a, forma_real b) { return b < a ? b : a; }
+inline forma_real max(forma_real a, forma_real b) { return a < b ? b : a; }
+inline forma_real clamp(forma_real v, forma_real lo, forma_real hi) { return min(max(v, lo), hi); }
+inline int abs(int x) { return x < 0 ? -x : x; }
+inline int min(int a, int b) { return b < a ? b : a; }
+inline int max(int a, int b) { return a < b ? b : a; }
+inline int clamp(int v, int lo, int hi) { return min(max(v, lo), hi); }
+#undef FORMA_M
+
+// ---- vectors: float2..4 and int2..4, components .x .y .z .w and [i] -----------------
+template <bool B> struct only_if {};
+template <> struct only_if<true> { typedef int type; };
+template <class T> struct same { typedef T type; };  // a scalar operand converts, never deduces
+
+template <class T, int N> struct VecData;
+template <class T> struct VecData<T, 2> { T x, y; };
+template <class T> struct VecData<T, 3> { T x, y, z; };
+template <class T> struct VecData<T, 4> { T x, y, z, w; };
+
+template <class T, int N> struct Vec : VecData<T, N> {
+    Vec() : VecData<T, N>() {}
+    explicit Vec(T s) { for (int i = 0; i < N; i++) (*this)[i] = s; }  // float3(s); no implicit splat
+    template <int M = N, typename only_if<M == 2>::type = 0>
+    Vec(T a, T b) { this->x = a; this->y = b; }
+    template <int M = N, typename only_if<M == 3>::type = 0>
+    Vec(T a, T b, T c) { this->x = a; this->y = b; this->z = c; }
+    template <int M = N, typename only_if<M == 4>::type = 0>
+    Vec(T a, T b, T c, T d) { this->x = a; this->y = b; this->z = c; this->w = d; }
+    T& operator[](int i) { return (&this->x)[i]; }
+    const T& operator[](int i) const { return (&this->x)[i]; }
+};
+
+#define FORMA_VEC_OP(op)                                                                  \
+    template <class T, int N> Vec<T, N> operator op(const Vec<T, N>& a, const Vec<T, N>& b) { \
+        Vec<T, N> r; for (int i = 0; i < N; i++) r[i] = a[i] op b[i]; return r; }            \
+    template <class T, int N> Vec<T, N> operator op(const Vec<T, N>& a, typename same<T>::type b) { \
+        Vec<T, N> r; for (int i = 0; i < N; i++) r[i] = a[i] op b; return r; }               \
+    template <class T, int N> Vec<T, N> operator op(typename same<T>::type a, const Vec<T, N>& b) { \
+        Vec<T, N> r; for (int i = 0; i < N; i++) r[i] = a op b[i]; return r; }               \
+    template <class T, int N> Vec<T, N>& operator op##=(Vec<T, N>& a, const Vec<T, N>& b) {   \
+        for (int i = 0; i < N; i++) a[i] op##= b[i]; return a; }                             \
+    template <class T, int N> Vec<T, N>& operator op##=(Vec<T, N>& a, typename same<T>::type b) { \
+        for (int i = 0; i < N; i++) a[i] op##= b; return a; }
+FORMA_VEC_OP(+)
+FORMA_VEC_OP(-)
+FORMA_VEC_OP(*)
+FORMA_VEC_OP(/)
+#undef FORMA_VEC_OP
+template <class T, int N> Vec<T, N> operator-(const Vec<T, N>& a) {
+    Vec<T, N> r; for (int i = 0; i < N; i++) r[i] = -a[i]; return r; }
+
+// element-wise maths, the documented list
+#define FORMA_VEC_FN1(f)                                                                  \
+    template <int N> Vec<forma_real, N> f(const Vec<forma_real, N>& v) {                  \
+        Vec<forma_real, N> r; for (int i = 0; i < N; i++) r[i] = f(v[i]); return r; }
+FORMA_VEC_FN1(sin) FORMA_VEC_FN1(cos) FORMA_VEC_FN1(tan) FORMA_VEC_FN1(asin)
+FORMA_VEC_FN1(acos) FORMA_VEC_FN1(atan) FORMA_VEC_FN1(exp) FORMA_VEC_FN1(log)
+FORMA_VEC_FN1(log2) FORMA_VEC_FN1(log10) FORMA_VEC_FN1(sqrt) FORMA_VEC_FN1(rsqrt)
+FORMA_VEC_FN1(floor) FORMA_VEC_FN1(ceil) FORMA_VEC_FN1(round) FORMA_VEC_FN1(fabs)
+FORMA_VEC_FN1(rcp) FORMA_VEC_FN1(sign)
+#undef FORMA_VEC_FN1
+#define FORMA_VEC_FN2(f)                                                                  \
+    template <class T, int N> Vec<T, N> f(const Vec<T, N>& a, const Vec<T, N>& b) {       \
+        Vec<T, N> r; for (int i = 0; i < N; i++) r[i] = f(a[i], b[i]); return r; }
+FORMA_VEC_FN2(atan2) FORMA_VEC_FN2(pow) FORMA_VEC_FN2(fmod) FORMA_VEC_FN2(min) FORMA_VEC_FN2(max)
+#undef FORMA_VEC_FN2
+template <class T, int N> Vec<T, N> clamp(const Vec<T, N>& v, const Vec<T, N>& lo, const Vec<T, N>& hi) {
+    Vec<T, N> r; for (int i = 0; i < N; i++) r[i] = clamp(v[i], lo[i], hi[i]); return r; }
+template <int N> forma_real dot(const Vec<forma_real, N>& a, const Vec<forma_real, N>& b) {
+    forma_real s = 0; for (int i = 0; i < N; i++) s += a[i] * b[i]; return s; }
+template <int N> forma_real length(const Vec<forma_real, N>& v) { return sqrt(dot(v, v)); }
+template <int N> Vec<forma_real, N> normalize(const Vec<forma_real, N>& v) { return v / length(v); }
+inline Vec<forma_real, 3> cross(const Vec<forma_real, 3>& a, const Vec<forma_real, 3>& b) {
+    return Vec<forma_real, 3>(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
+
+typedef Vec<forma_real, 2> float2;
+typedef Vec<forma_real, 3> float3;
+typedef Vec<forma_real, 4> float4;
+typedef Vec<int, 2> int2;
+typedef Vec<int, 3> int3;
+typedef Vec<int, 4> int4;
+
+// ---- the kernel API ------------------------------------------------------------------
+enum KernelGranularity { ePixelWise, eComponentWise };
+enum ImageAccess { eRead, eWrite };
+template <KernelGranularity G> struct ImageComputationKernel {};
+struct Bounds {
+    int x1, y1, x2, y2;
+    int width() const { return x2 - x1; }
+    int height() const { return y2 - y1; }
+};
+template <ImageAccess A> struct Image {
+    Bounds bounds;
+    float4* at;  // the pixel process() writes, set by the runner
+    float4& operator()() { return *at; }
+};
+
+// defineParam registers each knob, so the runner can set it by name as Nuke would
+struct Knob { const char* name; forma_real* f; int* i; };
+struct Registry { Knob knobs[128]; int n; };
+inline Registry*& registry() { static Registry* r = 0; return r; }
+inline void defineParam(forma_real& v, const char* name, forma_real def) {
+    v = def; Registry* r = registry(); r->knobs[r->n++] = Knob{name, &v, 0}; }
+inline void defineParam(int& v, const char* name, int def) {
+    v = def; Registry* r = registry(); r->knobs[r->n++] = Knob{name, 0, &v}; }
+
+}  // namespace forma_blink
+
+// ---- while the kernel compiles -------------------------------------------------------
+using namespace forma_blink;
+#define kernel struct
+#define param public
+#define local public
+#define unsigned FORMA_BLINK_HAS_NO_UNSIGNED_TYPE
+#define uint FORMA_BLINK_HAS_NO_UNSIGNED_TYPE
+#ifdef FORMA_BLINK_DOUBLE
+#define float double
+#else
+#define double FORMA_BLINK_DOUBLES_ARE_UNVERIFIED
+#endif

@@ -1,0 +1,61 @@
+// After the kernel: the runner that Nuke is, for a pixelwise kernel. It is compiled after
+// the kernel text, so nothing it includes is visible to the kernel.
+#undef kernel
+#undef param
+#undef local
+#undef unsigned
+#undef uint
+#undef float
+#undef double
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+// usage: runner WIDTH HEIGHT OUT.raw [knob=value ...]; writes float32 RGBA, rows bottom-up
+int main(int argc, char** argv) {
+    if (argc < 4) { std::fprintf(stderr, "usage: WIDTH HEIGHT OUT [knob=value ...]\n"); return 2; }
+    const int w = std::atoi(argv[1]), h = std::atoi(argv[2]);
+    forma_blink::Registry reg{};
+    forma_blink::registry() = &reg;
+    FORMA_KERNEL k;
+    k.dst.bounds = forma_blink::Bounds{0, 0, w, h};
+    k.define();
+    for (int a = 4; a < argc; a++) {
+        const char* eq = std::strchr(argv[a], '=');
+        bool found = false;
+        for (int i = 0; eq && i < reg.n; i++) {
+            if (std::strncmp(reg.knobs[i].name, argv[a], eq - argv[a]) == 0 &&
+                reg.knobs[i].name[eq - argv[a]] == 0) {
+                if (reg.knobs[i].f) *reg.knobs[i].f = (forma_real)std::atof(eq + 1);
+                else *reg.knobs[i].i = std::atoi(eq + 1);
+                found = true;
+            }
+        }
+        if (!found) { std::fprintf(stderr, "no knob for %s\n", argv[a]); return 3; }
+    }
+    k.init();
+    std::vector<forma_blink::float4> px((size_t)w * h);
+    unsigned n = std::thread::hardware_concurrency();
+    n = n ? n : 1;
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < n; t++) {
+        pool.emplace_back([&, t] {
+            FORMA_KERNEL kk = k;  // each thread its own copy, as Nuke runs one per tile
+            for (int y = (int)t; y < h; y += (int)n)
+                for (int x = 0; x < w; x++) {
+                    kk.dst.at = &px[(size_t)y * w + x];
+                    kk.process(forma_blink::int2(x, y));
+                }
+        });
+    }
+    for (auto& th : pool) th.join();
+    std::vector<float> out((size_t)w * h * 4);
+    for (size_t i = 0; i < px.size(); i++)
+        for (int c = 0; c < 4; c++) out[i * 4 + c] = (float)px[i][c];
+    FILE* f = std::fopen(argv[3], "wb");
+    if (!f || std::fwrite(out.data(), sizeof(float), out.size(), f) != out.size()) return 4;
+    std::fclose(f);
+    return 0;
+}

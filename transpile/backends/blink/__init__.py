@@ -1,0 +1,188 @@
+"""Nuke BlinkScript back end: a kernel to paste into a BlinkScript node.
+
+The plate's reached declarations are copied and lowered by passes, each doing one
+thing (transpile/passes/): split declarations, expand swizzles and constructors, carry
+uint as int, map builtins to Blink's or to forma_ helpers, single exit, rename. Then
+the kernel is laid out as the published port is: knobs (`param:`), locals set in
+init(), the helpers the port uses, the plate's functions, process().
+"""
+from __future__ import annotations
+
+from ... import ast as A
+from ...errors import FormaError
+from ...passes import base, builtins, rename, single_exit, split_decls, swizzle, uint
+from ...plate import Plate
+from ..common import (Options, body_decls, fmt_float, fmt_range, header_lines, kit_value,
+                      reachable, reached_kit_uniforms, reached_params, reads_time)
+from . import table
+from .writer import BlinkWriter
+
+HOW = [
+    "Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel",
+    "Source and press Recompile (or paste the .nk beside this file into the node",
+    "graph). Every param arrives as a knob at its published value (the comment",
+    "gives the live range).",
+]
+HOW_TIMED = ["u_t is a knob too — animate it with the expression frame/24; 0 is the still frame."]
+HOW_STILL = ["This plate does not read time, so it has no u_t knob."]
+HOW_LOWERED = [
+    "Transpiled from the shader this plate runs on the page (GLSL ES 3.00): vec ->",
+    "float2/3/4, swizzles expanded, GLSL builtins Blink lacks written out as",
+    "forma_ functions, float literals suffixed, uint carried as int.",
+    "",
+    "Every function is written to a single exit: Blink drops a conditional early",
+    "return from a called function while Vectorize is on, which is the node",
+    "default, with no warning and no error.",
+]
+PROCESS = [
+    "void process(int2 pos) {",
+    "    // FORMA's uv runs y-down like its canvas; Nuke's rows run up",
+    "    float2 uv = float2((float(pos.x) + 0.5f) / u_res.x, 1.0f - (float(pos.y) + 0.5f) / u_res.y);",
+    "    float3 c = plate(uv);",
+    "    dst() = float4(c.x, c.y, c.z, 1.0f);",
+    "}",
+]
+
+
+def kernel_name(plate: Plate) -> str:
+    return f"Forma_{plate.name}"
+
+
+def lower(plate: Plate, reach) -> tuple[list, set]:
+    """The reached declarations, copied and lowered for Blink; and the helpers used."""
+    decls = base.lowered_copy(body_decls(plate, reach))
+    namer = base.Namer(decls)
+    for p in (split_decls, swizzle, uint):
+        decls = p.run(decls, namer)
+    used = builtins.run(decls, table, "Blink")
+    decls = single_exit.run(decls, namer)
+    rename.run(decls, table.RESERVED, namer)
+    for d in decls:
+        check_carried(d)
+    return decls, used
+
+
+def check_carried(decl):
+    for n in decl.walk():
+        if isinstance(n, A.TypeSpec) and n.name in table.REFUSED_TYPES:
+            raise FormaError(f"{table.REFUSED_TYPES[n.name]} cannot be carried to Blink "
+                             f"('{n.name}')", pos=n.pos)
+        if isinstance(n, A.Expr) and n.ty is not None and n.ty.is_struct:
+            raise FormaError(f"a struct ('{n.ty.name}') cannot be carried to Blink yet", pos=n.pos)
+        if isinstance(n, A.Expr) and n.ty is not None and n.ty.array is not None:
+            raise FormaError("an array cannot be carried to Blink yet", pos=n.pos)
+        if isinstance(n, A.Binary) and n.op in ("==", "!=") and n.left.ty.is_vector:
+            raise FormaError(f"'{n.op}' of whole vectors cannot be carried to Blink "
+                             "(compare components)", pos=n.pos)
+        if isinstance(n, A.Discard):
+            raise FormaError("discard cannot be carried to Blink", pos=n.pos)
+
+
+def blink_value(value, ty: str) -> str:
+    if isinstance(value, (list, tuple)):
+        return f"float{len(value)}(" + ", ".join(fmt_float(v) + "f" for v in value) + ")"
+    return str(int(value)) if ty == "int" else fmt_float(value) + "f"
+
+
+def emit(plate: Plate, options: Options | None = None) -> str:
+    options = options or Options()
+    reach = reachable(plate.unit)
+    decls, used = lower(plate, reach)
+    timed = reads_time(reach)
+    w = BlinkWriter()
+    for line in header_lines(plate, HOW + (HOW_TIMED if timed else HOW_STILL) + HOW_LOWERED):
+        w.emit(line)
+    w.emit(f"kernel {kernel_name(plate)} : ImageComputationKernel<ePixelWise>")
+    w.emit("{")
+    w.depth = 1
+    w.emit("Image<eWrite> dst;")
+    knobs(w, plate, reach, options, timed)
+    locals_(w, plate, reach, decls)
+    helpers(w, used)
+    for d in decls:
+        if isinstance(d, A.FunctionDef):
+            w.decl(d)
+    w.blank()
+    for line in PROCESS:
+        w.emit(line)
+    w.depth = 0
+    w.emit("};")
+    return w.text()
+
+
+def knobs(w, plate, reach, options, timed):
+    w.blank()
+    w.depth = 0
+    w.emit("param:")
+    w.depth = 1
+    params = reached_params(plate, reach)
+    if timed:
+        w.emit_commented("float u_t;", "// seconds; 0 is the still frame")
+    for p in params:
+        w.emit_commented(f"{table.TYPES[p.type.name]} {p.name};", "// " + fmt_range(p))
+    w.blank()
+    w.emit("void define() {")
+    w.depth = 2
+    if timed:
+        w.emit('defineParam(u_t, "u_t", 0.0f);')
+    for p in params:
+        value = options.values.get(p.name, p.default)
+        w.emit(f'defineParam({p.name}, "{p.name}", {blink_value(value, p.type.name)});')
+    w.depth = 1
+    w.emit("}")
+
+
+def locals_(w, plate, reach, decls):
+    """u_res, phase, palette and the plate's file-scope constants: set in init(),
+    since a default value cannot call maths (F 15.1)."""
+    kit = [n for n in reached_kit_uniforms(reach) if n != "u_t"]
+    consts = [d for d in decls if isinstance(d, A.VarDecl)]
+    w.blank()
+    w.depth = 0
+    w.emit("local:")
+    w.depth = 1
+    kinds = {"u_res": "float2", "u_phase": "float"}
+    for n in kit:
+        w.emit(f"{kinds.get(n, 'float3')} {n};")
+    for d in consts:
+        for x in d.declarators:
+            w.emit(f"{w.type_spec(d.type)} {x.name};")
+    w.blank()
+    w.emit("void init() {")
+    w.depth = 2
+    if "u_res" in kit:
+        w.emit("u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));")
+    if "u_phase" in kit:
+        w.emit_commented(f"u_phase = {blink_value(plate.header['PHASE'], 'float')};",
+                         "// this plate's own grid phase, 0..1")
+    pal = [n for n in kit if n.startswith("u_pal_")]
+    if pal:
+        w.emit("// " + plate.palette()["NOTE"])
+    for n in pal:
+        w.emit(f"{n} = {blink_value(kit_value(plate, n), 'float3')};")
+    for d in consts:
+        w.lead(d)
+        for x in d.declarators:
+            w.emit_wrapped(w.with_trailing(f"{x.name} = {w.expr(x.init)};", d))
+    w.depth = 1
+    w.emit("}")
+
+
+def helpers(w, used: set):
+    for comment, names in table.GROUPS:
+        names = [n for n in names if n in used]
+        if not names:
+            continue
+        w.blank()
+        for line in comment.split("\n"):
+            w.emit(line)
+        for n in names:
+            for line in table.HELPERS[n][0].split("\n"):
+                w.emit(line)
+
+
+def validate(text: str, file: str) -> None:
+    """The strict compile: the kernel's own text against harness/blink/blink.h."""
+    from harness import blink
+    name = text.split("kernel ", 1)[1].split(" ", 1)[0] if "kernel " in text else "Forma"
+    blink.compile_kernel(text, name, file)

@@ -1,0 +1,134 @@
+"""What is known about BlinkScript, in one place (../shared/docs/targets.md; F =
+learn.foundry.com/nuke/developers/<version>/BlinkUserGuide). Facts marked UNVERIFIED
+are choices a user report may overturn: change them here."""
+from __future__ import annotations
+
+# GLSL type -> Blink type. F 16.1 Types: int, float, bool, int1..4, float1..4,
+# float3x3, float4x4. No unsigned type (F 16.1): uint travels as int (passes/uint.py).
+TYPES = {
+    "void": "void", "float": "float", "int": "int", "bool": "bool", "uint": "int",
+    "vec2": "float2", "vec3": "float3", "vec4": "float4",
+    "ivec2": "int2", "ivec3": "int3", "ivec4": "int4",
+    "uvec2": "int2", "uvec3": "int3", "uvec4": "int4",
+}
+# Refused, with the reason a user reads. bvecN: Blink documents no boolean vector, so
+# a plate compares components instead (our stated choice: refuse, not emulate).
+# Matrices: Blink has float3x3/float4x4 but their products with vectors are
+# UNVERIFIED, and there is no mat2; not carried yet.
+REFUSED_TYPES = {
+    **{f"bvec{n}": "a boolean vector (Blink documents none)" for n in (2, 3, 4)},
+    **{n: "a matrix (not carried to Blink yet)" for n in (
+        "mat2", "mat3", "mat4", "mat2x2", "mat2x3", "mat2x4", "mat3x2", "mat3x3", "mat3x4",
+        "mat4x2", "mat4x3", "mat4x4")},
+}
+
+# Names a kernel cannot use for its own things: C++ keywords and alternative tokens,
+# Blink's own names (F; targets.md), the kernel's members, and the emulation's
+# internals (so the harness compiles what Nuke would).
+CPP_KEYWORDS = set("""
+alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t
+char16_t char32_t class compl concept const consteval constexpr constinit const_cast
+continue co_await co_return co_yield decltype default delete do double dynamic_cast else
+enum explicit export extern false float for friend goto if inline int long mutable
+namespace new noexcept not not_eq nullptr operator or or_eq private protected public
+register reinterpret_cast requires return short signed sizeof static static_assert
+static_cast struct switch template this thread_local throw true try typedef typeid
+typename union unsigned using virtual void volatile wchar_t while xor xor_eq
+""".split())
+BLINK_NAMES = set("""
+kernel param local Image ImageComputationKernel ePixelWise eComponentWise eRead eWrite
+eReadWrite eAccessPoint eAccessRanged1D eAccessRanged2D eAccessRandom eEdgeNone
+eEdgeClamped eEdgeConstant float1 float2 float3 float4 int1 int2 int3 int4 float3x3
+float4x4 lerp fabs rsqrt rcp atan2 fmod modf median log10 defineParam define init
+process dst bounds
+forma_blink forma_real Vec VecData only_if same Knob Registry registry Bounds
+KernelGranularity ImageAccess uint
+""".split())
+RESERVED = CPP_KEYWORDS | BLINK_NAMES
+
+# GLSL builtin -> Blink. Present in Blink (F 15.1 MathsFunctions): sin cos tan asin acos
+# atan atan2 exp log log2 log10 pow sqrt rsqrt floor ceil round fabs abs(int) sign rcp
+# fmod modf min max clamp dot cross length normalize median.
+SAME = set("sin cos tan asin acos exp log log2 sqrt floor ceil round pow length normalize "
+           "dot cross".split())
+RENAMED = {"inversesqrt": "rsqrt"}
+# abs of a float is fabs: abs can be ambiguous for a float (GOTCHAS.md in targets.md)
+# min/max/clamp always go through forma_ templates, as the published port does: Blink's
+# own take no scalar bound against a vector, and its expression templates make
+# overloads ambiguous (measured in Nuke 17.1).
+HELPED = {"fract", "mod", "mix", "step", "smoothstep", "distance", "radians", "degrees",
+          "tanh", "sinh", "cosh", "exp2", "trunc", "reflect", "faceforward", "min", "max",
+          "clamp"}
+
+# The forma_ helpers, written as templates so an expression argument deduces its own
+# type. Each: (text, helpers it calls). Emitted only when the port uses them.
+TEMPLATES = """/* GLSL builtins Blink lacks, written as templates rather than overload sets.
+   Blink's operators return expression templates (Swizzle<float,N>), so a call
+   passing an expression cannot resolve against an overload set on float2
+   against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+   between the two, while scalar-against-vector resolves. A template deduces
+   the expression's own type, so the ambiguity cannot arise. */"""
+BOUNDS = """/* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
+   does; v * 0.0f + b is that bound at the vector's own width, and collapses to
+   b when v is a scalar, so one template serves both. */"""
+UINT = """/* Blink has no unsigned type: a uint travels as an int with the same 32 bits
+   (signed arithmetic wraps), and these give the operations whose meaning
+   differs for an unsigned value. */"""
+HELPERS: dict[str, tuple[str, tuple]] = {
+    "forma_fract": ("template <class T> T forma_fract(T v){ return v - floor(v); }", ()),
+    "forma_mod": ("template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }", ()),
+    "forma_min": ("template <class T, class S> T forma_min(T a, S b){ return min(a, a * 0.0f + b); }", ()),
+    "forma_max": ("template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }", ()),
+    "forma_clamp": ("template <class T, class S> T forma_clamp(T v, S lo, S hi){ "
+                    "return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }", ()),
+    "forma_min:int": ("int forma_min(int a, int b){ return min(a, b); }", ()),
+    "forma_max:int": ("int forma_max(int a, int b){ return max(a, b); }", ()),
+    "forma_clamp:int": ("int forma_clamp(int v, int lo, int hi){ return clamp(v, lo, hi); }", ()),
+    "forma_mix": ("/* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */\n"
+                  "template <class T, class S> T forma_mix(T x, T y, S a){ return x * (1.0f - a) + y * a; }", ()),
+    "forma_step": ("/* GLSL step(edge, x) is 1 where x >= edge; floor(sign(x - e) * 0.5 + 1) is\n"
+                   "   that exactly, equality included, out of builtins Blink does have. */\n"
+                   "template <class T, class S> T forma_step(S e, T x){ return floor(sign(x - e) * 0.5f + 1.0f); }", ()),
+    "forma_smoothstep": ("template <class T, class S> T forma_smoothstep(S a, S b, T x){\n"
+                         "    T t = forma_clamp((x - a) / (b - a), 0.0f, 1.0f);\n"
+                         "    return t * t * (3.0f - 2.0f * t);\n}", ("forma_clamp",)),
+    "forma_distance": ("template <class T> float forma_distance(T a, T b){ return length(a - b); }", ()),
+    "forma_radians": ("template <class T> T forma_radians(T d){ return d * 0.017453292519943295f; }", ()),
+    "forma_degrees": ("template <class T> T forma_degrees(T r){ return r * 57.29577951308232f; }", ()),
+    "forma_tanh": ("/* exp of -2|x| never overflows, so tanh saturates to +-1 rather than inf/inf. */\n"
+                   "template <class T> T forma_tanh(T x){ T e = exp(fabs(x) * -2.0f); "
+                   "return sign(x) * (1.0f - e) / (1.0f + e); }", ()),
+    "forma_sinh": ("template <class T> T forma_sinh(T x){ return (exp(x) - exp(-x)) * 0.5f; }", ()),
+    "forma_cosh": ("template <class T> T forma_cosh(T x){ return (exp(x) + exp(-x)) * 0.5f; }", ()),
+    "forma_exp2": ("template <class T> T forma_exp2(T x){ return exp(x * 0.6931471805599453f); }", ()),
+    "forma_trunc": ("template <class T> T forma_trunc(T x){ return sign(x) * floor(fabs(x)); }", ()),
+    "forma_reflect": ("template <class T> T forma_reflect(T i, T n){ return i - n * (2.0f * dot(n, i)); }", ()),
+    "forma_faceforward": ("template <class T> T forma_faceforward(T n, T i, T r){ "
+                          "return dot(r, i) < 0.0f ? n : -n; }", ()),
+    "forma_shr": ("/* a logical right shift: the arithmetic shift, with the copies of the sign bit\n"
+                  "   masked off */\n"
+                  "int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }", ()),
+    "forma_ult": ("/* unsigned a < b: flipping both sign bits turns unsigned order into signed order */\n"
+                  "bool forma_ult(int a, int b){ return (a ^ (-2147483647 - 1)) < (b ^ (-2147483647 - 1)); }", ()),
+    "forma_udiv": ("/* unsigned division out of signed parts (Hacker's Delight, 9-3) */\n"
+                   "int forma_udiv(int a, int b){\n"
+                   "    if (b < 0) return forma_ult(a, b) ? 0 : 1;\n"
+                   "    if (a >= 0) return a / b;\n"
+                   "    int q = (forma_shr(a, 1) / b) << 1;\n"
+                   "    return q + (forma_ult(a - q * b, b) ? 0 : 1);\n}", ("forma_ult", "forma_shr")),
+    "forma_umod": ("int forma_umod(int a, int b){ return a - forma_udiv(a, b) * b; }", ("forma_udiv",)),
+    "forma_u2f": ("/* A uint read back as a float. Blink has no unsigned type, so a value past\n"
+                  "   2^31 arrives as a negative int and float() of it is negative. The high and\n"
+                  "   low halves are exact floats, so the sum is rounded once, as GLSL rounds. */\n"
+                  "float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }",
+                  ("forma_shr",)),
+    "forma_f2u": ("int forma_f2u(float f){ return f >= 2147483648.0f ? int(f - 4294967296.0f) : int(f); }", ()),
+}
+GROUPS = [  # the order helpers are emitted in, each group under its comment
+    (TEMPLATES, ["forma_fract", "forma_mod", "forma_mix", "forma_step", "forma_smoothstep",
+                 "forma_distance", "forma_radians", "forma_degrees", "forma_tanh", "forma_sinh",
+                 "forma_cosh", "forma_exp2", "forma_trunc", "forma_reflect", "forma_faceforward"]),
+    (BOUNDS, ["forma_min", "forma_max", "forma_clamp", "forma_min:int", "forma_max:int",
+              "forma_clamp:int"]),
+    (UINT, ["forma_shr", "forma_ult", "forma_udiv", "forma_umod", "forma_u2f", "forma_f2u"]),
+]

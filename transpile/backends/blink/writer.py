@@ -1,0 +1,36 @@
+"""Blink dialect hooks on the one writer: types, literals, parameters, qualifiers."""
+from __future__ import annotations
+
+from ... import ast as A
+from ...errors import FormaError
+from ..common import PortWriter
+from .table import REFUSED_TYPES, TYPES
+
+
+class BlinkWriter(PortWriter):
+    def type_name(self, spec: A.TypeSpec) -> str:
+        if spec.name in REFUSED_TYPES:
+            raise FormaError(f"{REFUSED_TYPES[spec.name]} cannot be carried to Blink "
+                             f"('{spec.name}')", pos=spec.pos)
+        return TYPES.get(spec.name, spec.name)
+
+    def literal(self, e: A.Literal) -> str:
+        if e.kind == "float" and not e.text.endswith(("f", "F")):
+            return e.text + "f"  # a bare literal is a double in C++
+        return e.text
+
+    def call_name(self, e: A.Call) -> str:
+        if e.fn == "ctor":
+            return self.type_name(A.TypeSpec(e.name, pos=e.pos))
+        return e.name
+
+    def param(self, p: A.Param) -> str:
+        """`out`/`inout` become references (`float&` compiles in Blink: TomMinor's
+        sdf_test.nk in targets.md); `in` is C++'s default."""
+        ref = "&" if ("out" in p.quals or "inout" in p.quals) else ""
+        const = "const " if "const" in p.quals else ""
+        text = f"{const}{self.type_spec(p.type)}{ref}"
+        return text + (" " + p.name if p.name else "")
+
+    def var_quals(self, d: A.VarDecl) -> list:
+        return [q for q in d.quals if q == "const"]

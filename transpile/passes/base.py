@@ -1,0 +1,221 @@
+"""What the lowering passes share: a rewriter that walks statements and expressions,
+lets a rewrite put statements before or after the statement it is in, and a namer for
+the temporaries it makes.
+
+A pass works on its own copy of the reached declarations (`lowered_copy`), so the
+plate's tree, which the TD back end prints as written, is never changed.
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import fields
+
+from .. import ast as A
+from ..errors import FormaError
+from ..types import Type
+
+
+def lowered_copy(decls: list) -> list:
+    """A deep copy of declarations (symbols and function infos copied consistently)."""
+    return copy.deepcopy(decls)
+
+
+class Namer:
+    """Fresh names that collide with nothing the plate declares."""
+
+    def __init__(self, decls: list):
+        self.taken = set()
+        for d in decls:
+            for n in d.walk():
+                for attr in ("name",):
+                    v = getattr(n, attr, None)
+                    if isinstance(v, str):
+                        self.taken.add(v)
+        self.count = {}
+
+    def fresh(self, stem: str) -> str:
+        while True:
+            i = self.count.get(stem, 0)
+            self.count[stem] = i + 1
+            name = f"forma_{stem}{i}"
+            if name not in self.taken:
+                self.taken.add(name)
+                return name
+
+
+def refuse(node: A.Node, construct: str, target: str) -> FormaError:
+    """A construct a target cannot carry: a transpile error naming construct, target
+    and line — never a port that silently differs."""
+    return FormaError(f"{construct} cannot be carried to {target}", pos=node.pos)
+
+
+def ident(name: str, ty: Type, pos=None) -> A.Ident:
+    return A.Ident(name, ty=ty, pos=pos)
+
+
+def decl_stmt(name: str, ty: Type, init: A.Expr | None, pos=None) -> A.DeclStmt:
+    d = A.VarDecl([], A.TypeSpec(ty.name, pos=pos), [A.Declarator(name, init=init, pos=pos)], pos=pos)
+    return A.DeclStmt(d, pos=pos)
+
+
+def is_simple(e: A.Expr) -> bool:
+    """Cheap and free of side effects, so it may be written more than once."""
+    if isinstance(e, (A.Ident, A.Literal)):
+        return True
+    if isinstance(e, A.Paren):
+        return is_simple(e.inner)
+    if isinstance(e, A.Member):
+        return is_simple(e.base)
+    if isinstance(e, A.Index):
+        return is_simple(e.base) and isinstance(e.index, (A.Ident, A.Literal))
+    return False
+
+
+class Rewriter:
+    """Visit every statement and expression; subclasses override `rewrite` (post-order,
+    on an expression whose children are done) and `before` (pre-order)."""
+
+    def __init__(self, namer: Namer | None = None):
+        self.namer = namer
+        self.pre: list = []
+        self.post: list = []
+        self.conditional = 0    # inside ?:, the right of && or ||: evaluated maybe
+        self.hoistable = True   # the statement can take statements before it
+        self.post_ok = True     # ... and after it
+
+    # ---- declarations ----------------------------------------------------------------
+    def run(self, decls: list) -> list:
+        for d in decls:
+            if isinstance(d, A.FunctionDef) and d.body is not None:
+                self.function(d)
+            elif isinstance(d, A.VarDecl):
+                self.hoistable = False
+                for x in d.declarators:
+                    if x.init is not None:
+                        x.init = self.expr(x.init)
+                self.hoistable = True
+        return decls
+
+    def function(self, fn: A.FunctionDef):
+        self.block(fn.body)
+
+    # ---- statements ------------------------------------------------------------------
+    def block(self, b: A.Block):
+        b.stmts = self.stmts(b.stmts)
+
+    def stmts(self, stmts: list) -> list:
+        out = []
+        for s in stmts:
+            out.extend(self.stmt(s))
+        return out
+
+    def stmt(self, s: A.Stmt) -> list:
+        saved = (self.pre, self.post, self.hoistable, self.post_ok)
+        self.pre, self.post = [], []
+        # temporaries go before a statement; write-backs after it, which a return never has
+        self.hoistable = isinstance(s, (A.ExprStmt, A.DeclStmt, A.Return))
+        self.post_ok = isinstance(s, (A.ExprStmt, A.DeclStmt))
+        result = self.visit(s)
+        out = self.pre + result + self.post
+        self.pre, self.post, self.hoistable, self.post_ok = saved
+        return out
+
+    def sub(self, s):
+        if s is None:
+            return None
+        out = self.stmt(s)
+        if len(out) == 1:
+            return out[0]
+        return A.Block(out, pos=s.pos)
+
+    def visit(self, s: A.Stmt) -> list:
+        if isinstance(s, A.ExprStmt):
+            s.expr = self.expr(s.expr)
+        elif isinstance(s, A.DeclStmt):
+            for d in s.decl.declarators:
+                if d.init is not None:
+                    d.init = self.expr(d.init)
+        elif isinstance(s, A.Return):
+            if s.value is not None:
+                s.value = self.expr(s.value)
+        elif isinstance(s, A.Block):
+            self.block(s)
+        elif isinstance(s, A.If):
+            self.hoistable, self.post_ok = True, False
+            s.cond = self.expr(s.cond)
+            s.then, s.other = self.sub(s.then), self.sub(s.other)
+        elif isinstance(s, A.For):
+            self.hoistable = False
+            if s.init is not None:
+                s.init = self.single(s.init)
+            s.cond = self.expr(s.cond) if s.cond is not None else None
+            s.step = self.expr(s.step) if s.step is not None else None
+            s.body = self.sub(s.body)
+        elif isinstance(s, (A.While, A.DoWhile)):
+            self.hoistable = False
+            s.cond = self.expr(s.cond)
+            s.body = self.sub(s.body)
+        elif isinstance(s, A.Switch):
+            self.hoistable, self.post_ok = True, False
+            s.expr = self.expr(s.expr)
+            self.block(s.body)
+        return [s]
+
+    def single(self, s: A.Stmt) -> A.Stmt:
+        out = self.stmt(s)
+        if len(out) != 1:
+            raise refuse(s, "this loop initialiser, once lowered,", "one statement")
+        return out[0]
+
+    # ---- expressions -----------------------------------------------------------------
+    def expr(self, e: A.Expr) -> A.Expr:
+        e = self.before(e)
+        if isinstance(e, A.Ternary):
+            e.cond = self.expr(e.cond)
+            self.conditional += 1
+            e.then, e.other = self.expr(e.then), self.expr(e.other)
+            self.conditional -= 1
+        elif isinstance(e, A.Binary) and e.op in ("&&", "||"):
+            e.left = self.expr(e.left)
+            self.conditional += 1
+            e.right = self.expr(e.right)
+            self.conditional -= 1
+        else:
+            for f in fields(e):
+                if not f.compare:
+                    continue
+                v = getattr(e, f.name)
+                if isinstance(v, A.Expr):
+                    setattr(e, f.name, self.expr(v))
+                elif isinstance(v, list):
+                    setattr(e, f.name, [self.expr(x) if isinstance(x, A.Expr) else x for x in v])
+        return self.rewrite(e)
+
+    def before(self, e: A.Expr) -> A.Expr:
+        return e
+
+    def rewrite(self, e: A.Expr) -> A.Expr:
+        return e
+
+    # ---- temporaries -----------------------------------------------------------------
+    def can_hoist(self) -> bool:
+        return self.hoistable and not self.conditional
+
+    def temp(self, e: A.Expr, stem: str = "t") -> A.Ident:
+        """Evaluate `e` once, before the statement, into a fresh variable."""
+        if not self.can_hoist():
+            raise refuse(e, "an expression that must be evaluated once, inside a loop "
+                         "condition, ?: or && / ||,", self.target)
+        name = self.namer.fresh(stem)
+        self.pre.append(decl_stmt(name, e.ty, e, e.pos))
+        return ident(name, e.ty, e.pos)
+
+    def once(self, e: A.Expr) -> A.Expr:
+        """`e` itself if it may be written twice, else a temporary holding it."""
+        return e if is_simple(e) else self.temp(e)
+
+    target = "Blink"
+
+
+def copy_expr(e: A.Expr) -> A.Expr:
+    return copy.deepcopy(e)

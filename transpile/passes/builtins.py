@@ -1,0 +1,55 @@
+"""Map GLSL builtins to what a target has, by the target's table.
+
+A builtin the target has under its own name stays; one it has under another name is
+renamed (`inversesqrt` -> `rsqrt`, a float's `abs` -> `fabs`, two-argument `atan` ->
+`atan2`); one it lacks becomes a `forma_` helper whose name is recorded, so the port
+carries only the helpers it calls; anything else is refused by name and line.
+"""
+from __future__ import annotations
+
+from .. import ast as A
+from .base import Rewriter, refuse
+
+
+class Builtins(Rewriter):
+    def __init__(self, table, target: str):
+        super().__init__()
+        self.table = table
+        self.target = target
+        self.used: set[str] = set()
+
+    def rewrite(self, e):
+        if isinstance(e, A.Call) and e.fn == "helper":
+            self.used.add(e.name)
+        if not (isinstance(e, A.Call) and e.fn == "builtin"):
+            return e
+        name, t = e.name, self.table
+        ints = all(a.ty.scalar in ("int", "uint") for a in e.args)
+        if name == "abs":
+            e.name = "abs" if ints else "fabs"
+        elif name == "atan":
+            e.name = "atan2" if len(e.args) == 2 else "atan"
+        elif name in t.RENAMED:
+            e.name = t.RENAMED[name]
+        elif name in t.HELPED:
+            e.name = f"forma_{name}"
+            key = e.name + (":int" if ints and all(a.ty.is_scalar for a in e.args) else "")
+            if ints and key == e.name:
+                raise refuse(e, f"{name}() of integer vectors", self.target)
+            self.used.add(key)
+        elif name not in t.SAME:
+            raise refuse(e, f"the GLSL builtin {name}()", self.target)
+        return e
+
+
+def run(decls: list, table, target: str) -> set:
+    """Rewrite in place; the helper keys the port needs (with their dependencies)."""
+    b = Builtins(table, target)
+    b.run(decls)
+    used, todo = set(), list(b.used)
+    while todo:
+        k = todo.pop()
+        if k not in used:
+            used.add(k)
+            todo.extend(table.HELPERS[k][1])
+    return used

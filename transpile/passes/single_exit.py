@@ -1,0 +1,124 @@
+"""Single exit: every function ends in its one return.
+
+Blink 17.1 drops a conditional early return from a called function while "Vectorize on
+CPU" is on (the node default), with no warning (measured with the published port).
+A function whose only return is its last statement is left as written. Any other is
+rewritten as the loop that runs once:
+
+    T f(...) {                       T f(...) {
+        ...                              T forma_r0;
+        if (c) return a;     ->          bool forma_ret0 = false;
+        ...                              for (int forma_once0 = 0; forma_once0 < 1; forma_once0++) {
+        return b;                            ...
+    }                                        if (c) { forma_r0 = a; forma_ret0 = true; break; }
+                                             ...
+                                             forma_r0 = b; forma_ret0 = true; break;
+                                         }
+                                         return forma_r0;
+                                     }
+
+A `return` inside an inner loop or a switch breaks out of that one; the flag then
+carries it out of every enclosing loop and switch up to the loop that runs once.
+"""
+from __future__ import annotations
+
+from .. import ast as A
+from ..types import BOOL, INT, Type
+from .base import Namer, decl_stmt, ident
+
+
+def returns(node) -> list:
+    return [n for n in node.walk() if isinstance(n, A.Return)]
+
+
+def is_single_exit(fn: A.FunctionDef) -> bool:
+    rs = returns(fn.body)
+    if not rs:
+        return True
+    return len(rs) == 1 and fn.body.stmts and fn.body.stmts[-1] is rs[0]
+
+
+def lit(kind: str, text: str, ty: Type) -> A.Literal:
+    return A.Literal(kind, text, ty=ty, const=True)
+
+
+class Exit:
+    def __init__(self, fn: A.FunctionDef, namer: Namer):
+        self.ret_type = fn.info.ret
+        self.result = namer.fresh("r") if self.ret_type.name != "void" else None
+        self.flag = namer.fresh("ret")
+        self.once = namer.fresh("once")
+
+    def on_return(self, r: A.Return) -> A.Block:
+        stmts = []
+        if r.value is not None:
+            stmts.append(A.ExprStmt(A.Assign("=", ident(self.result, self.ret_type), r.value,
+                                             ty=self.ret_type)))
+        stmts.append(A.ExprStmt(A.Assign("=", ident(self.flag, BOOL), lit("bool", "true", BOOL),
+                                         ty=BOOL)))
+        stmts.append(A.Break())
+        b = A.Block(stmts, inline=True, pos=r.pos)
+        b.comments, b.trailing, b.blank = r.comments, r.trailing, r.blank
+        return b
+
+    def carry(self) -> A.If:
+        """After a loop or switch that returned inside: leave the enclosing one too."""
+        return A.If(ident(self.flag, BOOL), A.Break(), same_line=True)
+
+    def stmts(self, stmts: list) -> list:
+        out = []
+        for s in stmts:
+            if isinstance(s, A.Return):  # in a block: its statements take its place
+                spliced = self.on_return(s).stmts
+                spliced[0].comments, spliced[0].blank = s.comments, s.blank
+                spliced[-1].trailing = s.trailing
+                out.extend(spliced)
+                continue
+            out.append(self.stmt(s))
+            if isinstance(s, (A.For, A.While, A.DoWhile, A.Switch)) and returns(s):
+                out.append(self.carry())
+        return out
+
+    def stmt(self, s):
+        if isinstance(s, A.Return):
+            return self.on_return(s)
+        if isinstance(s, A.Block):
+            s.stmts = self.stmts(s.stmts)
+        elif isinstance(s, A.If):
+            s.then = self.stmt(s.then)
+            if s.other is not None:
+                s.other = self.stmt(s.other)
+        elif isinstance(s, (A.For, A.While, A.DoWhile)):
+            s.body = self.stmt(s.body)
+        elif isinstance(s, A.Switch):
+            s.body.stmts = self.stmts(s.body.stmts)
+        return s
+
+    def function(self, fn: A.FunctionDef):
+        body = fn.body
+        loop_body = A.Block(self.stmts(body.stmts), end_comments=body.end_comments)
+        i = ident(self.once, INT)
+        loop = A.For(decl_stmt(self.once, INT, lit("int", "0", INT)),
+                     A.Binary("<", i, lit("int", "1", INT), ty=BOOL),
+                     A.Postfix("++", ident(self.once, INT), ty=INT), loop_body)
+        loop.comments = [_note(self)]
+        head = []
+        if self.result is not None:
+            head.append(decl_stmt(self.result, self.ret_type, None))
+        head.append(decl_stmt(self.flag, BOOL, lit("bool", "false", BOOL)))
+        tail = A.Return(ident(self.result, self.ret_type) if self.result else None)
+        fn.body = A.Block(head + [loop, tail], pos=body.pos)
+
+
+def _note(exit_: Exit):
+    from ..lexer import Comment
+    from ..errors import Pos
+    return Comment("// single exit: the loop that runs once (Blink drops a conditional "
+                   "early return)", Pos(0, 1), True, False)
+
+
+def run(decls: list, namer: Namer) -> list:
+    for d in decls:
+        if isinstance(d, A.FunctionDef) and d.body is not None and not is_single_exit(d):
+            Exit(d, namer).function(d)
+    return decls

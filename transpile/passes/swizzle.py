@@ -1,0 +1,146 @@
+"""Expand multi-component swizzles and vector-building constructors into components.
+
+Blink vectors have .x .y .z .w and nothing else (multi-component swizzles fail with
+"no member named 'xyz'"), and a constructor takes scalars or one splat. So:
+- read:   `v.xz`             -> `vec2(v.x, v.z)`
+- build:  `vec3(v.xy, 1.0)`  -> `vec3(v.x, v.y, 1.0)`; `vec3(iv)` -> `vec3(float(iv.x), ...)`
+- write:  `p.xz = e;`        -> `p.x = e.x; p.z = e.y;` (through a temporary unless e is simple)
+          `p.xy += s;`       -> `p.x += s; p.y += s;`
+- out:    `f(p.xz)`          -> `vec2 t; f(t); p.x = t.x; p.z = t.y;` (inout: t starts as p.xz)
+A temporary holds an operand that has side effects or would be evaluated twice. `.r`,
+`.s` and friends become `.x`. The result is still GLSL, so it can be rendered as such.
+"""
+from __future__ import annotations
+
+import copy
+
+from .. import ast as A
+from ..typecheck import FunctionInfo, swizzle_indices
+from ..types import Type, vec
+from .base import Rewriter, decl_stmt, ident, is_simple, refuse
+
+XYZW = "xyzw"
+
+
+def is_swizzle(e) -> bool:
+    return isinstance(e, A.Member) and e.base.ty is not None and e.base.ty.is_vector
+
+
+def is_multi(e) -> bool:
+    return is_swizzle(e) and len(e.name) > 1
+
+
+def scalar_ctor(e: A.Expr) -> bool:
+    """vec3(a, b, c) or vec3(s) of simple scalars: its components are its arguments."""
+    return (isinstance(e, A.Call) and e.fn == "ctor" and e.ty.is_vector and
+            all(a.ty.is_scalar and is_simple(a) for a in e.args) and len(e.args) in (1, e.ty.size))
+
+
+def component(base: A.Expr, i: int) -> A.Expr:
+    """base.x / .y / ...: `base` is simple, or a scalar that stands for every component."""
+    if base.ty.is_scalar:
+        return copy.deepcopy(base)
+    if scalar_ctor(base):
+        return copy.deepcopy(base.args[i if len(base.args) > 1 else 0])
+    return A.Member(copy.deepcopy(base), XYZW[i], ty=Type(base.ty.scalar), pos=base.pos)
+
+
+def convert(e: A.Expr, scalar: str) -> A.Expr:
+    if e.ty.scalar == scalar:
+        return e
+    return A.Call(scalar, [e], ty=Type(scalar), fn="ctor", pos=e.pos)
+
+
+class Swizzles(Rewriter):
+    # ---- statement level: writes and out arguments ----------------------------------
+    def visit(self, s):
+        if isinstance(s, A.ExprStmt) and isinstance(s.expr, A.Assign) and is_multi(s.expr.target):
+            return self.write(s)
+        return super().visit(s)
+
+    def write(self, s: A.ExprStmt) -> list:
+        a = s.expr
+        target = a.target
+        if not is_simple(target.base):
+            raise refuse(a, f"a write to .{target.name} of an expression with side effects", "Blink")
+        value = self.expr(a.value)
+        if not value.ty.is_scalar and not is_simple(value) and not scalar_ctor(value):
+            value = self.temp(value)
+        out = []
+        for i, c in enumerate(swizzle_indices(target.name)):
+            lhs = A.Member(copy.deepcopy(self.expr(target.base)), XYZW[c],
+                           ty=Type(target.ty.scalar), pos=target.pos)
+            out.append(A.ExprStmt(A.Assign(a.op, lhs, component(value, i), ty=lhs.ty, pos=a.pos),
+                                  pos=s.pos))
+        out[0].comments, out[0].blank, out[0].gap = s.comments, s.blank, s.gap
+        out[-1].trailing = s.trailing
+        return out
+
+    def before(self, e):
+        if isinstance(e, A.Assign) and is_multi(e.target):
+            raise refuse(e, f"an assignment to .{e.target.name} inside an expression", "Blink")
+        if isinstance(e, A.Call) and isinstance(e.fn, FunctionInfo):
+            e.args = [self.out_arg(a, q) if q != "in" and is_multi(a) else a
+                      for a, q in zip(e.args, e.fn.param_quals)]
+        return e
+
+    def out_arg(self, arg: A.Member, qual: str) -> A.Ident:
+        if not (self.can_hoist() and self.post_ok):
+            raise refuse(arg, f"a swizzle .{arg.name} passed to an {qual} parameter here "
+                         "(only in a statement of its own or a declaration)", "Blink")
+        if not is_simple(arg.base):
+            raise refuse(arg, f"a swizzle .{arg.name} of an expression with side effects "
+                         f"passed to an {qual} parameter", "Blink")
+        name = self.namer.fresh("t")
+        init = self.read(copy.deepcopy(arg)) if qual == "inout" else None
+        self.pre.append(decl_stmt(name, arg.ty, init, arg.pos))
+        t = ident(name, arg.ty, arg.pos)
+        for i, c in enumerate(swizzle_indices(arg.name)):
+            lhs = A.Member(copy.deepcopy(arg.base), XYZW[c], ty=Type(arg.ty.scalar), pos=arg.pos)
+            self.post.append(A.ExprStmt(A.Assign("=", lhs, component(t, i), ty=lhs.ty)))
+        return t
+
+    # ---- expression level: reads and constructors ------------------------------------
+    def rewrite(self, e):
+        if is_swizzle(e):
+            return self.read(e)
+        if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and e.ty.basic:
+            return self.construct(e)
+        return e
+
+    def read(self, e: A.Member) -> A.Expr:
+        idx = swizzle_indices(e.name)
+        if len(idx) == 1:
+            e.name = XYZW[idx[0]]
+            return e
+        base = self.once(e.base)
+        parts = [component(base, i) for i in idx]
+        return A.Call(e.ty.name, parts, ty=e.ty, fn="ctor", pos=e.pos)
+
+    def construct(self, e: A.Call) -> A.Expr:
+        t = e.ty
+        if t.is_matrix or any(a.ty.is_matrix for a in e.args):
+            return e  # matrices are another pass's business
+        if t.is_scalar:
+            a = e.args[0]
+            if a.ty.is_vector:  # float(v): the first component
+                return convert(component(self.once(a), 0), t.scalar)
+            return e
+        if len(e.args) == 1 and e.args[0].ty.is_scalar:
+            e.args = [convert(e.args[0], t.scalar)]  # a splat
+            return e
+        if all(a.ty.is_scalar and a.ty.scalar == t.scalar for a in e.args):
+            return e
+        parts = []
+        for a in e.args:
+            if a.ty.is_scalar:
+                parts.append(convert(a, t.scalar))
+            else:
+                b = self.once(a)
+                parts.extend(convert(component(b, i), t.scalar) for i in range(a.ty.size))
+        e.args = parts[: t.size]
+        return e
+
+
+def run(decls: list, namer) -> list:
+    return Swizzles(namer).run(decls)
