@@ -8,7 +8,8 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 SHARED = ROOT.parent / "shared"
 PLATES = sorted((ROOT / "shaders").glob("*.glsl"))
-TEST_SHADERS = sorted((ROOT / "tests" / "shaders").glob("*.glsl"))
+TEST_PLATES = sorted((ROOT / "tests" / "plates").glob("*.glsl"))
+TEST_SHADERS = sorted((ROOT / "tests" / "shaders").glob("*.glsl")) + TEST_PLATES
 ALL_SHADERS = PLATES + TEST_SHADERS
 
 

@@ -6,19 +6,28 @@ import re
 
 import numpy as np
 import pytest
-from conftest import PLATES, SHARED
+from conftest import PLATES, ROOT, SHARED, TEST_PLATES
 
 from forma.check import Checker, thresholds
 from harness import images, render
 from harness.targets import TARGETS
 from transpile.backends import td
+from transpile.backends.common import Options
 from transpile.plate import load_plate
 
 
-@pytest.mark.parametrize("path", PLATES, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", PLATES + TEST_PLATES, ids=lambda p: p.stem)
 def test_check_passes_at_every_tuple(path, tmp_path):
+    """Every port of every plate, and of every test plate (whose ports are emitted here
+    rather than committed), renders what the canonical source renders."""
     plate = load_plate(path)
-    checker = Checker(tmp_path, quiet=True)
+    ports = ROOT / "ports"
+    if path in TEST_PLATES:
+        ports = tmp_path / "ports"
+        for t in TARGETS.values():
+            t.path(plate, ports).parent.mkdir(exist_ok=True)
+            t.path(plate, ports).write_text(t.emit(plate, Options()), encoding="utf-8")
+    checker = Checker(tmp_path, ports=ports, quiet=True)
     checker.plate(plate, list(TARGETS.values()))
     rows = checker.report.rows
     bad = [r for r in rows if r.verdict != "ok"]

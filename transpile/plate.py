@@ -246,6 +246,18 @@ def param_of(d: A.VarDecl) -> Param:
                  meta["MAX"], d)
 
 
+def check_int_precision(unit: A.Unit):
+    """A uint32 hash needs 32-bit ints, and a fragment shader's ints default to mediump
+    in GLSL ES 3.00: measured on llvmpipe, every hash of such a plate read 0."""
+    if any(isinstance(d, A.Precision) and d.precision == "highp" and d.type.name == "int"
+           for d in unit.decls):
+        return
+    for n in unit.walk():
+        if isinstance(n, A.Expr) and n.ty is not None and n.ty.scalar == "uint":
+            raise FormaError("uint arithmetic needs 'precision highp int;' (ints default to "
+                             "mediump in a GLSL ES 3.00 fragment shader)", pos=n.pos)
+
+
 def check_entry(unit: A.Unit):
     for d in unit.decls:
         if isinstance(d, A.FunctionDef) and d.name == "plate" and d.body is not None:
@@ -266,6 +278,7 @@ def load_plate(path: Path | str) -> Plate:
         unit = parse(source)
         check_entry(unit)
         checker = check(unit)
+        check_int_precision(unit)
         kit = find_kit(source)
         header = check_header(*header_of(unit))
         plate = Plate(path, source, unit, checker, header, [], kit)

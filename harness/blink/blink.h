@@ -62,6 +62,7 @@ inline forma_real min(forma_real a, forma_real b) { return b < a ? b : a; }
 inline forma_real max(forma_real a, forma_real b) { return a < b ? b : a; }
 inline forma_real clamp(forma_real v, forma_real lo, forma_real hi) { return min(max(v, lo), hi); }
 inline int abs(int x) { return x < 0 ? -x : x; }
+forma_real abs(forma_real) = delete;  // a float takes fabs; C++ would truncate it to int
 inline int min(int a, int b) { return b < a ? b : a; }
 inline int max(int a, int b) { return a < b ? b : a; }
 inline int clamp(int v, int lo, int hi) { return min(max(v, lo), hi); }

@@ -64,6 +64,8 @@ def is_simple(e: A.Expr) -> bool:
         return True
     if isinstance(e, A.Paren):
         return is_simple(e.inner)
+    if isinstance(e, A.Unary) and e.op in ("-", "+", "!", "~"):
+        return is_simple(e.operand)
     if isinstance(e, A.Member):
         return is_simple(e.base)
     if isinstance(e, A.Index):

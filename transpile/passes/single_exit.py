@@ -74,8 +74,9 @@ class Exit:
                 spliced[-1].trailing = s.trailing
                 out.extend(spliced)
                 continue
+            returned = isinstance(s, (A.For, A.While, A.DoWhile, A.Switch)) and returns(s)
             out.append(self.stmt(s))
-            if isinstance(s, (A.For, A.While, A.DoWhile, A.Switch)) and returns(s):
+            if returned:  # asked before the rewrite, which leaves no return behind
                 out.append(self.carry())
         return out
 

@@ -108,12 +108,16 @@ class Swizzles(Rewriter):
             return self.construct(e)
         return e
 
+    def components_of(self, e: A.Expr) -> A.Expr:
+        """Something whose components can be taken: `e`, its constructor, or a temporary."""
+        return e if scalar_ctor(e) else self.once(e)
+
     def read(self, e: A.Member) -> A.Expr:
         idx = swizzle_indices(e.name)
         if len(idx) == 1:
             e.name = XYZW[idx[0]]
             return e
-        base = self.once(e.base)
+        base = self.components_of(e.base)
         parts = [component(base, i) for i in idx]
         return A.Call(e.ty.name, parts, ty=e.ty, fn="ctor", pos=e.pos)
 
@@ -124,7 +128,7 @@ class Swizzles(Rewriter):
         if t.is_scalar:
             a = e.args[0]
             if a.ty.is_vector:  # float(v): the first component
-                return convert(component(self.once(a), 0), t.scalar)
+                return convert(component(self.components_of(a), 0), t.scalar)
             return e
         if len(e.args) == 1 and e.args[0].ty.is_scalar:
             e.args = [convert(e.args[0], t.scalar)]  # a splat
@@ -136,7 +140,7 @@ class Swizzles(Rewriter):
             if a.ty.is_scalar:
                 parts.append(convert(a, t.scalar))
             else:
-                b = self.once(a)
+                b = self.components_of(a)
                 parts.extend(convert(component(b, i), t.scalar) for i in range(a.ty.size))
         e.args = parts[: t.size]
         return e

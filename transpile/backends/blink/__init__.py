@@ -135,7 +135,8 @@ def knobs(w, plate, reach, options, timed):
 def locals_(w, plate, reach, decls):
     """u_res, phase, palette and the plate's file-scope constants: set in init(),
     since a default value cannot call maths (F 15.1)."""
-    kit = [n for n in reached_kit_uniforms(reach) if n != "u_t"]
+    # process() samples pixel centres with u_res, whether plate() reads it or not
+    kit = ["u_res"] + [n for n in reached_kit_uniforms(reach) if n not in ("u_t", "u_res")]
     consts = [d for d in decls if isinstance(d, A.VarDecl)]
     w.blank()
     w.depth = 0

@@ -1,0 +1,223 @@
+"""The BlinkScript port: its shape, the strict emulation, single exit, uint, the node."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import PLATES, ROOT, SHARED, TEST_PLATES
+
+from harness import blink as harness_blink
+from harness import images, render
+from harness.gl import ES_VERTEX, context
+from harness.targets import TARGETS
+from transpile import ast as A
+from transpile.backends import blink
+from transpile.backends.blink import nk
+from transpile.backends.common import reachable
+from transpile.errors import FormaError
+from transpile.passes import base, single_exit
+from transpile.plate import load_plate
+from transpile.writer import Writer
+
+ALL_PLATES = PLATES + TEST_PLATES
+
+
+def test_kernel_shape(bulb):
+    text = blink.emit(bulb)
+    lines = text.splitlines()
+    assert lines[0].startswith("// FORMA — PL. 148 · MANDELBULB")
+    assert any("Paste into a BlinkScript node's Kernel" in l for l in lines)
+    assert any("press Recompile" in l for l in lines)
+    assert "kernel Forma_mandelbulb : ImageComputationKernel<ePixelWise>" in lines
+    assert "    Image<eWrite> dst;" in lines
+    assert "    float p_power;    // n — power of the triplex map · live 2 .. 12" in lines
+    assert '        defineParam(p_power, "p_power", 8.0f);' in lines
+    assert '        defineParam(p_lightaz, "p_lightaz", -36.0f);' in lines
+    assert "        u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));" in lines
+    assert "    void process(int2 pos) {" in lines
+    assert "        dst() = float4(c.x, c.y, c.z, 1.0f);" in lines
+    assert "float bulb_de(float3 pos, float& trap) {" in text  # out -> reference
+    assert lines[-1] == "};"
+    # nothing at file scope: after the header comment, everything is inside the kernel
+    body = lines[lines.index("kernel Forma_mandelbulb : ImageComputationKernel<ePixelWise>"):]
+    assert all(l.startswith((" ", "{", "}", "param:", "local:")) or not l for l in body[1:])
+
+
+def test_kernel_carries_only_the_helpers_it_uses(bulb):
+    text = blink.emit(bulb)
+    for used in ("forma_min", "forma_max", "forma_clamp"):
+        assert f"T {used}(" in text
+    for unused in ("forma_fract", "forma_mod", "forma_step", "forma_shr", "float u_t",
+                   "defineParam(u_t", "u_phase", "cycle(", "pingpong("):
+        assert unused not in text
+
+
+def test_a_plate_that_reads_time_gets_a_u_t_knob(tmp_path, bulb):
+    src = bulb.source.replace("float DEG = 0.017453292519943295;",
+                              "float DEG = 0.017453292519943295 + 0.0 * cycle(u_t, 4.0);")
+    p = tmp_path / "timed.glsl"
+    p.write_text(src, encoding="utf-8")
+    plate = load_plate(p)
+    text = blink.emit(plate)
+    assert "    float u_t;        // seconds; 0 is the still frame" in text.splitlines()
+    assert 'defineParam(u_t, "u_t", 0.0f);' in text and "frame/24" in text
+    assert "u_phase = 0.3758f;" in text and "forma_fract" in text
+    assert "Forma_timed_u_t {{frame/24}}" in nk.emit(plate, text)
+
+
+@pytest.mark.parametrize("path", ALL_PLATES, ids=lambda p: p.stem)
+def test_every_function_of_every_kernel_has_one_exit(path):
+    """What the kernel is printed from: at most one return, and it is the last statement
+    (exactly one for a function that returns a value)."""
+    plate = load_plate(path)
+    decls, _ = blink.lower(plate, reachable(plate.unit))
+    for fn in (d for d in decls if isinstance(d, A.FunctionDef) and d.body is not None):
+        rets = [n for n in fn.body.walk() if isinstance(n, A.Return)]
+        if fn.ret.name != "void":
+            assert len(rets) == 1, fn.name
+        assert len(rets) <= 1 and (not rets or fn.body.stmts[-1] is rets[0]), fn.name
+    text = blink.emit(plate)
+    assert text.count("return ") <= sum(isinstance(d, A.FunctionDef) for d in decls) + 40
+
+
+def single_exit_glsl(plate) -> str:
+    """The plate as GLSL, with only the single-exit pass applied to every function."""
+    decls = base.lowered_copy(plate.unit.decls)
+    single_exit.run(decls, base.Namer(decls))
+    w = Writer()
+    for d in decls:
+        w.decl(d)
+    return w.text()
+
+
+def test_early_returns_render_the_same_before_and_after():
+    plate = load_plate(ROOT / "tests" / "plates" / "early_returns.glsl")
+    after = single_exit_glsl(plate)
+    assert "forma_once" in after and after.count("return") < plate.source.count("return")
+    for values in plate.tuples():
+        uniforms = render.canonical_uniforms(plate, values, render.CARD)
+        before, _ = render.render_canonical(plate, values)
+        rewritten, _ = context().render(ES_VERTEX, after, render.CARD, uniforms, "single-exit GLSL")
+        assert np.array_equal(before, rewritten), values
+        kernel, _ = TARGETS["blink"].render(plate, values)
+        assert images.compare(before, kernel).failures(images.THRESHOLDS) == [], values
+    assert images.compare(before, np.zeros_like(before)).mean > 10  # not a black frame
+
+
+def exact_hash2(x: int, y: int) -> float:
+    def h(v):
+        v &= 0xFFFFFFFF
+        v ^= v >> 16
+        v = (v * 0x7FEB352D) & 0xFFFFFFFF
+        v ^= v >> 15
+        v = (v * 0x846CA68B) & 0xFFFFFFFF
+        return v ^ (v >> 16)
+    return float(np.float32(h((x + 4096) ^ h(y + 4096 + 0x9E3779B9)))) / 4294967296.0
+
+
+def test_uint_hash_is_exact_in_every_path():
+    plate = load_plate(ROOT / "tests" / "plates" / "uint_hash.glsl")
+    for values in plate.tuples():
+        canon, _ = render.render_canonical(plate, values)
+        kernel, _ = TARGETS["blink"].render(plate, values)
+        assert np.array_equal(canon[..., :3], kernel[..., :3]), values
+    # and the GLSL render is the exact uint32 hash, computed here independently
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    cells = plate.defaults()["p_cells"]
+    w, h = render.CARD
+    for px, py in [(5, 7), (100, 200), (317, 0), (160, 128)]:
+        cx = np.float32((px + 0.5) / w) * np.float32(cells)
+        cy = np.float32((py + 0.5) / h) * np.float32(cells)  # uv runs y-down, row 0 on top
+        want = exact_hash2(int(np.floor(cx)), int(np.floor(cy)))
+        assert canon[py, px, 0] == pytest.approx(want, abs=1e-7)
+
+
+KERNEL = """kernel K : ImageComputationKernel<ePixelWise>
+{
+    Image<eWrite> dst;
+    void define() {}
+    void init() {}
+    void process(int2 pos) {
+        float3 v = float3(0.5f);
+        BODY
+        dst() = float4(v.x, v.y, v.z, 1.0f);
+    }
+};
+"""
+
+
+@pytest.mark.parametrize("body, why", [
+    ("v.x = fract(v.x);", "a builtin Blink lacks"),
+    ("v.x = tanh(v.x);", "a C maths function Blink lacks"),
+    ("float2 s = v.xy; v.x = s.x;", "a multi-component swizzle"),
+    ("v = min(v, 0.25f);", "a mixed scalar/vector min"),
+    ("v = clamp(v, 0.0f, 1.0f);", "a mixed scalar/vector clamp"),
+    ("unsigned int u = 3; v.x = float(u);", "an unsigned type"),
+    ("uint u = 3; v.x = float(u);", "GLSL's uint"),
+    ("v.x = abs(v.x);", "abs of a float (fabs)"),
+    ("double d = 1.0; v.x = d;", "a double"),
+])
+def test_the_emulation_refuses_what_blink_lacks(body, why):
+    text = KERNEL.replace("BODY", body)
+    with pytest.raises(FormaError) as e:
+        harness_blink.compile_kernel(text, "K", "k.blink")
+    assert e.value.file == "k.blink" and e.value.pos.line == 8, why  # the port's own line
+
+
+def test_the_emulation_compiles_what_blink_has():
+    body = ("v = clamp(v, float3(0.0f), float3(1.0f)) + min(v, float3(0.25f)) * fabs(v.x);"
+            " int i = abs(-2); v.x += float(i) + atan2(v.y, v.z) + rsqrt(v.z);")
+    binary = harness_blink.compile_kernel(KERNEL.replace("BODY", body), "K", "k.blink")
+    img = harness_blink.run_kernel(binary, (4, 3), {})
+    assert img.shape == (3, 4, 4) and np.isfinite(img).all()
+
+
+def test_compiles_are_cached_by_content(bulb):
+    text = blink.emit(bulb)
+    a = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink")
+    b = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink")
+    c = harness_blink.compile_kernel(text + "\n", "Forma_mandelbulb", "mandelbulb.blink")
+    d = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink", double=True)
+    assert a == b and len({a, c, d}) == 3
+
+
+def test_double_precision_renders_the_same_kernel_in_float64(bulb):
+    f32, _ = TARGETS["blink"].render(bulb, bulb.defaults())
+    f64, _ = TARGETS["blink"].render(bulb, bulb.defaults(), double=True)
+    agreement = images.compare(f64, f32)
+    assert 0 < agreement.mean < 0.05  # different arithmetic, the same picture
+    assert agreement.failures(images.THRESHOLDS) == []
+
+
+def test_published_blink_port_is_a_baseline(bulb):
+    published = (SHARED / "reference" / "mandelbulb.blink").read_text(encoding="utf-8")
+    theirs_bin = harness_blink.compile_kernel(published, "Forma_mandelbulb", "published.blink")
+    for values in bulb.tuples():
+        theirs = harness_blink.run_kernel(theirs_bin, render.CARD, values)
+        ours, _ = TARGETS["blink"].render(bulb, values)
+        assert images.compare(ours, theirs).failures(images.THRESHOLDS) == [], values
+
+
+def test_nk_reads_back_whole_in_tcl(bulb):
+    kernel = blink.emit(bulb)
+    knobs = nk.read_back(nk.emit(bulb, kernel))
+    assert knobs["kernelSource"] == kernel
+    assert knobs["name"] == "Forma_mandelbulb" and knobs["recompileCount"] == "1"
+    for p in bulb.params:
+        assert float(knobs[f"Forma_mandelbulb_{p.name}"]) == p.default
+
+
+def test_nk_escapes_every_tcl_special(bulb):
+    tricky = 'a "quote" \\ back $var [cmd] {brace} }unbalanced\n\ttab ₖ°\n'
+    assert nk.read_back(nk.emit(bulb, tricky))["kernelSource"] == tricky
+
+
+def test_a_refused_construct_names_itself_the_target_and_the_line(tmp_path, bulb):
+    src = bulb.source.replace("float bound = bulb_bound(n);",
+                              "float bound = bulb_bound(n) + 0.0 * dFdx(n);")
+    p = tmp_path / "refused.glsl"
+    p.write_text(src, encoding="utf-8")
+    with pytest.raises(FormaError) as e:
+        blink.emit(load_plate(p))
+    line = next(i for i, l in enumerate(src.splitlines(), 1) if "dFdx(n)" in l)
+    assert e.value.message == "the GLSL builtin dFdx() cannot be carried to Blink"
+    assert e.value.pos.line == line

@@ -1,0 +1,221 @@
+"""Each lowering pass on its own: GLSL in, GLSL out (a pass's output is still GLSL)."""
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+
+from transpile.backends.blink import table
+from transpile.errors import FormaError
+from transpile.parser import parse
+from transpile.passes import base, builtins, rename, single_exit, split_decls, swizzle, uint
+from transpile.typecheck import check
+from transpile.writer import Writer
+
+PRELUDE = "uniform float u; uniform vec3 w;\n"
+
+
+def lowered(src: str, *passes) -> str:
+    unit = parse(PRELUDE + textwrap.dedent(src))
+    check(unit)
+    decls = base.lowered_copy(unit.decls)
+    namer = base.Namer(decls)
+    for p in passes:
+        p(decls, namer)
+    w = Writer()
+    for d in decls[2:]:
+        w.decl(d)
+    return w.text()
+
+
+def body(src: str, *passes) -> str:
+    """The statements of the one function in `src`, lowered, dedented."""
+    text = lowered(src, *passes)
+    lines = text.splitlines()[1:-1]
+    return textwrap.dedent("\n".join(lines))
+
+
+def test_split_declarations_keeps_comments():
+    out = body("""
+    void f() {
+        // two at once
+        float a = 1.0, b = a; // and a trailing note
+        for (int i = 0, j = 1; i < j; i++) {}
+    }""", split_decls.run)
+    assert out.splitlines()[:3] == ["// two at once", "float a = 1.0;", "float b = a; // and a trailing note"]
+    assert "for (int i = 0, j = 1; i < j; i++)" in out  # a for initialiser stays whole
+
+
+def test_swizzle_reads_expand():
+    out = body("""
+    float f() {
+        vec3 p = w.zyx;
+        vec2 q = p.xz + w.bg;
+        return p.g;
+    }""", swizzle.run)
+    assert "vec3 p = vec3(w.z, w.y, w.x);" in out
+    assert "vec2 q = vec2(p.x, p.z) + vec2(w.z, w.y);" in out
+    assert "return p.y;" in out
+
+
+def test_swizzle_of_an_expression_gets_a_temporary():
+    out = body("""
+    float f() {
+        vec2 q = normalize(w + 1.0).zx;
+        return q.x;
+    }""", swizzle.run)
+    assert out.splitlines()[:2] == ["vec3 forma_t0 = normalize(w + 1.0);",
+                                    "vec2 q = vec2(forma_t0.z, forma_t0.x);"]
+
+
+def test_swizzle_writes_expand():
+    out = body("""
+    void f() {
+        vec3 p = w;
+        p.xz = p.zx * 0.5;
+        p.xy += vec2(0.1, -0.2);
+        p.yz *= u;
+    }""", swizzle.run)
+    lines = out.splitlines()
+    assert lines[1:3] == ["vec2 forma_t0 = vec2(p.z, p.x) * 0.5;", "p.x = forma_t0.x;"]
+    assert lines[3] == "p.z = forma_t0.y;"
+    assert lines[4:6] == ["p.x += 0.1;", "p.y += -0.2;"]  # a constructor's parts, no temporary
+    assert lines[6:8] == ["p.y *= u;", "p.z *= u;"]
+
+
+def test_swizzle_passed_to_out_and_inout():
+    out = lowered("""
+    void g(out vec2 a, inout vec2 b) { a = b; b += 1.0; }
+    void f() {
+        vec3 p = w;
+        g(p.xz, p.yx);
+    }""", swizzle.run)
+    body_lines = [l.strip() for l in out.split("vec3 p = w;\n")[1].splitlines()[:-1]]
+    assert body_lines == [
+        "vec2 forma_t0;",                    # out: starts undefined
+        "vec2 forma_t1 = vec2(p.y, p.x);",   # inout: starts as the swizzle
+        "g(forma_t0, forma_t1);",
+        "p.x = forma_t0.x;", "p.z = forma_t0.y;", "p.y = forma_t1.x;", "p.x = forma_t1.y;"]
+
+
+def test_constructors_from_vectors_expand():
+    out = body("""
+    void f() {
+        vec4 a = vec4(w.xy, u, 1.0);
+        ivec2 c = ivec2(w.xy * 3.0);
+        float s = float(w);
+    }""", swizzle.run)
+    assert "vec4 a = vec4(w.x, w.y, u, 1.0);" in out
+    assert "vec2 forma_t0 = vec2(w.x, w.y) * 3.0;" in out
+    assert "ivec2 c = ivec2(int(forma_t0.x), int(forma_t0.y));" in out
+    assert "float s = w.x;" in out
+
+
+def test_swizzle_assignment_inside_an_expression_is_refused():
+    with pytest.raises(FormaError) as e:
+        lowered("void f() { vec3 p = w; float x = (p.xy = vec2(1.0)).x; }", swizzle.run)
+    assert "cannot be carried to Blink" in e.value.message and e.value.pos.line == 2
+
+
+def test_uint_lowering():
+    out = body("""
+    uint f(uint x, uint y) {
+        x ^= x >> 16u;
+        x *= 0x846ca68bu;
+        x = x / y + x % 7u + 0x80000000u;
+        y >>= 3u;
+        float big = x > y ? float(x) : 0.0;
+        return x < y ? uint(big) : x;
+    }""", uint.run)
+    assert "x ^= forma_shr(x, 16);" in out
+    assert "x *= (-2073254261);" in out  # 0x846ca68b, same bits as an int
+    assert "x = forma_udiv(x, y) + forma_umod(x, 7) + (-2147483647 - 1);" in out
+    assert "y = forma_shr(y, 3);" in out
+    assert "float big = forma_ult(y, x) ? forma_u2f(x) : 0.0;" in out
+    assert "return forma_ult(x, y) ? forma_f2u(big) : x;" in out
+
+
+def test_uint_vector_arithmetic_is_refused():
+    with pytest.raises(FormaError) as e:
+        lowered("uvec2 f(uvec2 a) { return a >> 1u; }", uint.run)
+    assert "uvec2" in e.value.message and "Blink" in e.value.message
+
+
+def test_builtins_map_to_blink_or_helpers():
+    src = """
+    vec3 f(float x) {
+        float a = abs(x) + inversesqrt(x) + atan(x, 1.0) + fract(x) + abs(2.0);
+        int i = abs(-3) + min(2, 3);
+        return mix(w, vec3(a), 0.5) + clamp(w, 0.0, 1.0) + smoothstep(0.0, 1.0, w);
+    }"""
+    unit = parse(PRELUDE + textwrap.dedent(src))
+    check(unit)
+    decls = base.lowered_copy(unit.decls)
+    used = builtins.run(decls, table, "Blink")
+    w = Writer()
+    w.decl(decls[2])
+    text = w.text()
+    assert "float a = fabs(x) + rsqrt(x) + atan2(x, 1.0) + forma_fract(x) + fabs(2.0);" in text
+    assert "int i = abs(-3) + forma_min(2, 3);" in text
+    assert used == {"forma_fract", "forma_min:int", "forma_mix", "forma_clamp", "forma_smoothstep"}
+
+
+def test_a_builtin_blink_cannot_carry_is_refused():
+    unit = parse(PRELUDE + "float f(float x) { return dFdx(x); }")
+    check(unit)
+    with pytest.raises(FormaError) as e:
+        builtins.run(base.lowered_copy(unit.decls), table, "Blink")
+    assert e.value.message == "the GLSL builtin dFdx() cannot be carried to Blink"
+    assert e.value.pos.line == 2
+
+
+def test_single_exit_leaves_a_single_exit_function_alone():
+    src = "float f(float x) { float y = x * 2.0; return y; }"
+    assert lowered(src, single_exit.run) == lowered(src)
+
+
+def test_single_exit_rewrites_early_returns():
+    text = lowered("""
+    float f(float x) {
+        for (int i = 0; i < 4; i++) {
+            for (int j = 0; j < 4; j++) {
+                if (x > float(i + j)) return float(j);
+            }
+        }
+        if (x < 0.0) return -1.0;
+        return x;
+    }""", single_exit.run)
+    assert textwrap.dedent("""\
+        float f(float x) {
+            float forma_r0;
+            bool forma_ret0 = false;
+            // single exit: the loop that runs once (Blink drops a conditional early return)
+            for (int forma_once0 = 0; forma_once0 < 1; forma_once0++) {
+                for (int i = 0; i < 4; i++) {
+                    for (int j = 0; j < 4; j++) {
+                        if (x > float(i + j)) { forma_r0 = float(j); forma_ret0 = true; break; }
+                    }
+                    if (forma_ret0) break;
+                }
+                if (forma_ret0) break;
+                if (x < 0.0) { forma_r0 = -1.0; forma_ret0 = true; break; }
+                forma_r0 = x;
+                forma_ret0 = true;
+                break;
+            }
+            return forma_r0;
+        }
+        """) == text
+
+
+def test_rename_reserved_names_consistently():
+    text = lowered("""
+    float lerp(float new, float local) { return new + local; }
+    float f() {
+        float kernel = lerp(1.0, 2.0);
+        float kernel_ = 3.0;
+        return kernel + kernel_;
+    }""", lambda d, n: rename.run(d, table.RESERVED, n))
+    assert "float lerp_(float new_, float local_) { return new_ + local_; }" in text
+    assert "float kernel__ = lerp_(1.0, 2.0);" in text  # kernel_ was taken
+    assert "return kernel__ + kernel_;" in text
