@@ -73,7 +73,9 @@ HEAD = f"{'plate':<12} {'target':<6} {'tuple':<9} {'mean':>8} {'ch>1%':>7} {'px>
 
 
 class Checker:
-    def __init__(self, out_dir: Path, ports: Path = PORTS, stream=sys.stdout, quiet=False):
+    def __init__(self, out_dir: Path, ports: Path = PORTS, stream=sys.stdout, quiet=False,
+                 options: Options | None = None):
+        self.options = options or Options()
         self.out_dir = out_dir
         self.ports = ports
         self.stream = stream
@@ -93,8 +95,8 @@ class Checker:
                 self.renders(plate, target, limits)
 
     def static(self, plate: Plate, target: Target) -> bool:
-        emitted = target.emit(plate, Options())
-        diff = golden_diff(target, plate, emitted, self.ports)
+        emitted = target.emit(plate, self.options)
+        diff = None if self.options.specialised else golden_diff(target, plate, emitted, self.ports)
         if diff is not None:
             self.add(Row(plate.name, target.name, "golden", {}, {}, "FAIL",
                          f"{target.path(plate, self.ports)} is not what forma emits now "
@@ -105,15 +107,18 @@ class Checker:
         except FormaError as e:
             self.add(Row(plate.name, target.name, "validate", {}, {}, "FAIL", e.headline()))
             return False
-        self.add(Row(plate.name, target.name, "static", {}, {}, "ok", "golden text, validates"))
+        what = "specialised, validates" if self.options.specialised else "golden text, validates"
+        self.add(Row(plate.name, target.name, "static", {}, {}, "ok", what))
         return True
 
     def renders(self, plate: Plate, target: Target, limits: dict):
         tuples = plate.tuples()
         for i, values in enumerate(tuples):
             t = values.pop("u_t", 0.0) if "u_t" in values else 0.0
-            canon, _ = render.render_canonical(plate, values, render.CARD, t)
-            port, _ = target.render(plate, values, render.CARD, t)
+            values = self.specialised_values(plate, values)
+            canon, _ = render.render_canonical(plate, values, render.CARD, t,
+                                               off=self.options.off)
+            port, _ = target.render(plate, values, render.CARD, t, options=self.options)
             agreement = images.compare(canon, port)
             fails = agreement.failures(limits)
             note = ""
@@ -121,6 +126,15 @@ class Checker:
                 note = "; ".join(fails) + " — images in " + str(self.keep(plate, target, i, canon, port))
             self.add(Row(plate.name, target.name, f"#{i + 1}/{len(tuples)}", values,
                          agreement.as_dict(), "FAIL" if fails else "ok", note))
+
+    def specialised_values(self, plate: Plate, values: dict) -> dict:
+        """A baked param renders at its baked value: the port has no other."""
+        from transpile.backends.common import param_modes
+        if not self.options.specialised:
+            return values
+        modes = param_modes(plate, self.options, "live")
+        return {n: (self.options.bake.get(n, plate.param(n).default) if modes[n] == "baked" else v)
+                for n, v in values.items()}
 
     def keep(self, plate, target, i, canon, port) -> Path:
         """A failing render leaves canonical, port and diff images for a person to look at."""

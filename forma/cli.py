@@ -58,6 +58,26 @@ def parse_size(text: str) -> tuple[int, int]:
     raise FormaError(f"--size takes WIDTHxHEIGHT, not {text!r}")
 
 
+def port_options(args):
+    """--bake NAME=VALUE[,..] --live NAME[,..] --off FEATURE[,..] as Options."""
+    from transpile.backends.common import Options
+    bake = parse_values([x for b in (args.bake or []) for x in b.split(",") if x])
+    live = None
+    if args.live is not None:
+        live = frozenset(x for x in args.live.split(",") if x and x != "none")
+    off = frozenset(x for o in (args.off or []) for x in o.split(",") if x)
+    return Options(live=live, bake=bake, off=off)
+
+
+def add_port_options(p):
+    p.add_argument("--bake", action="append", metavar="NAME=VALUE[,..]",
+                   help="fold params into the code at these values")
+    p.add_argument("--live", metavar="NAME[,..]",
+                   help="the params that stay live (TD uniforms, Blink knobs); the rest are baked")
+    p.add_argument("--off", action="append", metavar="FEATURE[,..]",
+                   help="switch scene features off (removed from the code)")
+
+
 def targets(names: str):
     from harness.targets import TARGETS
     chosen = list(TARGETS) if names == "all" else names.split(",")
@@ -72,14 +92,19 @@ def targets(names: str):
 def cmd_port(args) -> int:
     """Emit every port of every plate; write them only when all of them validate."""
     from harness.images import _atomic
-    from transpile.backends.common import Options
+    options = port_options(args)
+    if options.specialised and args.ports == ROOT / "ports":
+        raise FormaError("a specialised port is not the committed one: give --out DIR")
     out = {}
     for path in plate_paths(args.plates):
         plate = load(path)
         for t in targets(args.target):
-            text = t.emit(plate, Options())
+            text = t.emit(plate, options)
             t.validate(text, str(t.path(plate, args.ports)))
             out[t.path(plate, args.ports)] = text
+            if args.explain:
+                from transpile.explain import explain
+                print("\n".join(explain(plate, t.name, options)))
     for path, text in out.items():
         if path.exists() and path.read_text(encoding="utf-8") == text:
             continue
@@ -141,7 +166,7 @@ def cmd_diff(args) -> int:
 def cmd_check(args) -> int:
     from forma.check import HEAD, Checker
     from harness import render
-    checker = Checker(Path(args.out), args.ports, quiet=args.json)
+    checker = Checker(Path(args.out), args.ports, quiet=args.json, options=port_options(args))
     if not args.json:
         print(f"device: {render.context().device.renderer}; {render.td_version()[1]}")
         print(HEAD)
@@ -194,7 +219,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("port", help="emit the ports of plates into ports/")
     p.add_argument("plates", nargs="*", help="plate names or paths (default: all in shaders/)")
     p.add_argument("--target", default="all", help="td, blink, nk (comma-separated), or all")
-    p.add_argument("--ports", type=Path, default=ports, help=argparse.SUPPRESS)
+    p.add_argument("--ports", "--out", type=Path, default=ports, dest="ports",
+                   help="where to write (required for a specialised port)")
+    p.add_argument("--explain", action="store_true", help="say what each port leaves out, and why")
+    add_port_options(p)
     p.set_defaults(fn=cmd_port)
 
     p = sub.add_parser("render", help="render a plate through one path to EXR + PNG")
@@ -220,6 +248,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="rows as JSON on stdout")
     p.add_argument("--out", default="check-out", help="where failing renders leave images")
     p.add_argument("--ports", type=Path, default=ports, help=argparse.SUPPRESS)
+    add_port_options(p)
     p.set_defaults(fn=cmd_check)
 
     p = sub.add_parser("kit", help="restamp shaders/kit/ into every plate")

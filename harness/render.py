@@ -26,10 +26,22 @@ def canonical_uniforms(plate: Plate, values: dict, size: tuple[int, int], t: flo
     return u
 
 
-def render_canonical(plate: Plate, values: dict, size=CARD, t: float = 0.0, repeat: int = 1):
-    """The canonical file unmodified, as #version 300 es."""
-    return context().render(ES_VERTEX, plate.source, size, canonical_uniforms(plate, values, size, t),
+def render_canonical(plate: Plate, values: dict, size=CARD, t: float = 0.0, repeat: int = 1,
+                     off=frozenset()):
+    """The canonical file unmodified, as #version 300 es; with features `off`, the
+    plate printed with those switched off (the reference for a port made without them)."""
+    source = plate.source if not off else canonical_without(plate, off)
+    return context().render(ES_VERTEX, source, size, canonical_uniforms(plate, values, size, t),
                             what=f"canonical source {plate.path.name}", repeat=repeat)
+
+
+def canonical_without(plate: Plate, off) -> str:
+    from transpile import ast as A
+    from transpile.passes import specialise
+    from transpile.passes.base import lowered_copy
+    from transpile.writer import Writer
+    names = {f.name: False for f in plate.features if f.key in off}
+    return Writer().unit(A.Unit(specialise.run(lowered_copy(plate.unit.decls), names)))
 
 
 def td_version() -> tuple[str, str]:
@@ -42,14 +54,16 @@ def td_version() -> tuple[str, str]:
             f"TD port compiled as GLSL {offered / 100:.2f}: the driver offers no 4.60")
 
 
-def render_td(port_text: str, size=CARD, t: float = 0.0, repeat: int = 1, what="TD port"):
-    """The TD port exactly as pasted, behind TouchDesigner's declarations."""
+def render_td(port_text: str, size=CARD, t: float = 0.0, repeat: int = 1, what="TD port",
+              uniforms: dict | None = None):
+    """The TD port exactly as pasted, behind TouchDesigner's declarations; `uniforms`
+    are its live params, as the Vectors page would set them."""
     version, _ = td_version()
     fragment = version + "\n" + td.DECLARED + port_text
     vertex = TD_VERTEX.format(version=version.split()[1])
-    uniforms = {"uTDOutputInfo.res": (1.0 / size[0], 1.0 / size[1], float(size[0]), float(size[1])),
-                "u_t": float(t)}
-    return context().render(vertex, fragment, size, uniforms, what=what, repeat=repeat)
+    values = {"uTDOutputInfo.res": (1.0 / size[0], 1.0 / size[1], float(size[0]), float(size[1])),
+              "u_t": float(t), **{k: float(v) for k, v in (uniforms or {}).items()}}
+    return context().render(vertex, fragment, size, values, what=what, repeat=repeat)
 
 
 def nonfinite(img: np.ndarray) -> int:

@@ -10,7 +10,7 @@ import numpy as np
 from transpile.backends import blink as blink_port
 from transpile.backends import td
 from transpile.backends.blink import nk
-from transpile.backends.common import Options, reachable, reads_time
+from transpile.backends.common import Options, param_modes, reachable, reads_time
 from transpile.plate import Plate
 
 from . import blink, render
@@ -34,18 +34,26 @@ class Target:
         return ports / f"{plate.name}{self.ext}"
 
 
-def _render_td(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, repeat: int = 1):
-    # TD params are consts, so a tuple is a port emitted at those values
-    text = td.emit(plate, Options(values=values))
-    return render.render_td(text, size, t, repeat, what=f"TD port of {plate.name}")
+def _render_td(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, repeat: int = 1,
+               options: Options | None = None):
+    # TD params are consts, so a tuple is a port emitted at those values; live ones are
+    # uniforms, set as the Vectors page would
+    options = options or Options()
+    opts = Options(values=values, live=options.live, bake=options.bake, off=options.off)
+    text = td.emit(plate, opts)
+    live = {p.name: values.get(p.name, p.default) for p in plate.params
+            if options.live is not None and p.name in options.live}
+    return render.render_td(text, size, t, repeat, what=f"TD port of {plate.name}", uniforms=live)
 
 
 def _render_blink(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, repeat: int = 1,
-                  double: bool = False):
+                  double: bool = False, options: Options | None = None):
     # Blink params are knobs: one compile of the port, then each tuple is knob values
-    text = blink_port.emit(plate, Options())
+    options = options or Options()
+    text = blink_port.emit(plate, options)
     binary = blink.compile_kernel(text, blink_port.kernel_name(plate), f"{plate.name}.blink", double)
-    knobs = dict(values)
+    modes = param_modes(plate, options, "live")
+    knobs = {n: v for n, v in values.items() if modes.get(n) == "live"}
     if reads_time(reachable(plate.unit)):
         knobs["u_t"] = t
     return blink.run_kernel_timed(binary, size, knobs, repeat)

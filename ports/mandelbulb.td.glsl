@@ -17,12 +17,15 @@ const vec3 u_pal_a = vec3(0.46, 0.1389, 0.1912);
 const vec3 u_pal_b = vec3(0.5, 0.151, 0.2078);
 const vec3 u_pal_c = vec3(1.0, 1.0, 1.0);
 const vec3 u_pal_d = vec3(0.0, 0.05, 0.1);
-const float p_power = 8.0;      // n — power of the triplex map · live 2 .. 12
-const float p_elev = 22.0;      // view elevation ° · live -75 .. 75
-const float p_az = 28.0;        // view azimuth ° · live -180 .. 180
-const float p_lightaz = -36.0;  // key light azimuth ° · live -180 .. 180
-const float p_iter = 12.0;      // iteration ceiling · live 4 .. 16
-const float p_steps = 160.0;    // march step budget · live 48 .. 192
+const float p_power = 8.0;          // n — power of the triplex map · live 2 .. 12
+const float p_elev = 22.0;          // view elevation ° · live -75 .. 75
+const float p_az = 28.0;            // view azimuth ° · live -180 .. 180
+const float p_lightaz = -36.0;      // key light azimuth ° · live -180 .. 180
+const float p_iter = 12.0;          // iteration ceiling · live 4 .. 16
+const float p_steps = 160.0;        // march step budget · live 48 .. 192
+const bool BULB_SHADOW = true;      // soft shadow toward the key (Hart 1996, sec. 5) · false switches it off
+const bool BULB_OBSCURANCE = true;  // ambient obscurance (Zhukov et al. 1998) · false switches it off
+const bool BULB_SPECULAR = true;    // halfway-vector specular (Blinn 1977) · false switches it off
 
 /* The order's ramp — the same cosine formulation the JS kit uses, so a
    plate keeps its classification colour in either language. */
@@ -180,19 +183,27 @@ vec3 plate(vec2 uv) {
                 float e = bulb_eps(th, pxa);
                 vec3 nm = bulb_normal(pos, 1.2 * e);
                 float ndl = max(0.0, dot(nm, key));
-                float sh = 0.0;
-                if (ndl > 0.0) sh = bulb_shadow(pos + nm * (3.0 * e), key, 3.0 * e, bound * 2.0);
+                // without the shadow the key reaches every point that faces it
+                float sh = 1.0;
+                if (BULB_SHADOW) {
+                    sh = 0.0;
+                    if (ndl > 0.0) sh = bulb_shadow(pos + nm * (3.0 * e), key, 3.0 * e, bound * 2.0);
+                }
                 float ndf = max(0.0, dot(nm, fil));
-                float ao = bulb_obscurance(pos, nm, e, 0.09 * bound);
-                vec3 hv = normalize(key - rd);
-                float spec = pow(max(0.0, dot(nm, hv)), 36.0) * ndl * sh;
+                // without the obscurance the ambient term is unoccluded
+                float ao = 1.0;
+                if (BULB_OBSCURANCE) ao = bulb_obscurance(pos, nm, e, 0.09 * bound);
                 // trap^(n-1)/2 is the closest approach measured on the escape
                 // criterion own scale, so the colouring means the same thing at
                 // every power rather than needing a window measured at one.
                 vec3 al = ramp(0.82 + 0.30 * clamp(pow(trap, n - 1.0) * 0.5, 0.0, 1.0));
                 col = al * (0.86 * ndl * sh + 0.18 * ndf)
-                    + al * vec3(0.4, 0.6, 1.0) * (0.25 * ao)
-                    + vec3(1.0) * (0.30 * spec);
+                    + al * vec3(0.4, 0.6, 1.0) * (0.25 * ao);
+                if (BULB_SPECULAR) {
+                    vec3 hv = normalize(key - rd);
+                    float spec = pow(max(0.0, dot(nm, hv)), 36.0) * ndl * sh;
+                    col += vec3(1.0) * (0.30 * spec);
+                }
             }
         }
     }

@@ -58,6 +58,12 @@ uniform float p_lightaz;  // {"LABEL": "key light azimuth °", "DEFAULT": -36, "
 uniform float p_iter;     // {"LABEL": "iteration ceiling", "DEFAULT": 12, "MIN": 4, "MAX": 16}
 uniform float p_steps;    // {"LABEL": "march step budget", "DEFAULT": 160, "MIN": 48, "MAX": 192}
 
+// Scene switches: each is on as the page runs it; a port can be made without one
+// (forma port --off NAME), which removes its code rather than multiplying it by zero.
+const bool BULB_SHADOW = true;      // {"FEATURE": "shadow", "LABEL": "soft shadow toward the key (Hart 1996, sec. 5)"}
+const bool BULB_OBSCURANCE = true;  // {"FEATURE": "obscurance", "LABEL": "ambient obscurance (Zhukov et al. 1998)"}
+const bool BULB_SPECULAR = true;    // {"FEATURE": "specular", "LABEL": "halfway-vector specular (Blinn 1977)"}
+
 // The same march, at the canvas own backing resolution and in one pass.
 // Every helper is bulb_ prefixed and nothing is declared at file scope, so
 // a composition of this plate with itself still links.
@@ -208,19 +214,27 @@ vec3 plate(vec2 uv){
                 float e = bulb_eps(th, pxa);
                 vec3 nm = bulb_normal(pos, 1.2 * e);
                 float ndl = max(0.0, dot(nm, key));
-                float sh = 0.0;
-                if (ndl > 0.0) sh = bulb_shadow(pos + nm * (3.0 * e), key, 3.0 * e, bound * 2.0);
+                // without the shadow the key reaches every point that faces it
+                float sh = 1.0;
+                if (BULB_SHADOW) {
+                    sh = 0.0;
+                    if (ndl > 0.0) sh = bulb_shadow(pos + nm * (3.0 * e), key, 3.0 * e, bound * 2.0);
+                }
                 float ndf = max(0.0, dot(nm, fil));
-                float ao = bulb_obscurance(pos, nm, e, 0.09 * bound);
-                vec3 hv = normalize(key - rd);
-                float spec = pow(max(0.0, dot(nm, hv)), 36.0) * ndl * sh;
+                // without the obscurance the ambient term is unoccluded
+                float ao = 1.0;
+                if (BULB_OBSCURANCE) ao = bulb_obscurance(pos, nm, e, 0.09 * bound);
                 // trap^(n-1)/2 is the closest approach measured on the escape
                 // criterion own scale, so the colouring means the same thing at
                 // every power rather than needing a window measured at one.
                 vec3 al = ramp(0.82 + 0.30 * clamp(pow(trap, n - 1.0) * 0.5, 0.0, 1.0));
                 col = al * (0.86 * ndl * sh + 0.18 * ndf)
-                    + al * vec3(0.4, 0.6, 1.0) * (0.25 * ao)
-                    + vec3(1.0) * (0.30 * spec);
+                    + al * vec3(0.4, 0.6, 1.0) * (0.25 * ao);
+                if (BULB_SPECULAR) {
+                    vec3 hv = normalize(key - rd);
+                    float spec = pow(max(0.0, dot(nm, hv)), 36.0) * ndl * sh;
+                    col += vec3(1.0) * (0.30 * spec);
+                }
             }
         }
     }

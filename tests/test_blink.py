@@ -12,7 +12,7 @@ from harness.targets import TARGETS
 from transpile import ast as A
 from transpile.backends import blink
 from transpile.backends.blink import nk
-from transpile.backends.common import reachable
+from transpile.backends.common import Options, prepare
 from transpile.errors import FormaError
 from transpile.passes import base, single_exit
 from transpile.plate import load_plate
@@ -69,7 +69,7 @@ def test_every_function_of_every_kernel_has_one_exit(path):
     """What the kernel is printed from: at most one return, and it is the last statement
     (exactly one for a function that returns a value)."""
     plate = load_plate(path)
-    decls, _ = blink.lower(plate, reachable(plate.unit))
+    decls, _ = blink.lower(prepare(plate, Options(), "live"))
     for fn in (d for d in decls if isinstance(d, A.FunctionDef) and d.body is not None):
         rets = [n for n in fn.body.walk() if isinstance(n, A.Return)]
         if fn.ret.name != "void":

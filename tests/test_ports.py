@@ -38,7 +38,8 @@ def test_header_says_how_to_paste(bulb):
 
 def test_params_are_consts_with_label_and_range(bulb):
     text = td.emit(bulb)
-    assert "const float p_power = 8.0;      // n — power of the triplex map · live 2 .. 12" in text
+    lines = [" ".join(l.split()) for l in text.splitlines()]
+    assert "const float p_power = 8.0; // n — power of the triplex map · live 2 .. 12" in lines
     assert "const float p_lightaz = -36.0;" in text
     baked = td.emit(bulb, Options(values={"p_power": 3.0}))
     assert "const float p_power = 3.0;" in baked
@@ -76,7 +77,7 @@ def test_port_is_indented(bulb):
     lines = td.emit(bulb).splitlines()
     assert "        for (int j = 0; j < 12; j++) {" in lines
     assert "                col = al * (0.86 * ndl * sh + 0.18 * ndf)" in lines
-    assert "                    + al * vec3(0.4, 0.6, 1.0) * (0.25 * ao)" in lines
+    assert "                    + al * vec3(0.4, 0.6, 1.0) * (0.25 * ao);" in lines
 
 
 def test_port_validates_and_a_broken_one_does_not(bulb):

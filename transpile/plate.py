@@ -49,6 +49,16 @@ class Param:
 
 
 @dataclass
+class Feature:
+    """A scene switch: a `const bool` the plate guards code with, on as the page runs."""
+    name: str          # the GLSL constant, e.g. BULB_SHADOW
+    key: str           # what `--off` takes, e.g. shadow
+    label: str
+    default: bool
+    decl: A.VarDecl = field(repr=False, default=None)
+
+
+@dataclass
 class Plate:
     path: Path
     source: str
@@ -57,6 +67,7 @@ class Plate:
     header: dict
     params: list
     kit_lines: list                     # [(first, last)] line ranges of the kit stamps
+    features: list = field(default_factory=list)
 
     @property
     def name(self) -> str:
@@ -258,6 +269,28 @@ def check_int_precision(unit: A.Unit):
                              "mediump in a GLSL ES 3.00 fragment shader)", pos=n.pos)
 
 
+FEATURE_KEYS = {"FEATURE", "LABEL"}
+
+
+def feature_of(d: A.VarDecl):
+    """A file-scope `const bool` whose trailing comment says {"FEATURE": ..., "LABEL": ...}."""
+    c = next((c for c in d.trailing if c.text.startswith("//")), None)
+    if c is None or not c.text[2:].strip().startswith("{"):
+        return None
+    meta = _json_in_comment(c, 2)
+    for key in meta:
+        if key not in FEATURE_KEYS:
+            raise FormaError(f"unknown feature key '{key}' (known: FEATURE, LABEL)",
+                             pos=_key_pos(c, key))
+    decl = d.declarators[0]
+    init = decl.init
+    if len(d.declarators) != 1 or not isinstance(init, A.Literal) or init.kind != "bool":
+        raise FormaError("a feature is one 'const bool NAME = true;' (or false)", pos=d.pos)
+    if not isinstance(meta.get("FEATURE"), str) or not isinstance(meta.get("LABEL"), str):
+        raise FormaError("a feature needs a FEATURE name and a LABEL", pos=c.pos)
+    return Feature(decl.name, meta["FEATURE"], meta["LABEL"], init.text == "true", d)
+
+
 def check_entry(unit: A.Unit):
     for d in unit.decls:
         if isinstance(d, A.FunctionDef) and d.name == "plate" and d.body is not None:
@@ -285,6 +318,10 @@ def load_plate(path: Path | str) -> Plate:
         for d in unit.decls:
             if isinstance(d, A.VarDecl) and "uniform" in d.quals and not plate.is_kit(d):
                 plate.params.append(param_of(d))
+            elif isinstance(d, A.VarDecl) and "const" in d.quals and d.type.name == "bool":
+                f = feature_of(d)
+                if f is not None:
+                    plate.features.append(f)
         names = {p.name for p in plate.params}
         for group in header.get("CHECK", {}).get("SWEEP", {}), header.get("CHECK", {}).get("JITTER", []):
             for n in group:

@@ -4,7 +4,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from typing import Optional
+
 from .. import ast as A
+from ..errors import FormaError
+from ..passes import specialise
+from ..passes.base import lowered_copy
 from ..passes.reach import Reach, reachable
 from ..plate import KIT_UNIFORMS, Plate
 from ..writer import Writer
@@ -12,9 +17,59 @@ from ..writer import Writer
 
 @dataclass
 class Options:
-    """Port-time choices. `values` bakes params at other values than the published
-    defaults (the check renders each tuple this way)."""
+    """Port-time choices.
+    values: params at other values than the published defaults, where a target writes
+            a value (TD consts, Blink knob defaults); the check renders tuples this way.
+    live:   the params that stay live (TD uniforms, Blink knobs); None is the target's
+            default (TD: none, each a const to edit; Blink: all, each a knob).
+    bake:   params folded into the code at these values (the rest, when `live` is set).
+    off:    features (scene switches) removed from the code."""
     values: dict = field(default_factory=dict)
+    live: Optional[frozenset] = None
+    bake: dict = field(default_factory=dict)
+    off: frozenset = frozenset()
+
+    @property
+    def specialised(self) -> bool:
+        return self.live is not None or bool(self.bake) or bool(self.off)
+
+
+@dataclass
+class Prepared:
+    """A plate's declarations as a port prints them: copied, specialised, reached."""
+    decls: list
+    reach: Reach
+    modes: dict        # param -> const | baked | live
+    baked: dict        # param or feature constant -> the value folded in
+    features: list     # the plate's features still in the code
+
+
+def param_modes(plate: Plate, options: Options, default: str) -> dict:
+    names = {p.name for p in plate.params}
+    for n in list(options.bake) + list(options.live or ()):
+        if n not in names:
+            raise FormaError(f"{plate.name} has no param '{n}' (params: {', '.join(sorted(names))})")
+    if options.live is not None:
+        return {n: "live" if n in options.live else "baked" for n in names}
+    return {n: "baked" if n in options.bake else default for n in names}
+
+
+def prepare(plate: Plate, options: Options, default_mode: str) -> Prepared:
+    """Copy the plate's declarations, fold in what is baked or switched off, and find
+    what plate() still reaches."""
+    keys = {f.key: f for f in plate.features}
+    for k in options.off:
+        if k not in keys:
+            raise FormaError(f"{plate.name} has no feature '{k}' (features: "
+                             f"{', '.join(sorted(keys)) or 'none'})")
+    modes = param_modes(plate, options, default_mode)
+    baked = {p.name: options.bake.get(p.name, options.values.get(p.name, p.default))
+             for p in plate.params if modes[p.name] == "baked"}
+    baked.update({keys[k].name: False for k in options.off})
+    decls = specialise.run(lowered_copy(plate.unit.decls), baked)
+    reach = reachable(A.Unit(decls))
+    features = [f for f in plate.features if f.key not in options.off and reach.has_symbol(f.name)]
+    return Prepared(decls, reach, modes, baked, features)
 
 
 def fmt_float(v: float) -> str:
@@ -56,12 +111,15 @@ def reads_time(reach: Reach) -> bool:
     return reach.has_symbol("u_t")
 
 
-def body_decls(plate: Plate, reach: Reach) -> list:
+def body_decls(prep: Prepared) -> list:
     """The declarations a port prints from the plate: everything reached except the
-    uniforms (a back end declares kit uniforms and params its own way) and main()."""
+    uniforms and features (a back end declares those its own way) and main()."""
     out = []
-    for d in plate.unit.decls:
-        if isinstance(d, A.VarDecl) and "uniform" in d.quals:
+    feature_names = {f.name for f in prep.features} | set(prep.baked)
+    reach = prep.reach
+    for d in prep.decls:
+        if isinstance(d, A.VarDecl) and ("uniform" in d.quals or any(
+                x.name in feature_names for x in d.declarators)):
             continue
         if isinstance(d, (A.Precision, A.Preproc)):
             continue
@@ -106,9 +164,19 @@ def reached_kit_uniforms(reach: Reach) -> list[str]:
     return [n for n in KIT_UNIFORMS if reach.has_symbol(n)]
 
 
-def reached_params(plate: Plate, reach: Reach) -> list:
-    return [p for p in plate.params if reach.has_symbol(p.name)]
+def reached_params(plate: Plate, reach: Reach, modes: dict | None = None, mode: str | None = None) -> list:
+    return [p for p in plate.params if reach.has_symbol(p.name)
+            and (mode is None or modes[p.name] == mode)]
 
 
-__all__ = ["Options", "PortWriter", "body_decls", "fmt_float", "fmt_range", "header_lines",
+def baked_line(prep: Prepared) -> list[str]:
+    """The header line that says what was folded in, so a reader knows the port's
+    values are not the live ones."""
+    if not prep.baked:
+        return []
+    parts = [f"{n} = {fmt_num(v) if not isinstance(v, bool) else 'off'}" for n, v in prep.baked.items()]
+    return ["Specialised: baked into the code (not adjustable here): " + ", ".join(parts) + "."]
+
+
+__all__ = ["Options", "Prepared", "PortWriter", "baked_line", "body_decls", "prepare", "fmt_float", "fmt_range", "header_lines",
            "kit_value", "reachable", "reached_kit_uniforms", "reached_params", "reads_time"]

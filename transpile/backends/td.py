@@ -9,8 +9,9 @@ from __future__ import annotations
 
 from ..parser import parse
 from ..plate import Plate
-from .common import (Options, PortWriter, body_decls, fmt_float, fmt_range, header_lines,
-                     kit_value, reachable, reached_kit_uniforms, reached_params, reads_time)
+from .common import (Options, PortWriter, baked_line, body_decls, fmt_float, fmt_range,
+                     header_lines, kit_value, prepare, reached_kit_uniforms, reached_params,
+                     reads_time)
 
 TABLE = {
     # TD inserts #version itself; a #version line in the DAT is an error (D).
@@ -64,20 +65,32 @@ def glsl_value(value) -> str:
     return fmt_float(value)
 
 
+HOW_LIVE = ("Live params are uniforms: give each a value on the GLSL TOP's Vectors page "
+            "(the setup script beside this file does it, with custom parameters).")
+
+
 def emit(plate: Plate, options: Options | None = None) -> str:
     options = options or Options()
-    reach = reachable(plate.unit)
+    prep = prepare(plate, options, "const")
+    reach = prep.reach
     timed = reads_time(reach)
+    live = reached_params(plate, reach, prep.modes, "live")
+    how = (HOW_TIMED if timed else HOW_STILL) + [HOW_CONSTS] + ([HOW_LIVE] if live else [])
     w = TDWriter()
-    for line in header_lines(plate, (HOW_TIMED if timed else HOW_STILL) + [HOW_CONSTS]):
+    for line in header_lines(plate, how + baked_line(prep)):
         w.emit(line)
     w.blank()
     declare_kit(w, plate, reach)
-    for p in reached_params(plate, reach):
+    for p in reached_params(plate, reach, prep.modes, "const"):
         value = options.values.get(p.name, p.default)
         text = str(int(value)) if p.type.name == "int" else fmt_float(value)
         w.emit_commented(f"const {p.type.name} {p.name} = {text};", "// " + fmt_range(p))
-    for d in body_decls(plate, reach):
+    for p in live:
+        w.emit_commented(f"uniform {p.type.name} {p.name};", "// " + fmt_range(p))
+    for f in prep.features:
+        w.emit_commented(f"const bool {f.name} = {'true' if f.default else 'false'};",
+                         f"// {f.label} · false switches it off")
+    for d in body_decls(prep):
         w.decl(d)
     w.blank()
     for d in parse(TABLE["entry"]).decls:

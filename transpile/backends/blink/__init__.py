@@ -12,8 +12,9 @@ from ... import ast as A
 from ...errors import FormaError
 from ...passes import base, builtins, rename, single_exit, split_decls, swizzle, uint
 from ...plate import Plate
-from ..common import (Options, body_decls, fmt_float, fmt_range, header_lines, kit_value,
-                      reachable, reached_kit_uniforms, reached_params, reads_time)
+from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
+                      header_lines, kit_value, prepare, reached_kit_uniforms, reached_params,
+                      reads_time)
 from . import table
 from .writer import BlinkWriter
 
@@ -48,9 +49,9 @@ def kernel_name(plate: Plate) -> str:
     return f"Forma_{plate.name}"
 
 
-def lower(plate: Plate, reach) -> tuple[list, set]:
-    """The reached declarations, copied and lowered for Blink; and the helpers used."""
-    decls = base.lowered_copy(body_decls(plate, reach))
+def lower(prep: Prepared) -> tuple[list, set]:
+    """The prepared declarations, lowered for Blink; and the helpers they use."""
+    decls = body_decls(prep)
     namer = base.Namer(decls)
     for p in (split_decls, swizzle, uint):
         decls = p.run(decls, namer)
@@ -86,18 +87,20 @@ def blink_value(value, ty: str) -> str:
 
 def emit(plate: Plate, options: Options | None = None) -> str:
     options = options or Options()
-    reach = reachable(plate.unit)
-    decls, used = lower(plate, reach)
+    prep = prepare(plate, options, "live")
+    reach = prep.reach
+    decls, used = lower(prep)
     timed = reads_time(reach)
     w = BlinkWriter()
-    for line in header_lines(plate, HOW + (HOW_TIMED if timed else HOW_STILL) + HOW_LOWERED):
+    how = HOW + (HOW_TIMED if timed else HOW_STILL) + baked_line(prep) + HOW_LOWERED
+    for line in header_lines(plate, how):
         w.emit(line)
     w.emit(f"kernel {kernel_name(plate)} : ImageComputationKernel<ePixelWise>")
     w.emit("{")
     w.depth = 1
     w.emit("Image<eWrite> dst;")
-    knobs(w, plate, reach, options, timed)
-    locals_(w, plate, reach, decls)
+    knobs(w, plate, prep, options, timed)
+    locals_(w, plate, prep, decls)
     helpers(w, used)
     for d in decls:
         if isinstance(d, A.FunctionDef):
@@ -110,12 +113,12 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     return w.text()
 
 
-def knobs(w, plate, reach, options, timed):
+def knobs(w, plate, prep, options, timed):
     w.blank()
     w.depth = 0
     w.emit("param:")
     w.depth = 1
-    params = reached_params(plate, reach)
+    params = reached_params(plate, prep.reach, prep.modes, "live")
     if timed:
         w.emit_commented("float u_t;", "// seconds; 0 is the still frame")
     for p in params:
@@ -132,11 +135,11 @@ def knobs(w, plate, reach, options, timed):
     w.emit("}")
 
 
-def locals_(w, plate, reach, decls):
-    """u_res, phase, palette and the plate's file-scope constants: set in init(),
-    since a default value cannot call maths (F 15.1)."""
+def locals_(w, plate, prep, decls):
+    """u_res, phase, palette, features and the plate's file-scope constants: set in
+    init(), since a default value cannot call maths (F 15.1)."""
     # process() samples pixel centres with u_res, whether plate() reads it or not
-    kit = ["u_res"] + [n for n in reached_kit_uniforms(reach) if n not in ("u_t", "u_res")]
+    kit = ["u_res"] + [n for n in reached_kit_uniforms(prep.reach) if n not in ("u_t", "u_res")]
     consts = [d for d in decls if isinstance(d, A.VarDecl)]
     w.blank()
     w.depth = 0
@@ -148,6 +151,8 @@ def locals_(w, plate, reach, decls):
     for d in consts:
         for x in d.declarators:
             w.emit(f"{w.type_spec(d.type)} {x.name};")
+    for f in prep.features:
+        w.emit(f"bool {f.name};")
     w.blank()
     w.emit("void init() {")
     w.depth = 2
@@ -165,6 +170,9 @@ def locals_(w, plate, reach, decls):
         w.lead(d)
         for x in d.declarators:
             w.emit_wrapped(w.with_trailing(f"{x.name} = {w.expr(x.init)};", d))
+    for f in prep.features:
+        w.emit_commented(f"{f.name} = {'true' if f.default else 'false'};",
+                         f"// {f.label} · false switches it off")
     w.depth = 1
     w.emit("}")
 

@@ -7,7 +7,7 @@ whole: backslash, quote, brackets, dollar and braces escaped, newlines as \\n.
 from __future__ import annotations
 
 from ...plate import Plate
-from ..common import Options, fmt_num, reachable, reached_params, reads_time
+from ..common import Options, fmt_num, prepare, reached_params, reads_time
 
 # Knobs seen in real .nk files (greenvfx/BlinkScripts STMap.nk; TomMinor sdf_test.nk):
 # knob names are <KernelName>_<param>. `recompileCount 1` has Nuke compile the kernel
@@ -27,7 +27,8 @@ def tcl_quote(text: str) -> str:
 def emit(plate: Plate, kernel_text: str, options: Options | None = None) -> str:
     options = options or Options()
     name = f"Forma_{plate.name}"
-    reach = reachable(plate.unit)
+    prep = prepare(plate, options, "live")
+    reach = prep.reach
     lines = [f"# FORMA — PL. {plate.number} · {plate.title} — paste into Nuke's node graph",
              "BlinkScript {"]
     for k, v in NODE_KNOBS:
@@ -37,7 +38,7 @@ def emit(plate: Plate, kernel_text: str, options: Options | None = None) -> str:
         lines.append(f" {k} {v}")
     if reads_time(reach):
         lines.append(f" {name}_u_t {{{{frame/24}}}}")
-    for p in reached_params(plate, reach):
+    for p in reached_params(plate, reach, prep.modes, "live"):
         lines.append(f" {name}_{p.name} {fmt_num(options.values.get(p.name, p.default))}")
     lines += [f" name {name}", "}", ""]
     return "\n".join(lines)
