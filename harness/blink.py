@@ -18,8 +18,9 @@ import numpy as np
 
 from transpile.errors import FormaError, Pos
 
+from . import cache
+
 HERE = Path(__file__).resolve().parent / "blink"
-CACHE = Path(os.environ.get("FORMA_CACHE", Path(__file__).resolve().parent.parent / ".cache"))
 # -fwrapv: Blink's signed arithmetic is assumed to wrap, as a uint32 hash needs
 FLAGS = ["-std=c++17", "-O2", "-fwrapv", "-pthread", "-w"]
 
@@ -47,10 +48,13 @@ def compile_kernel(kernel_text: str, kernel_name: str, file: str, double: bool =
     tu = translation_unit(kernel_text, file)
     cmd = compiler() + FLAGS + [f"-DFORMA_KERNEL={kernel_name}"] + (
         ["-DFORMA_BLINK_DOUBLE"] if double else [])
-    key = hashlib.sha256("\0".join([tu, *cmd, _compiler_version(cmd[0])]).encode()).hexdigest()
-    binary = CACHE / "blink" / key[:24]
+    # the file name only labels diagnostics, and a failed compile caches nothing
+    key = hashlib.sha256("\0".join([translation_unit(kernel_text, "port"), *cmd,
+                                    _compiler_version(cmd[0])]).encode()).hexdigest()
+    binary = cache.cache_dir() / "blink" / key[:24]
     if binary.exists():
         return binary
+    cache.COUNT["compiles"] += 1
     binary.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "kernel.cpp"
@@ -84,7 +88,12 @@ def compile_error(stderr: str, file: str, text: str) -> FormaError:
 
 
 def run_kernel(binary: Path, size: tuple[int, int], knobs: dict) -> np.ndarray:
-    """Render; the image comes back top row first (Nuke's rows run bottom-up)."""
+    """Render (or recall the same render); top row first (Nuke's rows run bottom-up)."""
+    parts = ["blink", binary.name, list(size), sorted((k, float(v)) for k, v in knobs.items())]
+    return cache.image(parts, lambda: _run(binary, size, knobs))
+
+
+def _run(binary: Path, size: tuple[int, int], knobs: dict) -> np.ndarray:
     w, h = size
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out.raw"
@@ -100,9 +109,11 @@ def run_kernel_timed(binary: Path, size: tuple[int, int], knobs: dict, repeat: i
     """Render `repeat` times: the last image and each run's seconds (the process
     included: Nuke's own overhead is not emulated, so these are upper bounds)."""
     import time
+    if repeat == 1:
+        return run_kernel(binary, size, knobs), []
     times, img = [], None
     for _ in range(repeat):
         t0 = time.perf_counter()
-        img = run_kernel(binary, size, knobs)
+        img = _run(binary, size, knobs)
         times.append(time.perf_counter() - t0)
     return img, times

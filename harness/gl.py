@@ -13,6 +13,8 @@ import numpy as np
 
 from transpile.errors import FormaError
 
+from . import cache
+
 ES_VERTEX = """#version 300 es
 in vec2 a_pos;
 void main(){ gl_Position = vec4(a_pos, 0.0, 1.0); }
@@ -62,7 +64,16 @@ class GL:
 
     def render(self, vertex: str, fragment: str, size: tuple[int, int], uniforms: dict,
                what: str = "shader", repeat: int = 1) -> tuple[np.ndarray, list[float]]:
-        """Render `repeat` times; the image of the last and each frame's seconds."""
+        """Render `repeat` times; the image of the last and each frame's seconds. A single
+        render comes from the cache when the same thing was drawn before."""
+        if repeat == 1:
+            parts = ["gl", self.device.renderer, vertex, fragment, list(size),
+                     sorted((k, v) for k, v in uniforms.items())]
+            img = cache.image(parts, lambda: self.draw(vertex, fragment, size, uniforms, what, 1)[0])
+            return img, []
+        return self.draw(vertex, fragment, size, uniforms, what, repeat)
+
+    def draw(self, vertex, fragment, size, uniforms, what, repeat):
         prog = self.program(vertex, fragment, what)
         for name, value in uniforms.items():
             if name in prog:

@@ -8,7 +8,7 @@ from typing import Callable
 import numpy as np
 
 from transpile.backends import blink as blink_port
-from transpile.backends import td
+from transpile.backends import td, td_setup
 from transpile.backends.blink import nk
 from transpile.backends.common import Options, param_modes, reachable, reads_time
 from transpile.plate import Plate
@@ -65,6 +65,8 @@ def _emit_nk(plate: Plate, options: Options) -> str:
 
 TARGETS: dict[str, Target] = {
     "td": Target("td", "TouchDesigner GLSL TOP", ".td.glsl", td.emit, td.validate, _render_td),
+    "tdsetup": Target("tdsetup", "TouchDesigner setup script", ".td.py", td_setup.emit,
+                      td_setup.validate, None),
     "blink": Target("blink", "Nuke BlinkScript kernel", ".blink", blink_port.emit,
                     blink_port.validate, _render_blink),
     "nk": Target("nk", "Nuke BlinkScript node", ".nk", _emit_nk, nk.validate, None),

@@ -42,6 +42,7 @@ class Prepared:
     modes: dict        # param -> const | baked | live
     baked: dict        # param or feature constant -> the value folded in
     features: list     # the plate's features still in the code
+    off: list = field(default_factory=list)  # the features switched off, by key
 
 
 def param_modes(plate: Plate, options: Options, default: str) -> dict:
@@ -69,7 +70,7 @@ def prepare(plate: Plate, options: Options, default_mode: str) -> Prepared:
     decls = specialise.run(lowered_copy(plate.unit.decls), baked)
     reach = reachable(A.Unit(decls))
     features = [f for f in plate.features if f.key not in options.off and reach.has_symbol(f.name)]
-    return Prepared(decls, reach, modes, baked, features)
+    return Prepared(decls, reach, modes, baked, features, sorted(options.off))
 
 
 def fmt_float(v: float) -> str:
@@ -172,10 +173,13 @@ def reached_params(plate: Plate, reach: Reach, modes: dict | None = None, mode: 
 def baked_line(prep: Prepared) -> list[str]:
     """The header line that says what was folded in, so a reader knows the port's
     values are not the live ones."""
-    if not prep.baked:
-        return []
-    parts = [f"{n} = {fmt_num(v) if not isinstance(v, bool) else 'off'}" for n, v in prep.baked.items()]
-    return ["Specialised: baked into the code (not adjustable here): " + ", ".join(parts) + "."]
+    params = [f"{n} = {fmt_num(v)}" for n, v in prep.baked.items() if not isinstance(v, bool)]
+    out = []
+    if params:
+        out.append("Specialised: baked into the code (not adjustable here): " + ", ".join(params) + ".")
+    if prep.off:
+        out.append("Switched off, its code removed: " + ", ".join(prep.off) + ".")
+    return out
 
 
 __all__ = ["Options", "Prepared", "PortWriter", "baked_line", "body_decls", "prepare", "fmt_float", "fmt_range", "header_lines",

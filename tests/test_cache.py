@@ -1,0 +1,61 @@
+"""No work done twice: a warm check renders and compiles nothing; a change re-renders
+exactly what it affects. Counted, not timed."""
+from __future__ import annotations
+
+from conftest import ROOT
+
+from forma.check import Checker
+from harness import cache
+from harness.targets import TARGETS
+from transpile.backends.common import Options
+from transpile.plate import load_plate
+
+
+def check(plates, ports, tmp_path):
+    before = dict(cache.COUNT)
+    checker = Checker(tmp_path / "out", ports=ports, quiet=True)
+    for p in plates:
+        checker.plate(p, list(TARGETS.values()))
+    assert checker.report.ok
+    return {k: cache.COUNT[k] - before[k] for k in before}
+
+
+def write_ports(plate, ports):
+    ports.mkdir(exist_ok=True)
+    for t in TARGETS.values():
+        t.path(plate, ports).write_text(t.emit(plate, Options()), encoding="utf-8")
+
+
+def test_warm_check_renders_nothing_and_a_change_renders_what_it_affects(tmp_path, monkeypatch):
+    monkeypatch.setenv("FORMA_CACHE", str(tmp_path / "cache"))
+    ports = tmp_path / "ports"
+    src = (ROOT / "tests" / "plates" / "early_returns.glsl").read_text(encoding="utf-8")
+    a_path, b_path = tmp_path / "a.glsl", tmp_path / "b.glsl"
+    a_path.write_text(src, encoding="utf-8")
+    b_path.write_text(src.replace("vec3(m * 0.5, classify(uv.x), 0.2)",
+                                  "vec3(m * 0.5, classify(uv.x), 0.3)"), encoding="utf-8")
+    a, b = load_plate(a_path), load_plate(b_path)
+    write_ports(a, ports)
+    write_ports(b, ports)
+    n = len(a.tuples())
+    cold = check([a, b], ports, tmp_path)
+    assert cold == {"renders": 2 * 3 * n, "compiles": 2}  # canonical, TD, Blink; 2 kernels
+    assert check([a, b], ports, tmp_path) == {"renders": 0, "compiles": 0}
+    # change b's plate: b renders again on every path, a renders nothing
+    b_path.write_text(b_path.read_text(encoding="utf-8").replace("0.3)", "0.35)"), encoding="utf-8")
+    b = load_plate(b_path)
+    write_ports(b, ports)
+    assert check([a, b], ports, tmp_path) == {"renders": 3 * n, "compiles": 1}
+    # a change to the harness invalidates every render
+    monkeypatch.setattr(cache, "harness_version", lambda: "another harness")
+    assert check([a, b], ports, tmp_path)["renders"] == 2 * 3 * n
+
+
+def test_a_transpiler_change_that_keeps_the_text_renders_nothing(tmp_path, monkeypatch):
+    """The key is what was drawn: a port whose text did not change needs no render."""
+    monkeypatch.setenv("FORMA_CACHE", str(tmp_path / "cache"))
+    ports = tmp_path / "ports"
+    plate = load_plate(ROOT / "tests" / "plates" / "swizzles.glsl")
+    write_ports(plate, ports)
+    check([plate], ports, tmp_path)
+    assert check([plate], ports, tmp_path)["renders"] == 0
