@@ -186,6 +186,31 @@ def cmd_check(args) -> int:
     return 0 if checker.report.ok else 1
 
 
+def cmd_bench(args) -> int:
+    """Frame cost per path (medians after a warm-up), and with --compare what each
+    specialisation and scene switch buys on every path and changes in the image."""
+    from harness import bench
+    plate = load(plate_paths([args.plate])[0])
+    sizes = ["card"] if args.quick else args.sizes.split(",")
+    warmup, repeat = (1, 3) if args.quick else (args.warmup, args.repeat)
+    for s in sizes:
+        if s not in bench.SIZES:
+            raise FormaError(f"unknown size '{s}' (card, drawer)")
+    print(f"device: {bench.device()}")
+    print(f"{plate.name}: median of {repeat} frames after {warmup} warm-up; Blink times include "
+          "starting the runner process")
+    timings = bench.run(plate, sizes, ["canonical", "td", "blink"], warmup, repeat, args.compare,
+                        progress=lambda m: print(f"  … {m}", file=sys.stderr, flush=True))
+    print("\n".join(bench.table(timings)))
+    if args.json:
+        from harness.images import _atomic
+        rows = [{"variant": t.variant, "path": t.path, "size": t.size, "median_ms": t.median_ms,
+                 "frames": t.frames} for t in timings]
+        doc = json.dumps({"device": bench.device(), "plate": plate.name, "timings": rows}, indent=2)
+        _atomic(Path(args.json), lambda tmp: Path(tmp).write_text(doc, encoding="utf-8"))
+    return 0
+
+
 def cmd_kit(args) -> int:
     """Restamp shaders/kit/*.glsl into every plate, between its @kit markers."""
     from harness.images import _atomic
@@ -250,6 +275,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--ports", type=Path, default=ports, help=argparse.SUPPRESS)
     add_port_options(p)
     p.set_defaults(fn=cmd_check)
+
+    p = sub.add_parser("bench", help="frame cost per render path; --compare: what specialising buys")
+    p.add_argument("plate")
+    p.add_argument("--sizes", default="card,drawer", help="card (318x256), drawer (890x593)")
+    p.add_argument("--warmup", type=int, default=1)
+    p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--quick", action="store_true", help="the card only, 3 frames")
+    p.add_argument("--compare", action="store_true",
+                   help="also fully baked ports, and each scene switch off")
+    p.add_argument("--json", help="write the timings here")
+    p.set_defaults(fn=cmd_bench)
 
     p = sub.add_parser("kit", help="restamp shaders/kit/ into every plate")
     p.add_argument("plates", nargs="*")
