@@ -161,6 +161,18 @@ def kit_value(plate: Plate, name: str):
             "u_pal_c": pal["C"], "u_pal_d": pal["D"]}[name]
 
 
+def kit_constants(plate: Plate, names: list[str]) -> list[tuple]:
+    """(note before, name, value, trailing note) for each kit uniform a target writes as
+    a value: the grid phase and the palette of the plate's order."""
+    out = []
+    if "u_phase" in names:
+        out.append((None, "u_phase", plate.header["PHASE"], "// this plate's own grid phase, 0..1"))
+    pal = [n for n in names if n.startswith("u_pal_")]
+    for i, n in enumerate(pal):
+        out.append(("// " + plate.palette()["NOTE"] if i == 0 else None, n, kit_value(plate, n), None))
+    return out
+
+
 def reached_kit_uniforms(reach: Reach) -> list[str]:
     return [n for n in KIT_UNIFORMS if reach.has_symbol(n)]
 

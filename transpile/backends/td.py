@@ -10,8 +10,8 @@ from __future__ import annotations
 from ..parser import parse
 from ..plate import Plate
 from .common import (Options, PortWriter, baked_line, body_decls, fmt_float, fmt_range,
-                     header_lines, kit_value, prepare, reached_kit_uniforms, reached_params,
-                     reads_time)
+                     header_lines, kit_constants, prepare, reached_kit_uniforms,
+                     reached_params, reads_time)
 
 TABLE = {
     # TD inserts #version itself; a #version line in the DAT is an error (D).
@@ -104,14 +104,12 @@ def declare_kit(w: TDWriter, plate: Plate, reach):
         w.emit(TABLE["u_res"])
     if "u_t" in kit:
         w.emit_commented(*TABLE["u_t"])
-    if "u_phase" in kit:
-        w.emit_commented(f"const float u_phase = {fmt_float(plate.header['PHASE'])};",
-                         "// this plate's own grid phase, 0..1")
-    pal = [n for n in kit if n.startswith("u_pal_")]
-    if pal:
-        w.emit("// " + plate.palette()["NOTE"])
-    for n in pal:
-        w.emit(f"const vec3 {n} = {glsl_value(kit_value(plate, n))};")
+    for note, name, value, trail in kit_constants(plate, kit):
+        if note:
+            w.emit(note)
+        kind = "vec3" if isinstance(value, list) else "float"
+        line = f"const {kind} {name} = {glsl_value(value)};"
+        w.emit_commented(line, trail) if trail else w.emit(line)
 
 
 def validate(text: str, file: str) -> None:

@@ -219,5 +219,12 @@ class Rewriter:
     target = "Blink"
 
 
+def note(text: str):
+    """A comment a pass adds, so a reader of the port knows why the code looks so."""
+    from ..errors import Pos
+    from ..lexer import Comment
+    return Comment("// " + text, Pos(0, 1), True, False)
+
+
 def copy_expr(e: A.Expr) -> A.Expr:
     return copy.deepcopy(e)

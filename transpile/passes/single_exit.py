@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from .. import ast as A
 from ..types import BOOL, INT, Type
-from .base import Namer, decl_stmt, ident
+from .base import Namer, decl_stmt, ident, note
 
 
 def returns(node) -> list:
@@ -102,20 +102,14 @@ class Exit:
         loop = A.For(decl_stmt(self.once, INT, lit("int", "0", INT)),
                      A.Binary("<", i, lit("int", "1", INT), ty=BOOL),
                      A.Postfix("++", ident(self.once, INT), ty=INT), loop_body)
-        loop.comments = [_note(self)]
+        loop.comments = [note("single exit: the loop that runs once (Blink drops a conditional "
+                              "early return)")]
         head = []
         if self.result is not None:
             head.append(decl_stmt(self.result, self.ret_type, None))
         head.append(decl_stmt(self.flag, BOOL, lit("bool", "false", BOOL)))
         tail = A.Return(ident(self.result, self.ret_type) if self.result else None)
         fn.body = A.Block(head + [loop, tail], pos=body.pos)
-
-
-def _note(exit_: Exit):
-    from ..lexer import Comment
-    from ..errors import Pos
-    return Comment("// single exit: the loop that runs once (Blink drops a conditional "
-                   "early return)", Pos(0, 1), True, False)
 
 
 def run(decls: list, namer: Namer) -> list:

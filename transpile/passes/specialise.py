@@ -21,6 +21,7 @@ import numpy as np
 from .. import ast as A
 from ..typecheck import int_literal_value
 from ..types import BOOL, FLOAT, INT, Type
+from .base import note
 
 
 def literal(value, ty: Type, pos=None) -> A.Expr:
@@ -216,11 +217,8 @@ class Specialise:
         stop = math.ceil(float(k)) if c.op == ">=" else math.floor(float(k)) + 1
         n = max(0, min(int(loop.cond.right.text), stop))
         loop.cond.right = A.Literal("int", str(n), ty=INT, const=True)
-        from ..errors import Pos
-        from ..lexer import Comment
-        loop.comments = loop.comments + [Comment(
-            f"// specialised: the bound is baked at {n} (the loop left at float(i) {c.op} "
-            f"{float(k):g})", Pos(0, 1), True, False)]
+        loop.comments = loop.comments + [note(
+            f"specialised: the bound is baked at {n} (the loop left at float(i) {c.op} {float(k):g})")]
         rest = body.stmts[1:]
         if rest:
             rest[0].comments = first.comments + rest[0].comments

@@ -13,8 +13,8 @@ from ...errors import FormaError
 from ...passes import base, builtins, rename, single_exit, split_decls, swizzle, uint
 from ...plate import Plate
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
-                      header_lines, kit_value, prepare, reached_kit_uniforms, reached_params,
-                      reads_time)
+                      header_lines, kit_constants, prepare, reached_kit_uniforms,
+                      reached_params, reads_time)
 from . import table
 from .writer import BlinkWriter
 
@@ -158,14 +158,11 @@ def locals_(w, plate, prep, decls):
     w.depth = 2
     if "u_res" in kit:
         w.emit("u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));")
-    if "u_phase" in kit:
-        w.emit_commented(f"u_phase = {blink_value(plate.header['PHASE'], 'float')};",
-                         "// this plate's own grid phase, 0..1")
-    pal = [n for n in kit if n.startswith("u_pal_")]
-    if pal:
-        w.emit("// " + plate.palette()["NOTE"])
-    for n in pal:
-        w.emit(f"{n} = {blink_value(kit_value(plate, n), 'float3')};")
+    for note, name, value, trail in kit_constants(plate, kit):
+        if note:
+            w.emit(note)
+        line = f"{name} = {blink_value(value, 'float')};"
+        w.emit_commented(line, trail) if trail else w.emit(line)
     for d in consts:
         w.lead(d)
         for x in d.declarators:
