@@ -33,7 +33,7 @@ HEADER_REQUIRED = {"FORMA": int, "PLATE": int, "TITLE": str, "CREDIT": str, "FOR
                    "PALETTE": str, "PHASE": (int, float)}
 HEADER_OPTIONAL = {"ORDER": str, "SOURCE": str, "STANDING": str, "CHECK": dict,
                    "THRESHOLDS": dict}
-CHECK_KEYS = {"SWEEP", "DRAWS", "SEED", "JITTER"}
+CHECK_KEYS = {"SWEEP", "DRAWS", "SEED", "JITTER", "ENDS", "TIMES"}
 PARAM_TYPES = {"float", "int"}
 
 
@@ -98,20 +98,29 @@ class Plate:
         return load_palettes()[self.header["PALETTE"]]
 
     def tuples(self) -> list[dict]:
-        """The parameter tuples a check renders: the sweep at the published constants,
-        then seeded draws of the jittered params across their live ranges."""
+        """The parameter tuples a check renders: the published constants (or a SWEEP of
+        one param at them), then seeded DRAWS of the JITTER params across their live
+        ranges — with ENDS, the first two draws put every param at its MIN, then its MAX.
+        With TIMES, tuple i is rendered at u_t = TIMES[i % len(TIMES)]."""
         spec = self.header.get("CHECK", {})
         out = [self.defaults()]
         for name, values in spec.get("SWEEP", {}).items():
             out = [dict(self.defaults(), **{name: float(v)}) for v in values]
         rng = random.Random(spec.get("SEED", self.number))
         jitter = spec.get("JITTER", [p.name for p in self.params])
-        for _ in range(spec.get("DRAWS", 0)):
+        for i in range(spec.get("DRAWS", 0)):
             t = self.defaults()
             for name in jitter:
                 p = self.param(name)
-                t[name] = round(rng.uniform(p.min, p.max), 2)
+                if spec.get("ENDS") and i < 2:
+                    t[name] = p.min if i == 0 else p.max
+                else:
+                    t[name] = round(rng.uniform(p.min, p.max), 2)
             out.append(t)
+        times = spec.get("TIMES")
+        if times:
+            for i, t in enumerate(out):
+                t["u_t"] = float(times[i % len(times)])
         return out
 
 
