@@ -8,7 +8,7 @@ import pytest
 from transpile.backends.blink import table
 from transpile.errors import FormaError
 from transpile.parser import parse
-from transpile.passes import base, builtins, rename, single_exit, split_decls, swizzle, uint
+from transpile.passes import base, builtins, order, rename, single_exit, split_decls, swizzle, uint
 from transpile.typecheck import check
 from transpile.writer import Writer
 
@@ -219,3 +219,19 @@ def test_rename_reserved_names_consistently():
     assert "float lerp_(float new_, float local_) { return new_ + local_; }" in text
     assert "float kernel__ = lerp_(1.0, 2.0);" in text  # kernel_ was taken
     assert "return kernel__ + kernel_;" in text
+
+
+def test_order_of_evaluation_is_fixed_where_cpp_leaves_it_open():
+    """GLSL evaluates arguments left to right; C++ does not say (g++ goes right to left)."""
+    out = lowered("""
+    float next(inout float s) { s = s * 3.0 + 1.0; return s; }
+    vec2 f(float s) {
+        vec2 a = vec2(next(s), next(s));
+        float b = next(s) - next(s);
+        return vec2(next(s), s) + vec2(u);
+    }""", order.run)
+    lines = [l.strip() for l in out.split("vec2 f(float s) {\n")[1].splitlines()]
+    assert lines[:3] == ["float forma_arg0 = next(s);", "float forma_arg1 = next(s);",
+                         "vec2 a = vec2(forma_arg0, forma_arg1);"]
+    assert lines[3:5] == ["float forma_arg2 = next(s);", "float b = forma_arg2 - next(s);"]
+    assert lines[5] == "return vec2(next(s), s) + vec2(u);"  # one effect: nothing to order

@@ -1,7 +1,8 @@
 """Nuke BlinkScript back end: a kernel to paste into a BlinkScript node.
 
 The plate's reached declarations are copied and lowered by passes, each doing one
-thing (transpile/passes/): split declarations, expand swizzles and constructors, carry
+thing (transpile/passes/): split declarations, fix the order of evaluation C++ leaves
+open, expand swizzles and constructors, carry
 uint as int, map builtins to Blink's or to forma_ helpers, single exit, rename. Then
 the kernel is laid out as the published port is: knobs (`param:`), locals set in
 init(), the helpers the port uses, the plate's functions, process().
@@ -10,7 +11,7 @@ from __future__ import annotations
 
 from ... import ast as A
 from ...errors import FormaError
-from ...passes import base, builtins, rename, single_exit, split_decls, swizzle, uint
+from ...passes import base, builtins, order, rename, single_exit, split_decls, swizzle, uint
 from ...plate import Plate
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_kit_uniforms,
@@ -53,7 +54,7 @@ def lower(prep: Prepared) -> tuple[list, set]:
     """The prepared declarations, lowered for Blink; and the helpers they use."""
     decls = body_decls(prep)
     namer = base.Namer(decls)
-    for p in (split_decls, swizzle, uint):
+    for p in (split_decls, order, swizzle, uint):
         decls = p.run(decls, namer)
     used = builtins.run(decls, table, "Blink")
     decls = single_exit.run(decls, namer)
