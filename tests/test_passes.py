@@ -230,8 +230,16 @@ def test_order_of_evaluation_is_fixed_where_cpp_leaves_it_open():
         float b = next(s) - next(s);
         return vec2(next(s), s) + vec2(u);
     }""", order.run)
+    assert "vec2(1.0, next(s))" in lowered("""
+    float next(inout float s) { s += 1.0; return s; }
+    vec2 g(float s) { return vec2(1.0, next(s)); }""", order.run)  # a constant cannot care
+    # a variable only ever written (out, never read) cannot make the order matter
+    kept = lowered("""
+    float de(vec3 p, out float t) { t = p.x; return length(p); }
+    float g(vec3 p) { float tr; return de(p + 1.0, tr) - de(p - 1.0, tr); }""", order.run)
+    assert "return de(p + 1.0, tr) - de(p - 1.0, tr);" in kept
     lines = [l.strip() for l in out.split("vec2 f(float s) {\n")[1].splitlines()]
-    assert lines[:3] == ["float forma_arg0 = next(s);", "float forma_arg1 = next(s);",
-                         "vec2 a = vec2(forma_arg0, forma_arg1);"]
-    assert lines[3:5] == ["float forma_arg2 = next(s);", "float b = forma_arg2 - next(s);"]
-    assert lines[5] == "return vec2(next(s), s) + vec2(u);"  # one effect: nothing to order
+    assert lines[:2] == ["float forma_arg0 = next(s);", "vec2 a = vec2(forma_arg0, next(s));"]
+    assert lines[2:4] == ["float forma_arg1 = next(s);", "float b = forma_arg1 - next(s);"]
+    # one effect, but s is read after it in GLSL: the effect goes first
+    assert lines[4:6] == ["float forma_arg2 = next(s);", "return vec2(forma_arg2, s) + vec2(u);"]

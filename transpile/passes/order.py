@@ -4,8 +4,11 @@ GLSL evaluates a call's arguments from left to right (GLSL ES 3.00, 6.1.1) and a
 operator's left operand first; C++ leaves both unspecified, and g++ evaluates
 arguments right to left. So `vec2(next(s), next(s))`, with `next` advancing `s`
 through an inout parameter, swaps its components in a Blink kernel (found by the Gabor
-plate). Where two operands of one call or operator have side effects, every operand up
-to the last such one is evaluated into a temporary first, in GLSL's order.
+plate). Where the operands of one call or operator interact — one writes a variable
+that another reads or writes — every operand but the last is evaluated into a
+temporary first, in GLSL's order. A variable the function only ever writes (the
+plate's `float tr;` passed to `out` parameters and never read) cannot make the order
+matter, so `de(p + e, tr) - de(p - e, tr)` stays as written.
 """
 from __future__ import annotations
 
@@ -14,35 +17,74 @@ from ..typecheck import FunctionInfo
 from .base import Rewriter
 
 
-def has_effects(e: A.Expr) -> bool:
+def root(e):
+    while isinstance(e, (A.Member, A.Index, A.Paren)):
+        e = e.inner if isinstance(e, A.Paren) else e.base
+    return e.sym if isinstance(e, A.Ident) else None
+
+
+def effects(e: A.Expr) -> tuple[set, set]:
+    """(written, read) variables of an expression, by symbol identity."""
+    written, read = set(), set()
     for n in e.walk():
-        if isinstance(n, A.Assign) or (isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--")):
-            return True
-        if isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo) and any(
-                q != "in" for q in n.fn.param_quals):
-            return True
-    return False
+        if isinstance(n, A.Assign):
+            written.add(id(root(n.target)))
+        elif isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--"):
+            written.add(id(root(n.operand)))
+        elif isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo):
+            for a, q in zip(n.args, n.fn.param_quals):
+                if q != "in":
+                    written.add(id(root(a)))
+        elif isinstance(n, A.Ident) and n.sym is not None:
+            read.add(id(n.sym))
+    return written, read
+
+
+def read_somewhere(fn: A.FunctionDef) -> set:
+    """Variables whose value the function reads: anything but the target of a plain
+    assignment or an `out` argument."""
+    skip = set()
+    for n in fn.walk():
+        if isinstance(n, A.Assign) and n.op == "=" and isinstance(n.target, A.Ident):
+            skip.add(id(n.target))
+        elif isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo):
+            for a, q in zip(n.args, n.fn.param_quals):
+                if q == "out" and isinstance(a, A.Ident):
+                    skip.add(id(a))
+    return {id(n.sym) for n in fn.walk()
+            if isinstance(n, A.Ident) and n.sym is not None and id(n) not in skip}
 
 
 class Order(Rewriter):
+    def function(self, fn):
+        self.live = read_somewhere(fn)
+        super().function(fn)
+
     def before(self, e):
-        operands = None
         if isinstance(e, A.Call) and len(e.args) > 1:
             operands = e.args
         elif isinstance(e, A.Binary) and e.op not in ("&&", "||"):
             operands = [e.left, e.right]
-        if operands is None:
+        else:
             return e
-        effects = [i for i, a in enumerate(operands) if has_effects(a)]
-        if len(effects) < 2:
+        if not self.interact(operands):
             return e
-        fixed = [self.temp(self.expr(a), "arg") if i <= effects[-1] else a
+        fixed = [self.temp(self.expr(a), "arg") if i < len(operands) - 1 and not a.const else a
                  for i, a in enumerate(operands)]
         if isinstance(e, A.Call):
             e.args = fixed
         else:
             e.left, e.right = fixed
         return e
+
+    def interact(self, operands) -> bool:
+        sets = [effects(a) for a in operands]
+        for i, (wi, ri) in enumerate(sets):
+            wi = wi & self.live
+            for j, (wj, rj) in enumerate(sets):
+                if i != j and wi & (rj | wj):
+                    return True
+        return False
 
 
 def run(decls: list, namer) -> list:
