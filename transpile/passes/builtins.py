@@ -19,8 +19,8 @@ class Builtins(Rewriter):
         self.used: set[str] = set()
 
     def rewrite(self, e):
-        if isinstance(e, A.Call) and e.fn == "helper":
-            self.used.add(e.name)
+        if isinstance(e, A.Call) and e.fn == "helper" and e.name in self.table.HELPERS:
+            self.used.add(e.name)  # a helper another pass wrote in (uint)
         if not (isinstance(e, A.Call) and e.fn == "builtin"):
             return e
         name, t = e.name, self.table

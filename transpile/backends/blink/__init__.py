@@ -11,7 +11,8 @@ from __future__ import annotations
 
 from ... import ast as A
 from ...errors import FormaError
-from ...passes import base, builtins, order, rename, single_exit, split_decls, swizzle, uint
+from ...passes import (aggregates, base, builtins, matrices, order, rename, single_exit,
+                       split_decls, swizzle, uint)
 from ...plate import Plate
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_kit_uniforms,
@@ -54,9 +55,14 @@ def lower(prep: Prepared) -> tuple[list, set]:
     """The prepared declarations, lowered for Blink; and the helpers they use."""
     decls = body_decls(prep)
     namer = base.Namer(decls)
-    for p in (split_decls, order, swizzle, uint):
+    for p in (split_decls, order):
         decls = p.run(decls, namer)
-    used = builtins.run(decls, table, "Blink")
+    structs = aggregates.run(decls, namer)
+    mats = matrices.run(decls, namer)
+    for p in (swizzle, uint):
+        decls = p.run(decls, namer)
+    used = builtins.run(decls, table, "Blink") | closure(mats)
+    used |= {f"struct:{n}" for n in structs}
     decls = single_exit.run(decls, namer)
     rename.run(decls, table.RESERVED, namer)
     for d in decls:
@@ -64,17 +70,24 @@ def lower(prep: Prepared) -> tuple[list, set]:
     return decls, used
 
 
+def closure(keys: set) -> set:
+    out, todo = set(), list(keys)
+    while todo:
+        k = todo.pop()
+        if k not in out:
+            out.add(k)
+            todo.extend(matrices.HELPERS[k][1])
+    return out
+
+
 def check_carried(decl):
     for n in decl.walk():
         if isinstance(n, A.TypeSpec) and n.name in table.REFUSED_TYPES:
             raise FormaError(f"{table.REFUSED_TYPES[n.name]} cannot be carried to Blink "
                              f"('{n.name}')", pos=n.pos)
-        if isinstance(n, A.Expr) and n.ty is not None and n.ty.is_struct:
-            raise FormaError(f"a struct ('{n.ty.name}') cannot be carried to Blink yet", pos=n.pos)
-        if isinstance(n, A.Expr) and n.ty is not None and n.ty.array is not None:
-            raise FormaError("an array cannot be carried to Blink yet", pos=n.pos)
-        if isinstance(n, A.Binary) and n.op in ("==", "!=") and n.left.ty.is_vector:
-            raise FormaError(f"'{n.op}' of whole vectors cannot be carried to Blink "
+        if isinstance(n, A.Binary) and n.op in ("==", "!=") and (
+                n.left.ty.is_vector or n.left.ty.is_struct or n.left.ty.array is not None):
+            raise FormaError(f"'{n.op}' of whole {n.left.ty} values cannot be carried to Blink "
                              "(compare components)", pos=n.pos)
         if isinstance(n, A.Discard):
             raise FormaError("discard cannot be carried to Blink", pos=n.pos)
@@ -103,6 +116,13 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     knobs(w, plate, prep, options, timed)
     locals_(w, plate, prep, decls)
     helpers(w, used)
+    for d in decls:
+        if isinstance(d, A.VarDecl) and d.type.struct is not None:
+            w.blank()
+            w.decl(d)
+            if f"struct:{d.type.struct.name}" in used:
+                w.emit(aggregates.constructor(struct_type(prep, d.type.struct.name),
+                                              lambda t: w.type_name(A.TypeSpec(t.name))))
     for d in decls:
         if isinstance(d, A.FunctionDef):
             w.decl(d)
@@ -141,7 +161,7 @@ def locals_(w, plate, prep, decls):
     init(), since a default value cannot call maths (F 15.1)."""
     # process() samples pixel centres with u_res, whether plate() reads it or not
     kit = ["u_res"] + [n for n in reached_kit_uniforms(prep.reach) if n not in ("u_t", "u_res")]
-    consts = [d for d in decls if isinstance(d, A.VarDecl)]
+    consts = [d for d in decls if isinstance(d, A.VarDecl) and d.type.struct is None]
     w.blank()
     w.depth = 0
     w.emit("local:")
@@ -151,7 +171,8 @@ def locals_(w, plate, prep, decls):
         w.emit(f"{kinds.get(n, 'float3')} {n};")
     for d in consts:
         for x in d.declarators:
-            w.emit(f"{w.type_spec(d.type)} {x.name};")
+            size = x.init.ty.array if x.init is not None and x.init.ty.array else None
+            w.emit(f"{w.type_name(d.type)} {x.name}{f'[{size}]' if size else w.array_suffix(x.array)};")
     for f in prep.features:
         w.emit(f"bool {f.name};")
     w.blank()
@@ -167,7 +188,11 @@ def locals_(w, plate, prep, decls):
     for d in consts:
         w.lead(d)
         for x in d.declarators:
-            w.emit_wrapped(w.with_trailing(f"{x.name} = {w.expr(x.init)};", d))
+            if isinstance(x.init, A.Call) and x.init.array_ctor is not None:
+                for i, a in enumerate(x.init.args):  # C++ has no array constructor
+                    w.emit(f"{x.name}[{i}] = {w.expr(a)};")
+            else:
+                w.emit_wrapped(w.with_trailing(f"{x.name} = {w.expr(x.init)};", d))
     for f in prep.features:
         w.emit_commented(f"{f.name} = {'true' if f.default else 'false'};",
                          f"// {f.label} · false switches it off")
@@ -175,7 +200,22 @@ def locals_(w, plate, prep, decls):
     w.emit("}")
 
 
+def struct_type(prep: Prepared, name: str):
+    for n in (n for d in prep.decls for n in d.walk()):
+        if isinstance(n, A.Expr) and n.ty is not None and n.ty.is_struct and n.ty.name == name:
+            return n.ty.element
+    raise KeyError(name)
+
+
 def helpers(w, used: set):
+    mats = [k for k in matrices.HELPERS if k in used]
+    if mats:
+        w.blank()
+        for line in matrices.NOTE.split("\n"):
+            w.emit(line)
+        for k in mats:
+            for line in matrices.HELPERS[k][0].split("\n"):
+                w.emit(line)
     for comment, names in table.GROUPS:
         names = [n for n in names if n in used]
         if not names:

@@ -11,15 +11,18 @@ TYPES = {
     "ivec2": "int2", "ivec3": "int3", "ivec4": "int4",
     "uvec2": "int2", "uvec3": "int3", "uvec4": "int4",
 }
+# Square matrices travel as structs of columns (passes/matrices.py): Blink's own
+# float3x3/float4x4 are row-major (Foundry, Matrices Specification Kernel) and it has
+# no 2x2. UNVERIFIED: a struct declared inside the kernel (C++ allows it; Foundry's
+# pages neither show nor forbid it).
+TYPES.update({"mat2": "forma_mat2", "mat3": "forma_mat3", "mat4": "forma_mat4",
+              "mat2x2": "forma_mat2", "mat3x3": "forma_mat3", "mat4x4": "forma_mat4"})
 # Refused, with the reason a user reads. bvecN: Blink documents no boolean vector, so
 # a plate compares components instead (our stated choice: refuse, not emulate).
-# Matrices: Blink has float3x3/float4x4 but their products with vectors are
-# UNVERIFIED, and there is no mat2; not carried yet.
 REFUSED_TYPES = {
     **{f"bvec{n}": "a boolean vector (Blink documents none)" for n in (2, 3, 4)},
-    **{n: "a matrix (not carried to Blink yet)" for n in (
-        "mat2", "mat3", "mat4", "mat2x2", "mat2x3", "mat2x4", "mat3x2", "mat3x3", "mat3x4",
-        "mat4x2", "mat4x3", "mat4x4")},
+    **{n: "a non-square matrix" for n in (
+        "mat2x3", "mat2x4", "mat3x2", "mat3x4", "mat4x2", "mat4x3")},
 }
 
 # Names a kernel cannot use for its own things: C++ keywords and alternative tokens,

@@ -1,0 +1,96 @@
+"""Arrays and structs as C++ (and so Blink) can hold them.
+
+Blink has fixed-size arrays (Foundry, Blink Language Features) but C++ has no array
+constructor and no `.length()`; a GLSL struct constructor `Hit(d, id)` is no C++
+expression either. So:
+- `float w[3] = float[3](a, b, c);` -> `float w[3];` then `w[0] = a; w[1] = b; w[2] = c;`
+- `w.length()` -> the size, a constant
+- `Hit(d, id)` -> `forma_Hit(d, id)`, a function the kernel declares beside the struct
+  (written with member assignments, no aggregate initialisation: UNVERIFIED in Blink)
+An array passed to or returned from a function, assigned whole, or built anywhere
+but in its declaration is refused by name and line: C++ would pass a pointer.
+"""
+from __future__ import annotations
+
+import copy
+
+from .. import ast as A
+from ..types import INT
+from .base import Rewriter, refuse
+
+
+class Aggregates(Rewriter):
+    def __init__(self, namer):
+        super().__init__(namer)
+        self.structs: dict = {}   # name -> Type, the structs whose constructor is used
+
+    def run(self, decls: list) -> list:
+        for d in decls:
+            if isinstance(d, A.VarDecl):  # a file-scope array: init() assigns its elements
+                for x in d.declarators:
+                    if isinstance(x.init, A.Call) and x.init.array_ctor is not None:
+                        x.init.args = [self.expr(a) for a in x.init.args]
+                    elif x.init is not None:
+                        x.init = self.expr(x.init)
+            elif isinstance(d, A.FunctionDef) and d.body is not None:
+                self.function(d)
+        return decls
+
+    def function(self, fn):
+        for p in fn.params:
+            if p.array is not None or p.type.array is not None:
+                raise refuse(p, "an array parameter", "Blink")
+        if fn.ret.array is not None:
+            raise refuse(fn, "a function returning an array", "Blink")
+        super().function(fn)
+
+    def visit(self, s):
+        if isinstance(s, A.DeclStmt) and any(isinstance(d.init, A.Call) and d.init.array_ctor
+                                             for d in s.decl.declarators):
+            return self.split(s)
+        return super().visit(s)
+
+    def split(self, s: A.DeclStmt) -> list:
+        out = [s]
+        for d in s.decl.declarators:
+            init, d.init = d.init, None
+            if isinstance(init, A.Call) and init.array_ctor:
+                if d.array is None and s.decl.type.array is None:
+                    d.array = A.Literal("int", str(len(init.args)), ty=INT, const=True)
+                    s.decl.type.unsized_array = False
+                for i, a in enumerate(init.args):
+                    target = A.Index(A.Ident(d.name, ty=a.ty, sym=d.sym),
+                                     A.Literal("int", str(i), ty=INT, const=True), ty=a.ty)
+                    out.append(A.ExprStmt(A.Assign("=", target, self.expr(a), ty=a.ty), pos=s.pos))
+            else:
+                d.init = init
+        out[-1].trailing, s.trailing = s.trailing, []
+        return out
+
+    def before(self, e):
+        if isinstance(e, A.Assign) and e.target.ty is not None and e.target.ty.array is not None:
+            raise refuse(e, "assigning a whole array", "Blink")
+        return e
+
+    def rewrite(self, e):
+        if isinstance(e, A.Method) and e.name == "length":
+            return A.Literal("int", str(e.base.ty.array), ty=INT, const=True, pos=e.pos)
+        if isinstance(e, A.Call) and e.array_ctor is not None:
+            raise refuse(e, "an array built anywhere but in its declaration", "Blink")
+        if isinstance(e, A.Call) and e.fn == "ctor" and e.ty is not None and e.ty.is_struct:
+            self.structs[e.ty.name] = e.ty
+            return A.Call(f"forma_{e.ty.name}", e.args, ty=e.ty, fn="helper", pos=e.pos)
+        return e
+
+
+def constructor(ty, type_name) -> str:
+    """The function that stands for GLSL's struct constructor."""
+    params = ", ".join(f"{type_name(f)} {n}" for n, f in ty.fields)
+    body = " ".join(f"r.{n} = {n};" for n, _ in ty.fields)
+    return f"{ty.name} forma_{ty.name}({params}){{ {ty.name} r; {body} return r; }}"
+
+
+def run(decls: list, namer) -> dict:
+    a = Aggregates(namer)
+    a.run(decls)
+    return a.structs
