@@ -211,6 +211,27 @@ def cmd_bench(args) -> int:
     return 0
 
 
+def cmd_compose(args) -> int:
+    """Compose plates into one unit: validated and written, or its clashes listed."""
+    from harness.images import _atomic
+    from transpile.compose import compose, check_composition
+    plates = [load(p) for p in plate_paths(args.plates)]
+    text, clashes = compose(plates)
+    if clashes:
+        for c in clashes:
+            print(c, file=sys.stderr)
+        print(f"{len(clashes)} name clashes: rename one side (plates share a name only when "
+              "they declare it identically)", file=sys.stderr)
+        return 1
+    text = check_composition(plates)
+    if args.output:
+        _atomic(Path(args.output), lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+        print(f"wrote {args.output} ({len(plates)} plates, validated)")
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
 def cmd_kit(args) -> int:
     """Restamp shaders/kit/*.glsl into every plate, between its @kit markers."""
     from harness.images import _atomic
@@ -286,6 +307,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also fully baked ports, and each scene switch off")
     p.add_argument("--json", help="write the timings here")
     p.set_defaults(fn=cmd_bench)
+
+    p = sub.add_parser("compose", help="compose plates into one validated unit, or list clashes")
+    p.add_argument("plates", nargs="+")
+    p.add_argument("-o", "--output")
+    p.set_defaults(fn=cmd_compose)
 
     p = sub.add_parser("kit", help="restamp shaders/kit/ into every plate")
     p.add_argument("plates", nargs="*")

@@ -8,7 +8,8 @@ import pytest
 from transpile.backends.blink import table
 from transpile.errors import FormaError
 from transpile.parser import parse
-from transpile.passes import base, builtins, order, rename, single_exit, split_decls, swizzle, uint
+from transpile.passes import (aggregates, base, builtins, matrices, order, rename, single_exit,
+                              split_decls, swizzle, uint)
 from transpile.typecheck import check
 from transpile.writer import Writer
 
@@ -243,3 +244,46 @@ def test_order_of_evaluation_is_fixed_where_cpp_leaves_it_open():
     assert lines[2:4] == ["float forma_arg1 = next(s);", "float b = forma_arg1 - next(s);"]
     # one effect, but s is read after it in GLSL: the effect goes first
     assert lines[4:6] == ["float forma_arg2 = next(s);", "return vec2(forma_arg2, s) + vec2(u);"]
+
+
+def run_blink_passes(src: str):
+    unit = parse(PRELUDE + textwrap.dedent(src))
+    check(unit)
+    decls = base.lowered_copy(unit.decls)
+    namer = base.Namer(decls)
+    aggregates.run(decls, namer)
+    matrices.run(decls, namer)
+    return decls
+
+
+@pytest.mark.parametrize("src, construct", [
+    ("vec3 f(mat2x3 m, vec2 v) { return m * v; }", "a non-square matrix (mat2x3)"),
+    ("mat2 f(mat2 m) { return transpose(m); }", "transpose() of a matrix"),
+    ("vec2 f(mat2 m, int i) { return m[i]; }", "a matrix column chosen at run time"),
+    ("mat2 f(mat2 m) { return m * 2.0; }", "a matrix scaled by a scalar"),
+    ("float f(float a[2]) { return a[0]; }", "an array parameter"),
+    ("struct S { float a[2]; }; float f() { float w[2] = float[2](1.0, 2.0); S s = S(w); return s.a[0]; }",
+     "the constructor of S, which holds an array"),
+    ("float f() { float a[2] = float[2](1.0, 2.0); float b[2]; b = a; return b[0]; }",
+     "assigning a whole array"),
+])
+def test_what_blink_cannot_carry_is_refused_by_name_and_line(src, construct):
+    with pytest.raises(FormaError) as e:
+        run_blink_passes(src)
+    assert e.value.message == f"{construct} cannot be carried to Blink"
+    assert e.value.pos is not None and e.value.pos.line >= 2
+
+
+def test_matrices_become_columns_and_products():
+    decls = run_blink_passes("""
+    vec2 f(float c, float s, vec2 v) {
+        mat2 m = mat2(c, s, -s, c);
+        mat2 d = mat2(2.0);
+        return m * v + v * m + (m * d)[1];
+    }""")
+    w = Writer()
+    w.decl(decls[2])
+    text = w.text()
+    assert "mat2 m = forma_mat2_of(vec2(c, s), vec2(-s, c));" in text
+    assert "mat2 d = forma_mat2_of(vec2(2.0, 0.0), vec2(0.0, 2.0));" in text
+    assert "return forma_mul(m, v) + forma_mul(v, m) + (forma_mul(m, d)).c1;" in text

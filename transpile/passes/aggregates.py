@@ -78,6 +78,8 @@ class Aggregates(Rewriter):
         if isinstance(e, A.Call) and e.array_ctor is not None:
             raise refuse(e, "an array built anywhere but in its declaration", "Blink")
         if isinstance(e, A.Call) and e.fn == "ctor" and e.ty is not None and e.ty.is_struct:
+            if any(t.array is not None for _, t in e.ty.fields):
+                raise refuse(e, f"the constructor of {e.ty.name}, which holds an array", "Blink")
             self.structs[e.ty.name] = e.ty
             return A.Call(f"forma_{e.ty.name}", e.args, ty=e.ty, fn="helper", pos=e.pos)
         return e

@@ -56,6 +56,8 @@ def read_somewhere(fn: A.FunctionDef) -> set:
 
 
 class Order(Rewriter):
+    live: set = frozenset()  # at file scope nothing is written
+
     def function(self, fn):
         self.live = read_somewhere(fn)
         super().function(fn)
