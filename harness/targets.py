@@ -50,13 +50,25 @@ def _render_blink(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, 
                   double: bool = False, options: Options | None = None):
     # Blink params are knobs: one compile of the port, then each tuple is knob values
     options = options or Options()
-    text = blink_port.emit(plate, options)
+    text = _kernel_text(plate, options)
     binary = blink.compile_kernel(text, blink_port.kernel_name(plate), f"{plate.name}.blink", double)
     modes = param_modes(plate, options, "live")
     knobs = {n: v for n, v in values.items() if modes.get(n) == "live"}
     if reads_time(reachable(plate.unit)):
         knobs["u_t"] = t
     return blink.run_kernel_timed(binary, size, knobs, repeat)
+
+
+_KERNELS: dict = {}
+
+
+def _kernel_text(plate: Plate, options: Options) -> str:
+    """A plate's kernel, emitted once per plate text and options in a run: its knobs
+    take each tuple, so the text does not change between them."""
+    key = (str(plate.path), plate.source, repr(options))
+    if key not in _KERNELS:
+        _KERNELS[key] = blink_port.emit(plate, options)
+    return _KERNELS[key]
 
 
 def _emit_nk(plate: Plate, options: Options) -> str:

@@ -23,10 +23,8 @@ class Node:
     pos: Optional[Pos] = field(default=None, compare=False, repr=False, kw_only=True)
 
     def children(self) -> Iterator["Node"]:
-        for f in fields(self):
-            if not f.compare:
-                continue
-            v = getattr(self, f.name)
+        for name in _tree_fields(type(self)):
+            v = getattr(self, name)
             if isinstance(v, Node):
                 yield v
             elif isinstance(v, list):
@@ -36,6 +34,16 @@ class Node:
         yield self
         for c in self.children():
             yield from c.walk()
+
+
+_FIELDS: dict = {}
+
+
+def _tree_fields(cls) -> tuple:
+    """The fields that hold the tree (not positions or types), once per class."""
+    if cls not in _FIELDS:
+        _FIELDS[cls] = tuple(f.name for f in fields(cls) if f.compare)
+    return _FIELDS[cls]
 
 
 @dataclass

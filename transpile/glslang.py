@@ -62,11 +62,25 @@ def _column(source: str, d: Diagnostic) -> int:
     return at + 1 if at >= 0 else 0
 
 
+def _passed_marker(args: list[str], text: str) -> Path:
+    """Where a passing validation of exactly this text is remembered (a failure never
+    is, so its error always comes back)."""
+    import hashlib
+    key = hashlib.sha256("\0".join([*args, text, str(prefix())]).encode()).hexdigest()[:32]
+    root = Path(os.environ.get("FORMA_CACHE", Path(__file__).resolve().parent.parent / ".cache"))
+    return root / "glslang" / key
+
+
 def check(source: str, file: str, args: list[str], what: str, prelude: str = "") -> None:
     """Run glslang; raise the first error located in `file` (and count the rest)."""
     offset = prelude.count("\n")
+    marker = _passed_marker(args, prelude + source)
+    if marker.exists() and not os.environ.get("FORMA_NO_CACHE"):
+        return
     proc = run(["-C", *args], prelude + source)
     if proc.returncode == 0:
+        marker.parent.mkdir(parents=True, exist_ok=True)
+        marker.touch()
         return
     diags = diagnostics(proc.stdout + proc.stderr, offset)
     if not diags:

@@ -67,7 +67,8 @@ def prepare(plate: Plate, options: Options, default_mode: str) -> Prepared:
     baked = {p.name: options.bake.get(p.name, options.values.get(p.name, p.default))
              for p in plate.params if modes[p.name] == "baked"}
     baked.update({keys[k].name: False for k in options.off})
-    decls = specialise.run(lowered_copy(plate.unit.decls), baked)
+    # only a specialised port changes the tree; the plain one prints the plate's own
+    decls = specialise.run(lowered_copy(plate.unit.decls), baked) if baked else plate.unit.decls
     reach = reachable(A.Unit(decls))
     features = [f for f in plate.features if f.key not in options.off and reach.has_symbol(f.name)]
     return Prepared(decls, reach, modes, baked, features, sorted(options.off))

@@ -52,8 +52,9 @@ def kernel_name(plate: Plate) -> str:
 
 
 def lower(prep: Prepared) -> tuple[list, set]:
-    """The prepared declarations, lowered for Blink; and the helpers they use."""
-    decls = body_decls(prep)
+    """The prepared declarations, lowered for Blink (on a copy: the passes rewrite it);
+    and the helpers they use."""
+    decls = base.lowered_copy(body_decls(prep))
     namer = base.Namer(decls)
     for p in (split_decls, order):
         decls = p.run(decls, namer)
