@@ -232,6 +232,26 @@ def cmd_compose(args) -> int:
     return 0
 
 
+def cmd_stress(args) -> int:
+    """Numerical stability: every float32 path against float64 at a seeded sweep."""
+    from forma.check import thresholds
+    from harness import stress
+    from harness.bench import device
+    size = parse_size(args.size)
+    status = 0
+    for path in plate_paths(args.plates):
+        plate = load(path)
+        print(f"device: {device()}")
+        cases = stress.stress(plate, args.n, args.seed if args.seed is not None else plate.number,
+                              size, thresholds(plate),
+                              progress=lambda i, n, name: print(f"  [{i}/{n}] {name}", file=sys.stderr,
+                                                                flush=True))
+        print("\n".join(stress.report(plate, cases, size)))
+        if any(c.failures for c in cases):
+            status = 1
+    return status
+
+
 def cmd_kit(args) -> int:
     """Restamp shaders/kit/*.glsl into every plate, between its @kit markers."""
     from harness.images import _atomic
@@ -307,6 +327,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also fully baked ports, and each scene switch off")
     p.add_argument("--json", help="write the timings here")
     p.set_defaults(fn=cmd_bench)
+
+    p = sub.add_parser("stress", help="numerical stability: float32 paths against float64")
+    p.add_argument("plates", nargs="*")
+    p.add_argument("--n", type=int, default=200, help="jittered tuples (default 200)")
+    p.add_argument("--seed", type=int, help="default: the plate's number")
+    p.add_argument("--size", default="159x128", help="WIDTHxHEIGHT (default: half the card)")
+    p.set_defaults(fn=cmd_stress)
 
     p = sub.add_parser("compose", help="compose plates into one validated unit, or list clashes")
     p.add_argument("plates", nargs="+")

@@ -158,7 +158,13 @@ vec3 plate(vec2 uv) {
     vec3 fw = -ro / dist;
     // The world up axis is the map own polar axis, so the poles the theory
     // warns about are the top and bottom of the frame.
-    vec3 rt = normalize(vec3(fw.y, -fw.x, 0.0));
+    // The right axis is the horizontal normal to the view, (-sin az, cos az, 0)
+    // at every elevation; it was normalize(vec3(fw.y, -fw.x, 0.0)), which is the
+    // same below the poles but at +-90 degrees normalises rounding noise (cos 90
+    // degrees is -4.4e-8 in float32, 6e-17 in float64), so the frame's roll was
+    // set by rounding: forma stress measured a mean of 20 levels between float32
+    // and float64 looking straight down the pole. Written out, it is exact.
+    vec3 rt = vec3(-sin(az), cos(az), 0.0);
     vec3 up = cross(rt, fw);
     float la = p_lightaz * DEG;
     vec3 kc = vec3(sin(la) * 0.7762, 0.6305, -cos(la) * 0.7762);

@@ -32,7 +32,7 @@ PARAM_KEYS = {"LABEL", "DEFAULT", "MIN", "MAX"}
 HEADER_REQUIRED = {"FORMA": int, "PLATE": int, "TITLE": str, "CREDIT": str, "FORMULA": list,
                    "PALETTE": str, "PHASE": (int, float)}
 HEADER_OPTIONAL = {"ORDER": str, "SOURCE": str, "STANDING": str, "CHECK": dict,
-                   "THRESHOLDS": dict}
+                   "THRESHOLDS": dict, "STRESS": dict, "BACKGROUND": list}
 CHECK_KEYS = {"SWEEP", "DRAWS", "SEED", "JITTER", "ENDS", "TIMES"}
 PARAM_TYPES = {"float", "int"}
 
