@@ -99,3 +99,18 @@ def test_bad_options_are_one_error(bulb):
     r = subprocess.run([sys.executable, "-m", "forma.cli", "port", "mandelbulb", "--off", "shadow"],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 2 and "give --out DIR" in r.stderr
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "shaders").glob("*.glsl")), ids=lambda p: p.stem)
+def test_every_plate_specialises_and_still_passes(path, tmp_path):
+    """On every plate: one param live, the rest baked, every feature off — and the
+    specialised TD and Blink ports still render what the canonical source renders."""
+    from transpile.plate import load_plate
+    plate = load_plate(path)
+    options = Options(live=frozenset({plate.params[0].name}),
+                      off=frozenset(f.key for f in plate.features))
+    assert any("baked in at" in l for l in explain(plate, "blink", options))
+    checker = Checker(tmp_path, quiet=True, options=options)
+    checker.plate(plate, [TARGETS["td"], TARGETS["blink"]])
+    bad = [(r.target, r.tuple, r.note) for r in checker.report.rows if r.verdict != "ok"]
+    assert not bad

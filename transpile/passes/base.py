@@ -219,6 +219,17 @@ class Rewriter:
     target = "Blink"
 
 
+def with_dependencies(keys, helpers: dict) -> set:
+    """Helper keys and every helper they call, transitively ({key: (text, calls)})."""
+    out, todo = set(), list(keys)
+    while todo:
+        k = todo.pop()
+        if k not in out:
+            out.add(k)
+            todo.extend(helpers[k][1])
+    return out
+
+
 def note(text: str):
     """A comment a pass adds, so a reader of the port knows why the code looks so."""
     from ..errors import Pos

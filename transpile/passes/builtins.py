@@ -8,7 +8,7 @@ carries only the helpers it calls; anything else is refused by name and line.
 from __future__ import annotations
 
 from .. import ast as A
-from .base import Rewriter, refuse
+from .base import Rewriter, refuse, with_dependencies
 
 
 class Builtins(Rewriter):
@@ -46,10 +46,4 @@ def run(decls: list, table, target: str) -> set:
     """Rewrite in place; the helper keys the port needs (with their dependencies)."""
     b = Builtins(table, target)
     b.run(decls)
-    used, todo = set(), list(b.used)
-    while todo:
-        k = todo.pop()
-        if k not in used:
-            used.add(k)
-            todo.extend(table.HELPERS[k][1])
-    return used
+    return with_dependencies(b.used, table.HELPERS)

@@ -62,23 +62,13 @@ def lower(prep: Prepared) -> tuple[list, set]:
     mats = matrices.run(decls, namer)
     for p in (swizzle, uint):
         decls = p.run(decls, namer)
-    used = builtins.run(decls, table, "Blink") | closure(mats)
+    used = builtins.run(decls, table, "Blink") | base.with_dependencies(mats, matrices.HELPERS)
     used |= {f"struct:{n}" for n in structs}
     decls = single_exit.run(decls, namer)
     rename.run(decls, table.RESERVED, namer)
     for d in decls:
         check_carried(d)
     return decls, used
-
-
-def closure(keys: set) -> set:
-    out, todo = set(), list(keys)
-    while todo:
-        k = todo.pop()
-        if k not in out:
-            out.add(k)
-            todo.extend(matrices.HELPERS[k][1])
-    return out
 
 
 def check_carried(decl):
