@@ -40,14 +40,19 @@ class Report:
         return all(r.verdict == "ok" for r in self.rows)
 
 
-def thresholds(plate: Plate) -> dict:
-    """The defaults, with any the plate sets in its header (each with a reason)."""
+def thresholds(plate: Plate, stress: bool = False) -> dict:
+    """The defaults, with any the plate sets in its header (each with a reason); for
+    `forma stress` (float32 against float64), its STRESS.THRESHOLDS over those."""
     out = dict(images.THRESHOLDS)
-    for key, spec in plate.header.get("THRESHOLDS", {}).items():
-        if key not in out or not isinstance(spec, dict) or "WHY" not in spec:
-            raise FormaError(f"THRESHOLDS.{key} must be one of {', '.join(out)} given as "
-                             '{"VALUE": x, "WHY": "reason"}', file=str(plate.path))
-        out[key] = spec["VALUE"]
+    sections = [plate.header.get("THRESHOLDS", {})]
+    if stress:
+        sections.append(plate.header.get("STRESS", {}).get("THRESHOLDS", {}))
+    for section in sections:
+        for key, spec in section.items():
+            if key not in out or not isinstance(spec, dict) or "WHY" not in spec:
+                raise FormaError(f"THRESHOLDS.{key} must be one of {', '.join(out)} given as "
+                                 '{"VALUE": x, "WHY": "reason"}', file=str(plate.path))
+            out[key] = spec["VALUE"]
     return out
 
 

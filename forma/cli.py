@@ -243,7 +243,7 @@ def cmd_stress(args) -> int:
         plate = load(path)
         print(f"device: {device()}")
         cases = stress.stress(plate, args.n, args.seed if args.seed is not None else plate.number,
-                              size, thresholds(plate),
+                              size, thresholds(plate, stress=True),
                               progress=lambda i, n, name: print(f"  [{i}/{n}] {name}", file=sys.stderr,
                                                                 flush=True))
         print("\n".join(stress.report(plate, cases, size)))

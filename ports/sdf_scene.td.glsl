@@ -122,9 +122,11 @@ float sdf_shadow(vec3 p, vec3 l) {
 vec3 sdf_albedo(int id, vec3 p) {
     if (id < 0) return vec3(0.0);
     if (id == 0) {
-        // the floor's checker: floor of negative coordinates, and mod of them
-        vec2 c = floor(p.xz * 2.0);
-        float k = mod(c.x + c.y, 2.0);
+        // The floor's checker, steep but continuous: a hard-edged one (floor and mod)
+        // put its edges on pixel centres when the view looks down an axis (azimuth
+        // +-180), where rounding flipped whole squares between float32 and float64
+        // (forma stress: 0.14 % of pixels over 16 levels on every float32 path).
+        float k = 0.5 + 0.5 * clamp(8.0 * sin(6.2831853 * p.x) * sin(6.2831853 * p.z), -1.0, 1.0);
         return mix(vec3(0.32), vec3(0.52), k);
     }
     switch (id) {

@@ -26,6 +26,22 @@ precision highp float;
       19.0
     ]
   },
+  "STRESS": {
+    "THRESHOLDS": {
+      "mean": {
+        "VALUE": 1.25,
+        "WHY": "float32 against float64 on the chaotic boundary at high dwell: canonical, TD and Blink deviate from float64 alike (worst mean 1.04-1.06 levels, ch>1 3.3-3.5 %, px>16 2.41-2.48 % at one of 214 cases, measured by forma stress at N = 200), so it is float32's own precision on the set's boundary, not a port: forma check shows the three agree with each other."
+      },
+      "ch>1": {
+        "VALUE": 4.0,
+        "WHY": "The same boundary pixels as the mean."
+      },
+      "px>16": {
+        "VALUE": 3.0,
+        "WHY": "The same boundary pixels as the mean."
+      }
+    }
+  },
   "THRESHOLDS": {
     "px>16": {
       "VALUE": 0.15,

@@ -71,6 +71,9 @@ TEMPLATES = """/* GLSL builtins Blink lacks, written as templates rather than ov
    against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
    between the two, while scalar-against-vector resolves. A template deduces
    the expression's own type, so the ambiguity cannot arise. */"""
+# Each operand has its own template parameter, so a literal (always float) beside a
+# value of the kernel's own precision deduces: the double-precision reference build
+# (harness/blink/blink.h, FORMA_BLINK_DOUBLE) failed on forma_smoothstep(0.0f, p_wall, x).
 BOUNDS = """/* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
    does; v * 0.0f + b is that bound at the vector's own width, and collapses to
    b when v is a scalar, so one template serves both. */"""
@@ -82,20 +85,20 @@ HELPERS: dict[str, tuple[str, tuple]] = {
     "forma_mod": ("template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }", ()),
     "forma_min": ("template <class T, class S> T forma_min(T a, S b){ return min(a, a * 0.0f + b); }", ()),
     "forma_max": ("template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }", ()),
-    "forma_clamp": ("template <class T, class S> T forma_clamp(T v, S lo, S hi){ "
+    "forma_clamp": ("template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ "
                     "return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }", ()),
     "forma_min:int": ("int forma_min(int a, int b){ return min(a, b); }", ()),
     "forma_max:int": ("int forma_max(int a, int b){ return max(a, b); }", ()),
     "forma_clamp:int": ("int forma_clamp(int v, int lo, int hi){ return clamp(v, lo, hi); }", ()),
     "forma_mix": ("/* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */\n"
-                  "template <class T, class S> T forma_mix(T x, T y, S a){ return x * (1.0f - a) + y * a; }", ()),
+                  "template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }", ()),
     "forma_step": ("/* GLSL step(edge, x) is 1 where x >= edge; floor(sign(x - e) * 0.5 + 1) is\n"
                    "   that exactly, equality included, out of builtins Blink does have. */\n"
                    "template <class T, class S> T forma_step(S e, T x){ return floor(sign(x - e) * 0.5f + 1.0f); }", ()),
-    "forma_smoothstep": ("template <class T, class S> T forma_smoothstep(S a, S b, T x){\n"
+    "forma_smoothstep": ("template <class T, class A, class B> T forma_smoothstep(A a, B b, T x){\n"
                          "    T t = forma_clamp((x - a) / (b - a), 0.0f, 1.0f);\n"
                          "    return t * t * (3.0f - 2.0f * t);\n}", ("forma_clamp",)),
-    "forma_distance": ("template <class T> float forma_distance(T a, T b){ return length(a - b); }", ()),
+    "forma_distance": ("template <class T, class U> float forma_distance(T a, U b){ return length(a - b); }", ()),
     "forma_radians": ("template <class T> T forma_radians(T d){ return d * 0.017453292519943295f; }", ()),
     "forma_degrees": ("template <class T> T forma_degrees(T r){ return r * 57.29577951308232f; }", ()),
     "forma_tanh": ("/* exp of -2|x| never overflows, so tanh saturates to +-1 rather than inf/inf. */\n"
@@ -105,7 +108,7 @@ HELPERS: dict[str, tuple[str, tuple]] = {
     "forma_cosh": ("template <class T> T forma_cosh(T x){ return (exp(x) + exp(-x)) * 0.5f; }", ()),
     "forma_exp2": ("template <class T> T forma_exp2(T x){ return exp(x * 0.6931471805599453f); }", ()),
     "forma_trunc": ("template <class T> T forma_trunc(T x){ return sign(x) * floor(fabs(x)); }", ()),
-    "forma_reflect": ("template <class T> T forma_reflect(T i, T n){ return i - n * (2.0f * dot(n, i)); }", ()),
+    "forma_reflect": ("template <class T, class U> T forma_reflect(T i, U n){ return i - n * (2.0f * dot(n, i)); }", ()),
     "forma_faceforward": ("template <class T> T forma_faceforward(T n, T i, T r){ "
                           "return dot(r, i) < 0.0f ? n : -n; }", ()),
     "forma_shr": ("/* a logical right shift: the arithmetic shift, with the copies of the sign bit\n"
