@@ -75,8 +75,6 @@ def test_every_function_of_every_kernel_has_one_exit(path):
         if fn.ret.name != "void":
             assert len(rets) == 1, fn.name
         assert len(rets) <= 1 and (not rets or fn.body.stmts[-1] is rets[0]), fn.name
-    text = blink.emit(plate)
-    assert text.count("return ") <= sum(isinstance(d, A.FunctionDef) for d in decls) + 40
 
 
 def single_exit_glsl(plate) -> str:

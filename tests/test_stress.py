@@ -15,7 +15,7 @@ def test_a_small_sweep_of_the_bulb_passes(bulb):
     assert {"canonical", "td", "blink"} == set(cases[0].results)
     assert "hitmiss" in cases[0].results["td"]  # the bulb declares its background
     lines = stress.report(bulb, cases, (64, 48))
-    assert lines[-1].endswith("0 failed") or "passed" in lines[-1]
+    assert lines[-1] == f"{len(cases)} passed, 0 failed"
     assert any(l.startswith("  ") and "forma render mandelbulb --target" in l for l in lines)
 
 

@@ -137,7 +137,7 @@ class Checker:
             const = "const" in quals and decl.init is not None and decl.init.const
             sym = Symbol(decl.name, t, kind, decl, const,
                          writable=kind in ("global", "local", "out"))
-            if const and t == INT or const and t == UINT:
+            if const and t in (INT, UINT):
                 sym.value = self.fold_int(decl.init)
             self.declare(sym, decl)
             decl.sym = sym

@@ -194,6 +194,3 @@ def baked_line(prep: Prepared) -> list[str]:
         out.append("Switched off, its code removed: " + ", ".join(prep.off) + ".")
     return out
 
-
-__all__ = ["Options", "Prepared", "PortWriter", "baked_line", "body_decls", "prepare", "fmt_float", "fmt_range", "header_lines",
-           "kit_value", "reachable", "reached_kit_uniforms", "reached_params", "reads_time"]

@@ -58,6 +58,13 @@ def decl_stmt(name: str, ty: Type, init: A.Expr | None, pos=None) -> A.DeclStmt:
     return A.DeclStmt(d, pos=pos)
 
 
+def root_symbol(e: A.Expr):
+    """The variable an lvalue (`a`, `a.x`, `a[i].y`, `(a)`) writes to, or None."""
+    while isinstance(e, (A.Member, A.Index, A.Paren)):
+        e = e.inner if isinstance(e, A.Paren) else e.base
+    return e.sym if isinstance(e, A.Ident) else None
+
+
 def is_simple(e: A.Expr) -> bool:
     """Cheap and free of side effects, so it may be written more than once."""
     if isinstance(e, (A.Ident, A.Literal)):

@@ -14,13 +14,7 @@ from __future__ import annotations
 
 from .. import ast as A
 from ..typecheck import FunctionInfo
-from .base import Rewriter
-
-
-def root(e):
-    while isinstance(e, (A.Member, A.Index, A.Paren)):
-        e = e.inner if isinstance(e, A.Paren) else e.base
-    return e.sym if isinstance(e, A.Ident) else None
+from .base import Rewriter, root_symbol
 
 
 def effects(e: A.Expr) -> tuple[set, set]:
@@ -28,13 +22,13 @@ def effects(e: A.Expr) -> tuple[set, set]:
     written, read = set(), set()
     for n in e.walk():
         if isinstance(n, A.Assign):
-            written.add(id(root(n.target)))
+            written.add(id(root_symbol(n.target)))
         elif isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--"):
-            written.add(id(root(n.operand)))
+            written.add(id(root_symbol(n.operand)))
         elif isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo):
             for a, q in zip(n.args, n.fn.param_quals):
                 if q != "in":
-                    written.add(id(root(a)))
+                    written.add(id(root_symbol(a)))
         elif isinstance(n, A.Ident) and n.sym is not None:
             read.add(id(n.sym))
     return written, read

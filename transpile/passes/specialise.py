@@ -15,13 +15,14 @@ Reachability runs after this, so a helper only a switched-off branch called is g
 from __future__ import annotations
 
 import math
+from dataclasses import fields
 
 import numpy as np
 
 from .. import ast as A
 from ..typecheck import int_literal_value
 from ..types import BOOL, FLOAT, INT, Type
-from .base import note
+from .base import note, root_symbol
 
 
 def literal(value, ty: Type, pos=None) -> A.Expr:
@@ -105,7 +106,6 @@ class Specialise:
 
     def substitute(self, node):
         """Every read of a baked global becomes its value."""
-        from dataclasses import fields
         for f in fields(node):
             if not f.compare:
                 continue
@@ -129,13 +129,13 @@ class Specialise:
         written = set()
         for n in fn.walk():
             if isinstance(n, (A.Assign,)):
-                written.add(id(_root(n.target)))  # noqa: the symbol's identity
+                written.add(id(root_symbol(n.target)))
             elif isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--"):
-                written.add(id(_root(n.operand)))
+                written.add(id(root_symbol(n.operand)))
             elif isinstance(n, A.Call) and not isinstance(n.fn, str) and n.fn is not None:
                 for a, q in zip(n.args, n.fn.param_quals):
                     if q != "in":
-                        written.add(id(_root(a)))
+                        written.add(id(root_symbol(a)))
         for n in fn.walk():
             if isinstance(n, A.Declarator) and n.init is not None and n.sym is not None:
                 if id(n.sym) in written:
@@ -186,7 +186,6 @@ class Specialise:
         return A.Block(out, pos=s.pos)
 
     def fold_ternaries(self, s):
-        from dataclasses import fields
         for n in s.walk():
             for f in fields(n):
                 v = getattr(n, f.name) if f.compare else None
@@ -223,12 +222,6 @@ class Specialise:
         if rest:
             rest[0].comments = first.comments + rest[0].comments
         body.stmts = rest
-
-
-def _root(e):
-    while isinstance(e, (A.Member, A.Index, A.Paren)):
-        e = e.base if not isinstance(e, A.Paren) else e.inner
-    return getattr(e, "sym", None)
 
 
 def run(decls: list, values: dict) -> list:
