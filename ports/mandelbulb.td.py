@@ -33,6 +33,7 @@ const float p_az = 28.0;            // view azimuth ° · live -180 .. 180
 const float p_lightaz = -36.0;      // key light azimuth ° · live -180 .. 180
 const float p_iter = 12.0;          // iteration ceiling · live 4 .. 16
 const float p_steps = 160.0;        // march step budget · live 48 .. 192
+const float p_relax = 0.75;         // relaxation: the share of each estimate a step takes · live 0.5 .. 1
 const bool BULB_SHADOW = true;      // soft shadow toward the key (Hart 1996, sec. 5) · false switches it off
 const bool BULB_OBSCURANCE = true;  // ambient obscurance (Zhukov et al. 1998) · false switches it off
 const bool BULB_SPECULAR = true;    // halfway-vector specular (Blinn 1977) · false switches it off
@@ -107,7 +108,9 @@ float bulb_march(vec3 ro, vec3 rd, float t0, float t1, float pxa, out float trap
         float tr;
         float d = bulb_de(ro + rd * tt, tr);
         if (d < bulb_eps(tt, pxa)) { trap = tr; hit = tt; break; }
-        tt += d * 0.75;
+        // The estimate is a heuristic, not a bound, so a step takes only a share
+        // of it (0.75 in the published lineage); forma bench prices the share.
+        tt += d * p_relax;
         if (tt > t1) break;
     }
     return hit;

@@ -69,6 +69,7 @@ uniform float p_az;       // {"LABEL": "view azimuth °", "DEFAULT": 28, "MIN": 
 uniform float p_lightaz;  // {"LABEL": "key light azimuth °", "DEFAULT": -36, "MIN": -180, "MAX": 180}
 uniform float p_iter;     // {"LABEL": "iteration ceiling", "DEFAULT": 12, "MIN": 4, "MAX": 16}
 uniform float p_steps;    // {"LABEL": "march step budget", "DEFAULT": 160, "MIN": 48, "MAX": 192}
+uniform float p_relax;    // {"LABEL": "relaxation: the share of each estimate a step takes", "DEFAULT": 0.75, "MIN": 0.5, "MAX": 1}
 
 // Scene switches: each is on as the page runs it; a port can be made without one
 // (forma port --off NAME), which removes its code rather than multiplying it by zero.
@@ -140,7 +141,9 @@ float bulb_march(vec3 ro, vec3 rd, float t0, float t1, float pxa, out float trap
         float tr;
         float d = bulb_de(ro + rd * tt, tr);
         if (d < bulb_eps(tt, pxa)){ trap = tr; hit = tt; break; }
-        tt += d * 0.75;
+        // The estimate is a heuristic, not a bound, so a step takes only a share
+        // of it (0.75 in the published lineage); forma bench prices the share.
+        tt += d * p_relax;
         if (tt > t1) break;
     }
     return hit;

@@ -1,6 +1,7 @@
 """Shared fixtures: the repository's shaders and plates."""
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -17,3 +18,11 @@ ALL_SHADERS = PLATES + TEST_SHADERS
 def bulb():
     from transpile.plate import load_plate
     return load_plate(ROOT / "shaders" / "mandelbulb.glsl")
+
+
+def published_values(text: str, values: dict) -> dict:
+    """The tuple's values of the params the published port has; a param added since
+    (p_relax, a literal 0.75 there) must sit at the value the published port wrote."""
+    kept = {k: v for k, v in values.items() if re.search(rf"\b{k}\b", text)}
+    assert {k: values[k] for k in values if k not in kept} == {"p_relax": 0.75}
+    return kept

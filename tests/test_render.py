@@ -6,7 +6,7 @@ import re
 
 import numpy as np
 import pytest
-from conftest import PLATES, ROOT, SHARED, TEST_PLATES
+from conftest import PLATES, ROOT, SHARED, TEST_PLATES, published_values
 
 from forma.check import Checker, thresholds
 from harness import images, render
@@ -51,7 +51,7 @@ def test_bulb_tuples_are_the_seeds_twenty(bulb):
 def set_consts(text: str, values: dict) -> str:
     """Set a tuple in a published TD port by replacing its const values (the test's own
     substitution: the published text is not something our front end parses)."""
-    for name, v in values.items():
+    for name, v in published_values(text, values).items():
         text, n = re.subn(rf"(const float {name} = )[^;]+;", rf"\g<1>{float(v)!r};", text)
         assert n == 1, name
     return text
