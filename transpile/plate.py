@@ -179,8 +179,9 @@ def _key_pos(c, key: str) -> Pos:
     return _offset_pos(c.text, max(at, 0), c.pos)
 
 
-def find_kit(source: str) -> list[tuple[int, int]]:
-    """The line ranges of the kit stamps, each checked against shaders/kit/."""
+def find_kit(source: str, strict: bool = True) -> list[tuple[int, int]]:
+    """The line ranges of the kit stamps, each checked against shaders/kit/ (not in a
+    variant, which the writer printed in its own layout)."""
     lines = source.split("\n")
     ranges = []
     for part in KIT_PARTS:
@@ -190,6 +191,10 @@ def find_kit(source: str) -> list[tuple[int, int]]:
             raise FormaError(f"expected one '// @kit {part}' stamp of shaders/kit/{part}.glsl, "
                              f"found {len(starts)}", pos=Pos(1, 0))
         s = starts[0]
+        if not strict:
+            end = next(i for i in range(s + 1, len(lines)) if lines[i].startswith("// @kit end"))
+            ranges.append((s + 1, end + 1))
+            continue
         for k, want in enumerate(kit):
             got = lines[s + k] if s + k < len(lines) else None
             if got != want:
@@ -309,11 +314,12 @@ def check_entry(unit: A.Unit):
     raise FormaError("no 'vec3 plate(vec2 uv)': every plate defines it", pos=Pos(1, 0))
 
 
-def load_plate(path: Path | str) -> Plate:
+def load_plate(path: Path | str, variant: str | None = None) -> Plate:
     """Read, parse, type-check and read the metadata of one plate. Raises FormaError
-    located in the file."""
+    located in the file. With `variant`, that text stands for the file's (a variant
+    the harness made of it, harness/variant.py)."""
     path = Path(path)
-    source = read_source(path)
+    source = read_source(path) if variant is None else variant
     try:
         if not source.startswith("#version 300 es"):
             raise FormaError("a plate starts with '#version 300 es' (WebGL2)", pos=Pos(1, 1))
@@ -321,7 +327,7 @@ def load_plate(path: Path | str) -> Plate:
         check_entry(unit)
         checker = check(unit)
         check_int_precision(unit)
-        kit = find_kit(source)
+        kit = find_kit(source, strict=variant is None)
         header = check_header(*header_of(unit))
         plate = Plate(path, source, unit, checker, header, [], kit)
         for d in unit.decls:
@@ -333,7 +339,7 @@ def load_plate(path: Path | str) -> Plate:
                     plate.features.append(f)
         names = {p.name for p in plate.params}
         for group in header.get("CHECK", {}).get("SWEEP", {}), header.get("CHECK", {}).get("JITTER", []):
-            for n in group:
+            for n in group if variant is None else ():  # a variant may bake some away
                 if n not in names:
                     raise FormaError(f"CHECK names '{n}', which is not a param", pos=Pos(1, 0))
         return plate

@@ -10,6 +10,9 @@
   becomes `for (int i = 0; i < 160; i++) { ... }`, since float(i) >= K holds exactly
   from i = ceil(K) on. A local read from a baked value (`float n = floor(p_power +
   0.5);`, never assigned again) counts as baked too.
+- With `lift` (the harness's reference renders, never a port), a value past the
+  loop's constant bound raises the bound to it: that constant only stands in for the
+  param's declared range, because GLSL ES needs one.
 Reachability runs after this, so a helper only a switched-off branch called is gone.
 """
 from __future__ import annotations
@@ -91,8 +94,9 @@ def _binary(op, a, b):
 
 # ---- the pass ------------------------------------------------------------------------
 class Specialise:
-    def __init__(self, values: dict):
+    def __init__(self, values: dict, lift: bool = False):
         self.values = values  # global name -> baked value (params, features)
+        self.lift = lift
         self.known: dict = {}
 
     def run(self, decls: list) -> list:
@@ -214,7 +218,8 @@ class Specialise:
             return
         # float(i) >= K from i = ceil(K); float(i) > K from i = floor(K) + 1
         stop = math.ceil(float(k)) if c.op == ">=" else math.floor(float(k)) + 1
-        n = max(0, min(int(loop.cond.right.text), stop))
+        ceiling = int(loop.cond.right.text)
+        n = max(0, stop if self.lift else min(ceiling, stop))
         loop.cond.right = A.Literal("int", str(n), ty=INT, const=True)
         loop.comments = loop.comments + [note(
             f"specialised: the bound is baked at {n} (the loop left at float(i) {c.op} {float(k):g})")]
@@ -224,5 +229,5 @@ class Specialise:
         body.stmts = rest
 
 
-def run(decls: list, values: dict) -> list:
-    return Specialise(values).run(decls) if values else decls
+def run(decls: list, values: dict, lift: bool = False) -> list:
+    return Specialise(values, lift).run(decls) if values else decls
