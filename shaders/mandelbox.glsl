@@ -16,6 +16,12 @@ precision highp float;
   ],
   "PALETTE": "FRACTALS",
   "PHASE": 0.6412,
+  "QUALITY": {
+    "DIALS": {"p_steps": [96, 128, 160, 192], "p_iter": [6, 8, 10, 12, 14]},
+    "QUICK": {"p_steps": [96], "p_iter": [6]},
+    "REFERENCE": {"p_steps": 2400, "p_iter": 20},
+    "DEPTH": "mbox_march"
+  },
   "CHECK": {
     "DRAWS": 10,
     "SEED": 149,

@@ -15,6 +15,11 @@ precision highp float;
   ],
   "PALETTE": "FRACTALS",
   "PHASE": 0.1137,
+  "QUALITY": {
+    "DIALS": {"p_iter": [32, 64, 100, 200, 400]},
+    "QUICK": {"p_iter": [64]},
+    "REFERENCE": {"p_iter": 2000}
+  },
   "CHECK": {
     "DRAWS": 10,
     "SEED": 101,

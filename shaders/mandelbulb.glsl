@@ -24,6 +24,13 @@ precision highp float;
     "JITTER": ["p_elev", "p_az", "p_lightaz", "p_iter", "p_steps"]
   },
   "BACKGROUND": [4, 6, 10],
+  "QUALITY": {
+    "DIALS": {"p_relax": [1.0, 0.85, 0.75, 0.6, 0.5], "p_steps": [64, 96, 128, 160, 192],
+              "p_iter": [4, 6, 8, 12, 16]},
+    "QUICK": {"p_relax": [1.0, 0.5], "p_steps": [96]},
+    "REFERENCE": {"p_relax": 0.25, "p_steps": 2400, "p_iter": 24},
+    "DEPTH": "bulb_march"
+  },
   "STRESS": {
     "EDGES": [
       {"NAME": "straight down the pole", "SET": {"p_elev": 90}},
@@ -77,6 +84,11 @@ const bool BULB_SHADOW = true;      // {"FEATURE": "shadow", "LABEL": "soft shad
 const bool BULB_OBSCURANCE = true;  // {"FEATURE": "obscurance", "LABEL": "ambient obscurance (Zhukov et al. 1998)"}
 const bool BULB_SPECULAR = true;    // {"FEATURE": "specular", "LABEL": "halfway-vector specular (Blinn 1977)"}
 
+// The camera's distance in containment radii, so every power frames itself: at 2.6
+// the solid fills the frame with no air, at 3.2 it sits small; 2.9 reads whole with
+// ink around it. forma bench prices it against 2.6, 3.1 and 3.4, as the seed did.
+const float BULB_FRAMING = 2.9;
+
 // The same march, at the canvas own backing resolution and in one pass.
 // Every helper is bulb_ prefixed and nothing is declared at file scope, so
 // a composition of this plate with itself still links.
@@ -95,7 +107,8 @@ float bulb_de(vec3 pos, out float trap){
         float rho = sqrt(v.x * v.x + v.y * v.y);
         // The two degenerate directions, handled without an epsilon: on the
         // vertical axis the azimuth is 0 by convention, and at r = 0 the radius
-        // factor is 0 so the direction cannot matter.
+        // factor is 0 so the direction cannot matter. A ray meets neither exactly
+        // in practice; tests/test_maps.py evaluates this estimate on both, on GL.
         float axis = rho > 0.0 ? 0.0 : 1.0;
         float orig = r > 0.0 ? 0.0 : 1.0;
         float azx = (v.x + axis) / (rho + axis);
@@ -126,6 +139,11 @@ float bulb_de(vec3 pos, out float trap){
         mn = min(mn, r);
     }
     trap = mn;
+    // Log near 1: an orbit that never escaped can end at r <= 1, and the max keeps
+    // the log positive and the estimate tiny, so the march stops there as it should.
+    // GLSL ES lets log err by 2^-21 absolute near 1, which swamps log r within about
+    // 1e-3 of 1; measured (forma bench mandelbulb, the hazards rows): no estimate of
+    // the 868,000 a card frame makes ends there, and the error flips no decision.
     return 0.5 * r * log(max(r, 1.0000001)) / dr;
 }
 
@@ -149,6 +167,10 @@ float bulb_march(vec3 ro, vec3 rd, float t0, float t1, float pxa, out float trap
     return hit;
 }
 
+// Central differences subtract two estimates that agree to about 2e|grad d|, so
+// float32 loses digits as e shrinks. At e = 1.2 tolerances it is harmless: measured
+// against float64, the float32 normal is within 0.023 degrees at the 99th
+// percentile, at the card and at the drawer (forma bench mandelbulb, hazards rows).
 vec3 bulb_normal(vec3 pos, float e){
     float tr;
     float gx = bulb_de(pos + vec3(e, 0.0, 0.0), tr) - bulb_de(pos - vec3(e, 0.0, 0.0), tr);
@@ -198,7 +220,7 @@ vec3 plate(vec2 uv){
     float htan = 0.4142135623730951; // tan of half a 45 degree field
     float n = floor(p_power + 0.5);
     float bound = bulb_bound(n);
-    float dist = bound * 2.9;
+    float dist = bound * BULB_FRAMING;
     float az = p_az * DEG, el = p_elev * DEG;
     vec3 ro = vec3(dist * cos(el) * cos(az), dist * cos(el) * sin(az), dist * sin(el));
     vec3 fw = -ro / dist;

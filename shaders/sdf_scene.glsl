@@ -15,6 +15,12 @@ precision highp float;
   ],
   "PALETTE": "GEOMETRY",
   "PHASE": 0.4471,
+  "QUALITY": {
+    "DIALS": {"p_steps": [64, 96, 128, 160]},
+    "QUICK": {"p_steps": [64]},
+    "REFERENCE": {"p_steps": 160},
+    "DEPTH": "sdf_march"
+  },
   "CHECK": {
     "DRAWS": 10,
     "SEED": 152,

@@ -25,9 +25,9 @@ def edit(old: str, new: str) -> str:
 
 
 CASES = {
-    "syntax": (edit("float dist = bound * 2.9;", "float dist = bound * ;"),
+    "syntax": (edit("float dist = bound * BULB_FRAMING;", "float dist = bound * ;"),
                "float dist = bound * ;", "expected an expression"),
-    "type": (edit("float dist = bound * 2.9;", "float dist = bound * 2;"),
+    "type": (edit("float dist = bound * BULB_FRAMING;", "float dist = bound * 2;"),
              "float dist = bound * 2;", "operator '*' cannot take float and int"),
     "unknown-param-key": (edit('"MIN": 2, "MAX": 12}', '"MIN": 2, "MAX": 12, "STEP": 1}'),
                           '"STEP"', "unknown param key 'STEP'"),

@@ -32,7 +32,7 @@ PARAM_KEYS = {"LABEL", "DEFAULT", "MIN", "MAX"}
 HEADER_REQUIRED = {"FORMA": int, "PLATE": int, "TITLE": str, "CREDIT": str, "FORMULA": list,
                    "PALETTE": str, "PHASE": (int, float)}
 HEADER_OPTIONAL = {"ORDER": str, "SOURCE": str, "STANDING": str, "CHECK": dict,
-                   "THRESHOLDS": dict, "STRESS": dict, "BACKGROUND": list}
+                   "THRESHOLDS": dict, "STRESS": dict, "BACKGROUND": list, "QUALITY": dict}
 CHECK_KEYS = {"SWEEP", "DRAWS", "SEED", "JITTER", "ENDS", "TIMES"}
 PARAM_TYPES = {"float", "int"}
 
@@ -314,6 +314,37 @@ def check_entry(unit: A.Unit):
     raise FormaError("no 'vec3 plate(vec2 uv)': every plate defines it", pos=Pos(1, 0))
 
 
+QUALITY_KEYS = {"DIALS", "REFERENCE", "QUICK", "DEPTH"}
+
+
+def check_quality(plate: Plate, q: dict | None, names: set):
+    """QUALITY: the quality dials forma bench sweeps (DIALS: param -> settings; QUICK the
+    same, smaller), the REFERENCE it measures them against (dial -> value, which may lie
+    past the declared range), and for a marched plate the function whose return value is
+    the hit distance (DEPTH)."""
+    if q is None:
+        return
+    for key in q:
+        if key not in QUALITY_KEYS:
+            raise FormaError(f"unknown QUALITY key '{key}' (known: {', '.join(sorted(QUALITY_KEYS))})",
+                             pos=Pos(1, 0))
+    dials = q.get("DIALS", {})
+    for group in ("DIALS", "QUICK", "REFERENCE"):
+        for n, v in q.get(group, {}).items():
+            if n not in names:
+                raise FormaError(f"QUALITY.{group} names '{n}', which is not a param", pos=Pos(1, 0))
+            if group != "DIALS" and n not in dials:
+                raise FormaError(f"QUALITY.{group} names '{n}', which is not one of its DIALS",
+                                 pos=Pos(1, 0))
+            p = plate.param(n)
+            if group != "REFERENCE" and any(not p.min <= x <= p.max for x in v):
+                raise FormaError(f"QUALITY.{group}: a setting of '{n}' lies outside its range "
+                                 f"{p.min:g}..{p.max:g}", pos=Pos(1, 0))
+    if "DEPTH" in q and plate.function(q["DEPTH"]) is None:
+        raise FormaError(f"QUALITY.DEPTH names '{q['DEPTH']}', which is not a function of the plate",
+                         pos=Pos(1, 0))
+
+
 def load_plate(path: Path | str, variant: str | None = None) -> Plate:
     """Read, parse, type-check and read the metadata of one plate. Raises FormaError
     located in the file. With `variant`, that text stands for the file's (a variant
@@ -338,6 +369,8 @@ def load_plate(path: Path | str, variant: str | None = None) -> Plate:
                 if f is not None:
                     plate.features.append(f)
         names = {p.name for p in plate.params}
+        if variant is None:
+            check_quality(plate, header.get("QUALITY"), names)
         for group in header.get("CHECK", {}).get("SWEEP", {}), header.get("CHECK", {}).get("JITTER", []):
             for n in group if variant is None else ():  # a variant may bake some away
                 if n not in names:
