@@ -187,28 +187,66 @@ def cmd_check(args) -> int:
 
 
 def cmd_bench(args) -> int:
-    """Frame cost per path (medians after a warm-up), and with --compare what each
-    specialisation and scene switch buys on every path and changes in the image."""
-    from harness import bench
+    """Run time against error: each quality setting the plate declares, on every path,
+    against its float64 reference; the Pareto front, a JSON file and a PNG plot; for the
+    bulb, the seed's own figures side by side. --compare: what specialising buys."""
+    from harness import bench, quality
     plate = load(plate_paths([args.plate])[0])
-    sizes = ["card"] if args.quick else args.sizes.split(",")
-    warmup, repeat = (1, 3) if args.quick else (args.warmup, args.repeat)
-    for s in sizes:
+    names = ["card"] if args.quick else args.sizes.split(",")
+    for s in names:
         if s not in bench.SIZES:
             raise FormaError(f"unknown size '{s}' (card, drawer)")
-    print(f"device: {bench.device()}")
+    sizes = {s: bench.SIZES[s] for s in names}
+    warmup, repeat = (1, 2) if args.quick else (args.warmup, args.repeat)
+    device = bench.device()
+    print(f"device: {device}")
     print(f"{plate.name}: median of {repeat} frames after {warmup} warm-up; Blink times include "
           "starting the runner process")
-    timings = bench.run(plate, sizes, ["canonical", "td", "blink"], warmup, repeat, args.compare,
-                        progress=lambda m: print(f"  … {m}", file=sys.stderr, flush=True))
-    print("\n".join(bench.table(timings)))
-    if args.json:
-        from harness.images import _atomic
-        rows = [{"variant": t.variant, "path": t.path, "size": t.size, "median_ms": t.median_ms,
-                 "frames": t.frames} for t in timings]
-        doc = json.dumps({"device": bench.device(), "plate": plate.name, "timings": rows}, indent=2)
-        _atomic(Path(args.json), lambda tmp: Path(tmp).write_text(doc, encoding="utf-8"))
+    progress = _progress()
+    if quality.quality(plate).get("DIALS"):
+        ref, points = quality.sweep(plate, sizes, warmup=warmup, repeat=repeat, quick=args.quick,
+                                    progress=progress)
+        print(f"error against the float64 Blink reference at "
+              + ", ".join(f"{k} = {v:g}" for k, v in quality.quality(plate).get("REFERENCE", {}).items()))
+        print("\n".join(quality.table(points)))
+        print("\n".join(quality.front_lines(points)))
+        write_bench(args, plate, device, points)
+    else:
+        print(f"{plate.name} declares no quality dials (header QUALITY): frame cost only")
+        timings = bench.run(plate, names, ["canonical", "td", "blink"], warmup, repeat, False,
+                            progress=lambda m: progress(0, 0, m))
+        print("\n".join(bench.table(timings)))
+    if args.compare:
+        timings = bench.run(plate, names, ["canonical", "td", "blink"], warmup, repeat, True,
+                            progress=lambda m: progress(0, 0, m))
+        print("\n".join(bench.table(timings)))
+    from harness import seed_table
+    if plate.name in seed_table.STUDIES and (args.table or not args.quick):
+        print("\n".join(seed_table.STUDIES[plate.name](plate, progress=progress)))
     return 0
+
+
+def _progress():
+    def show(i, n, what):
+        print(f"  [{i}/{n}] {what}" if n else f"  … {what}", file=sys.stderr, flush=True)
+    return show
+
+
+def write_bench(args, plate, device: str, points) -> None:
+    """The sweep as JSON and as a plot, each written whole or not at all."""
+    from harness import plot, quality
+    from harness.images import _atomic
+    out = Path(args.out)
+    json_path = Path(args.json) if args.json else out / f"{plate.name}.json"
+    png_path = Path(args.plot) if args.plot else out / f"{plate.name}.png"
+    doc = {"device": device, "plate": plate.name,
+           "reference": dict(quality.quality(plate).get("REFERENCE", {}), precision="float64",
+                             path="blink"),
+           "points": [p.as_dict() for p in points]}
+    text = json.dumps(doc, indent=2) + "\n"
+    _atomic(json_path, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+    plot.plot(points, png_path, f"PL. {plate.number} {plate.title}: error against time", device)
+    print(f"wrote {json_path} and {png_path}")
 
 
 def cmd_compose(args) -> int:
@@ -317,15 +355,20 @@ def build_parser() -> argparse.ArgumentParser:
     add_port_options(p)
     p.set_defaults(fn=cmd_check)
 
-    p = sub.add_parser("bench", help="frame cost per render path; --compare: what specialising buys")
+    p = sub.add_parser("bench", help="run time against error per quality setting and path, "
+                                     "the Pareto front, JSON and a plot")
     p.add_argument("plate")
     p.add_argument("--sizes", default="card,drawer", help="card (318x256), drawer (890x593)")
     p.add_argument("--warmup", type=int, default=1)
-    p.add_argument("--repeat", type=int, default=5)
-    p.add_argument("--quick", action="store_true", help="the card only, 3 frames")
+    p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("--quick", action="store_true",
+                   help="the plate's QUICK settings, the card only, 2 frames; no seed table")
+    p.add_argument("--table", action="store_true", help="the seed's table even with --quick")
     p.add_argument("--compare", action="store_true",
                    help="also fully baked ports, and each scene switch off")
-    p.add_argument("--json", help="write the timings here")
+    p.add_argument("--out", default="bench-out", help="folder for PLATE.json and PLATE.png")
+    p.add_argument("--json", help="write the sweep here instead")
+    p.add_argument("--plot", help="write the plot here instead")
     p.set_defaults(fn=cmd_bench)
 
     p = sub.add_parser("stress", help="numerical stability: float32 paths against float64")

@@ -67,6 +67,9 @@ def _atomic(path: Path, write) -> None:
     os.close(fd)
     try:
         write(tmp)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it 0600; a written file is not private
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
