@@ -1,30 +1,14 @@
 """Map-level checks of PL. 148, as the seed ran them: on the mathematics in float64,
-not on a picture. The triplex power here is written from the plate's own formula
+not on a picture. The triplex power (harness/bulbmodel.py) is written from the plate's own formula
 (de Moivre on the azimuth pair and the elevation pair), independently of its GLSL."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
+from harness.bulbmodel import triplex_pow
+
 RNG = np.random.default_rng(148)
-
-
-def triplex_pow(v: np.ndarray, n: int) -> np.ndarray:
-    """vⁿ = rⁿ(cos nθ·cos nφ, sin nθ·cos nφ, −sin nφ), with the cosines and sines of θ and
-    φ taken as (x, y)/ρ and (ρ, z)/r, as the plate does, and the n-fold angles by n
-    complex multiplications."""
-    x, y, z = v[..., 0], v[..., 1], v[..., 2]
-    rho = np.hypot(x, y)
-    r = np.sqrt(x * x + y * y + z * z)
-    axis = (rho == 0).astype(float)
-    orig = (r == 0).astype(float)
-    az = (x + axis + 1j * y) / (rho + axis)
-    el = (rho + 1j * z) / (r + orig)
-    a, e = np.ones_like(az), np.ones_like(el)
-    for _ in range(n):
-        a, e = a * az, e * el
-    rn = r ** n
-    return np.stack([rn * a.real * e.real, rn * a.imag * e.real, -rn * e.imag], axis=-1)
 
 
 @pytest.mark.parametrize("n", [2, 3, 5, 8, 12])
@@ -63,3 +47,24 @@ def test_on_the_plane_the_orbit_is_the_complex_multibrot(n):
         esc_z[live_z & (np.abs(z) > 4.0)] = k
     assert np.count_nonzero(esc_v != esc_z) == 0
     assert 0.05 < np.mean(esc_v >= 0) < 0.95  # both kinds of point were tried
+
+
+def test_the_estimate_is_finite_on_the_axis_and_at_the_origin(bulb):
+    """The plate's own bulb_de, compiled on GL, at the two degenerate directions its
+    guards handle: rho = 0 (the polar axis) and r = 0 (the origin)."""
+    from harness.gl import ES_VERTEX, context
+    from transpile import ast as A
+    from transpile.writer import Writer
+    de = Writer().unit(A.Unit([bulb.function("bulb_de")]))
+    probe = ("#version 300 es\nprecision highp float;\nuniform float p_power;\n"
+             "uniform float p_iter;\n" + de + "\nout vec4 o;\nvoid main(){\n    float tr;\n"
+             "    float z = (floor(gl_FragCoord.x) - 16.0) / 8.0;\n"
+             "    o = vec4(bulb_de(vec3(0.0, 0.0, z), tr), tr, bulb_de(vec3(0.0), tr), tr);\n}\n")
+    for n in (2, 8, 12):
+        img, _ = context().render(ES_VERTEX, probe, (33, 1), {"p_power": float(n), "p_iter": 12.0},
+                                  what="bulb_de probe")
+        assert np.isfinite(img).all(), n
+        axis = img[0, :, 0]
+        assert np.all(axis >= 0) and img[0, 16, 0] == 0.0  # z = 0 is the origin: inside
+        assert axis[0] > 0 and axis[-1] > 0   # z = +-2 lies outside the solid
+        assert np.all(img[0, :, 2] == 0.0)    # the origin: an orbit that stays at 0
