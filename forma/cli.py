@@ -234,12 +234,13 @@ def _progress():
 
 def write_bench(args, plate, device: str, points) -> None:
     """The sweep as JSON and as a plot, each written whole or not at all."""
-    from harness import plot, quality
+    from harness import bench, plot, quality
     from harness.images import _atomic
     out = Path(args.out)
     json_path = Path(args.json) if args.json else out / f"{plate.name}.json"
     png_path = Path(args.plot) if args.plot else out / f"{plate.name}.png"
     doc = {"device": device, "plate": plate.name,
+           "sizes": {n: list(bench.SIZES[n]) for n in dict.fromkeys(p.size for p in points)},
            "reference": dict(quality.quality(plate).get("REFERENCE", {}), precision="float64",
                              path="blink"),
            "points": [p.as_dict() for p in points]}

@@ -38,8 +38,8 @@ def plot(points: list[Point], path: Path, title: str, device: str) -> None:
         ax.set_title(size)
         ax.grid(True, which="both", lw=0.3, alpha=0.5)
         for axis in (ax.xaxis, ax.yaxis):
-            axis.set_major_formatter(FormatStrFormatter("%.3g"))
-            axis.set_minor_formatter(FormatStrFormatter("%.3g"))
+            axis.set_major_formatter(FormatStrFormatter("%g"))
+            axis.set_minor_formatter(FormatStrFormatter("%g"))
         ax.tick_params(which="minor", labelsize=6)
         ax.legend(fontsize=8, loc="lower left")
     fig.suptitle(f"{title}\n{device}", fontsize=8)

@@ -122,20 +122,41 @@ def depth_figures(ref: np.ndarray, got: np.ndarray) -> dict:
     return out
 
 
-def measure(plate: Plate, setting: Setting, size_name: str, size, path: str, ref: Reference,
-            warmup: int, repeat: int, depth_plate: Plate | None) -> Point:
-    # two frames at least: a single render may come from the cache, and is not timed
-    total = max(2, warmup + repeat)
-    img, times = render_path(plate, path, setting.values, size, repeat=total)
-    a = images.compare(ref.colour[size_name], img)
-    p = Point(setting.name, setting.dial, setting.value, size_name, path,
-              statistics.median(times[total - repeat:]) * 1000.0, repeat,
-              a.mean, a.ch1, a.px16, a.max, a.nonfinite)
-    if depth_plate is not None:
-        d = render_path(depth_plate, path, setting.values, size)[0][..., 0]
-        for k, v in depth_figures(ref.depth[size_name], d).items():
-            setattr(p, k, v)
-    return p
+def interleaved(frames: dict, warmup: int, repeat: int, progress=None) -> dict:
+    """Time several renders fairly on a noisy machine: each is warmed up, then they take
+    turns, one frame each a round, so a slow spell falls on all of them alike.
+    `frames`: key -> draw(n) giving (image, seconds of each of n frames). Returns key ->
+    (median ms, image)."""
+    out, times = {}, {k: [] for k in frames}
+    for k, draw in frames.items():
+        # two frames at least: a single render may come from the cache, and is not timed
+        out[k] = draw(max(2, warmup + 1))[0]
+    for r in range(repeat):
+        if progress:
+            progress(r + 1, repeat, "timing round")
+        for k, draw in frames.items():
+            times[k].append(draw(2)[1][-1])
+    return {k: (statistics.median(times[k]) * 1000.0, out[k]) for k in frames}
+
+
+def measure(plate: Plate, group: list[Setting], size_name: str, size, path: str,
+            ref: Reference, warmup: int, repeat: int, depth_plate: Plate | None) -> list[Point]:
+    """Every setting of one path at one size, timed in turns."""
+    frames = {s.name: (lambda n, s=s: render_path(plate, path, s.values, size, repeat=n))
+              for s in group}
+    timed = interleaved(frames, warmup, repeat)
+    points = []
+    for s in group:
+        ms, img = timed[s.name]
+        a = images.compare(ref.colour[size_name], img)
+        p = Point(s.name, s.dial, s.value, size_name, path, ms, repeat,
+                  a.mean, a.ch1, a.px16, a.max, a.nonfinite)
+        if depth_plate is not None:
+            d = render_path(depth_plate, path, s.values, size)[0][..., 0]
+            for k, v in depth_figures(ref.depth[size_name], d).items():
+                setattr(p, k, v)
+        points.append(p)
+    return points
 
 
 def mark_front(points: list[Point], error: str = "mean") -> None:
@@ -154,13 +175,13 @@ def sweep(plate: Plate, sizes: dict, paths=PATHS, warmup: int = 1, repeat: int =
         progress(0, 0, "the float64 reference")
     ref = reference(plate, sizes)
     depth_plate = variant(plate, depth=quality(plate)["DEPTH"]) if quality(plate).get("DEPTH") else None
-    todo = [(s, n, size, path) for n, size in sizes.items() for s in settings(plate, quick)
-            for path in paths]
+    group = settings(plate, quick)
+    todo = [(n, size, path) for n, size in sizes.items() for path in paths]
     points = []
-    for i, (s, n, size, path) in enumerate(todo):
+    for i, (n, size, path) in enumerate(todo):
         if progress:
-            progress(i + 1, len(todo), f"{n} {path} {s.name}")
-        points.append(measure(plate, s, n, size, path, ref, warmup, repeat, depth_plate))
+            progress(i + 1, len(todo), f"{n} {path}: {len(group)} settings in turns")
+        points += measure(plate, group, n, size, path, ref, warmup, repeat, depth_plate)
     mark_front(points)
     return ref, points
 

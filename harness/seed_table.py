@@ -8,15 +8,13 @@ A benchmark: the figures are reported, never asserted.
 """
 from __future__ import annotations
 
-import statistics
-
 import numpy as np
 
 from transpile.plate import Plate
 
 from . import bulbmodel as M
 from . import images, render
-from .quality import depth_figures, quality, reference_plate, render_path
+from .quality import depth_figures, interleaved, quality, reference_plate, render_path
 from .stress import hit_mask
 from .variant import variant
 
@@ -68,11 +66,6 @@ def _fmt(v) -> str:
     return f"{v:.4g}" if abs(v) < 1e-2 and v else f"{v:.3f}" if abs(v) < 10 else f"{v:.1f}"
 
 
-def frame_ms(plate: Plate, values: dict, size, repeat: int) -> tuple[float, np.ndarray]:
-    img, times = render.render_canonical(plate, values, size, repeat=repeat + 1)
-    return statistics.median(times[1:]) * 1000.0, img
-
-
 def lit_percent(plate: Plate, img: np.ndarray) -> float:
     return float(hit_mask(img, plate.header["BACKGROUND"]).mean() * 100.0)
 
@@ -88,10 +81,11 @@ def costs(t: Table, plate: Plate, card, repeat: int, progress):
                              ("p_relax", "cost by relaxation", "relaxation factor"),
                              ("p_iter", "cost by ceiling", "iteration ceiling"),
                              ("p_steps", "cost by budget", "step budget")):
-        ours = {}
-        for v in SEED[key]:
-            progress(0, 0, f"seed table: cost, {label} {v}")
-            ours[v] = frame_ms(plate, dict(base, **{dial: float(v)}), card, repeat)[0]
+        progress(0, 0, f"seed table: cost by {label}")
+        ours = {v: ms for v, (ms, _) in interleaved(
+            {v: (lambda k, v=v: render.render_canonical(plate, dict(base, **{dial: float(v)}), card,
+                                                       repeat=k)) for v in SEED[key]},
+            1, repeat).items()}
         default = base[dial] if base[dial] in ours else 8
         for v, seed_ms in SEED[key].items():
             t.row(f"cost by {label}", v, seed_ms, ours[v])
@@ -103,10 +97,11 @@ def framing(t: Table, plate: Plate, card, repeat: int, progress):
     t.section("framing: the camera at k containment radii (card)",
               "the same derived framing; the seed's lit share is the JS path's grid, ours the "
               "shader's own pixels, and a pixel counts as lit when it is not the background")
-    for k in SEED["framing ms"]:
-        progress(0, 0, f"seed table: framing {k}")
-        v = variant(plate, bake={"BULB_FRAMING": k}) if k != 2.9 else plate
-        ms, img = frame_ms(v, plate.defaults(), card, repeat)
+    progress(0, 0, "seed table: framing")
+    plates = {k: variant(plate, bake={"BULB_FRAMING": k}) for k in SEED["framing ms"]}
+    timed = interleaved({k: (lambda n, v=v: render.render_canonical(v, plate.defaults(), card, repeat=n))
+                         for k, v in plates.items()}, 1, repeat)
+    for k, (ms, img) in timed.items():
         t.row("cost (ms)", f"{k} radii", SEED["framing ms"][k], ms)
         t.row("lit (% of pixels)", f"{k} radii", SEED["framing lit"][k], lit_percent(plate, img))
 

@@ -117,3 +117,13 @@ def test_every_seed_figure_is_measuring_md_s():
             yield v
     for fig in figures(seed_table.SEED):
         assert any(abs(fig - n) <= 1e-9 * max(1.0, abs(n)) for n in numbers), fig
+
+
+def test_a_plate_without_dials_is_timed_only(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "forma.cli", "bench", "worley", "--quick",
+                          "--out", str(tmp_path)], cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "declares no quality dials" in out.stdout
+    rows = [l for l in out.stdout.splitlines() if l.startswith("default ")]
+    assert {l.split()[1] for l in rows} == set(quality.PATHS)
+    assert not any(tmp_path.iterdir())  # no sweep, so nothing to plot
