@@ -75,8 +75,10 @@ def costs(t: Table, plate: Plate, card, repeat: int, progress):
     t.section("frame cost at the card (ms; x = against the published value in the same group)",
               "the seed timed Chrome's ANGLE over SwiftShader; ours is the canonical source "
               "on this GL device, so absolute times differ and the ratios are what compare. "
-              "llvmpipe pays more a pixel outside the march (the setup, the shading) than "
-              "SwiftShader did, which flattens every ratio toward 1")
+              "The relaxation, ceiling and budget ratios came out as the seed's when this was "
+              "written; the power ratios did not (n = 2 dearer here, n = 12 cheaper), so the "
+              "two renderers split a frame between the estimate, whose de Moivre loop grows "
+              "with n, and the rest differently; that split was not measured further")
     for dial, key, label in (("p_power", "cost by power", "power"),
                              ("p_relax", "cost by relaxation", "relaxation factor"),
                              ("p_iter", "cost by ceiling", "iteration ceiling"),
