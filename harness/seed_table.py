@@ -114,27 +114,29 @@ def changed(ref: np.ndarray, img: np.ndarray, level: float = 1.0) -> float:
     return float((d > level).mean() * 100.0)
 
 
+def settle(plate: Plate, dial: str, top: float, values, size) -> dict:
+    """% of pixels changed at each value of `dial` against `top` (lifted past the range)."""
+    base = plate.defaults()
+    ref_plate = variant(plate, bake={dial: top}, lift=True) if top > plate.param(dial).max else plate
+    ref, _ = render.render_canonical(ref_plate, dict(base, **{dial: float(top)}), size)
+    return {v: changed(ref, render.render_canonical(plate, dict(base, **{dial: float(v)}), size)[0])
+            for v in values}
+
+
 def settling(t: Table, plate: Plate, drawer, progress):
     t.section("settling at the drawer (% of pixels with a channel over 1 level changed)",
               "the canonical float32 source against the same source with the ceiling (or "
-              "budget) raised, its loop ceiling lifted. With this criterion the budget "
-              "rows agree with the seed's; the ceiling rows came out at 0.5-0.7 of the "
-              "seed's at every ceiling when this was written, in float64 as in float32 (the "
-              "last row), and that gap is not explained here")
-    base = plate.defaults()
-    for dial, key, top, label in (("p_iter", "ceiling settling", 24, "ceiling"),
-                                  ("p_steps", "budget settling", 192, "budget")):
-        progress(0, 0, f"seed table: settling of the {label} against {top}")
-        ref_plate = variant(plate, bake={dial: top}, lift=True) if top > plate.param(dial).max else plate
-        ref, _ = render.render_canonical(ref_plate, dict(base, **{dial: float(top)}), drawer)
-        for v, seed in SEED[key].items():
-            img, _ = render.render_canonical(plate, dict(base, **{dial: float(v)}), drawer)
-            t.row(f"{label} against {top}", v, seed, changed(ref, img))
-    progress(0, 0, "seed table: settling of the ceiling in float64")
-    lifted = variant(plate, bake={"p_iter": 24}, lift=True)
-    ref = render_path(lifted, "blink", base, drawer, double=True)[0]
-    img = render_path(plate, "blink", dict(base, p_iter=4.0), drawer, double=True)[0]
-    t.row("ceiling against 24, float64", 4, SEED["ceiling settling"][4], changed(ref, img))
+              "budget) raised, its loop ceiling lifted. The budget rows agree with the "
+              "seed's at the published framing of 2.9 radii; the ceiling rows at 2.6, the "
+              "framing the seed traded away (its provenance: 2.9 rather than 2.6), which "
+              "suggests its ceiling study was made before that trade")
+    for framing in (2.9, 2.6):
+        at = plate if framing == 2.9 else variant(plate, bake={"BULB_FRAMING": framing})
+        for dial, key, top, label in (("p_iter", "ceiling settling", 24, "ceiling"),
+                                      ("p_steps", "budget settling", 192, "budget")):
+            progress(0, 0, f"seed table: settling of the {label} against {top}, {framing} radii")
+            for v, ours in settle(at, dial, top, SEED[key], drawer).items():
+                t.row(f"{label} against {top}, {framing} radii", v, SEED[key][v], ours)
 
 
 def march_error(t: Table, plate: Plate, card, progress):
