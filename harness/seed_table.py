@@ -75,24 +75,28 @@ def costs(t: Table, plate: Plate, card, repeat: int, progress):
     t.section("frame cost at the card (ms; x = against the published value in the same group)",
               "the seed timed Chrome's ANGLE over SwiftShader; ours is the canonical source "
               "on this GL device, so absolute times differ and the ratios are what compare. "
-              "The relaxation, ceiling and budget ratios came out as the seed's when this was "
-              "written; the power ratios did not (n = 2 dearer here, n = 12 cheaper), so the "
-              "two renderers split a frame between the estimate, whose de Moivre loop grows "
-              "with n, and the rest differently; that split was not measured further")
+              "By power, the canonical source's ratios are flat on llvmpipe, where every "
+              "param is a uniform; in the TD port they are consts, so the compiler folds the "
+              "loops they bound (the de Moivre loop to n turns), and there, as in the Blink "
+              "kernel, the ratios are the seed's: that points at how llvmpipe runs a loop "
+              "bounded by a uniform, not at the plate")
     for dial, key, label in (("p_power", "cost by power", "power"),
                              ("p_relax", "cost by relaxation", "relaxation factor"),
                              ("p_iter", "cost by ceiling", "iteration ceiling"),
                              ("p_steps", "cost by budget", "step budget")):
         progress(0, 0, f"seed table: cost by {label}")
-        ours = {v: ms for v, (ms, _) in interleaved(
-            {v: (lambda k, v=v: render.render_canonical(plate, dict(base, **{dial: float(v)}), card,
-                                                       repeat=k)) for v in SEED[key]},
-            1, repeat).items()}
-        default = base[dial] if base[dial] in ours else 8
-        for v, seed_ms in SEED[key].items():
-            t.row(f"cost by {label}", v, seed_ms, ours[v])
-            t.row(f"  x the published {default:g}", v, seed_ms / SEED[key][default],
-                  ours[v] / ours[default])
+        paths = ("canonical", "td", "blink") if dial == "p_power" else ("canonical",)
+        ours = interleaved({(path, v): (lambda k, v=v, path=path: render_path(
+            plate, path, dict(base, **{dial: float(v)}), card, repeat=k))
+            for path in paths for v in SEED[key]}, 1, repeat)
+        default = base[dial] if base[dial] in SEED[key] else 8
+        for path in paths:
+            on = "" if path == "canonical" else f", {path}"
+            for v, seed_ms in SEED[key].items():
+                ms = ours[(path, v)][0]
+                t.row(f"cost by {label}{on}", v, seed_ms, ms)
+                t.row(f"  x the published {default:g}", v, seed_ms / SEED[key][default],
+                      ms / ours[(path, default)][0])
 
 
 def framing(t: Table, plate: Plate, card, repeat: int, progress):
