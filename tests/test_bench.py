@@ -127,3 +127,11 @@ def test_a_plate_without_dials_is_timed_only(tmp_path):
     rows = [l for l in out.stdout.splitlines() if l.startswith("default ")]
     assert {l.split()[1] for l in rows} == set(quality.PATHS)
     assert not any(tmp_path.iterdir())  # no sweep, so nothing to plot
+
+
+def test_settling_falls_as_the_budget_rises(bulb):
+    """Rendered: fewer pixels change against the 192-step render the more steps a march has."""
+    got = seed_table.settle(bulb, "p_steps", 192, [48, 64, 96], (160, 107))
+    assert got[48] > got[64] > got[96] >= 0.0
+    assert got[48] > 0.1  # 48 steps visibly lose silhouette
+    assert seed_table.settle(bulb, "p_steps", 192, [192], (160, 107))[192] == 0.0
