@@ -9,11 +9,10 @@ after the march is dead code then, and each compiler drops it.
 """
 from __future__ import annotations
 
-from dataclasses import fields
-
 from .. import ast as A
 from ..errors import FormaError
 from ..parser import parse
+from .base import Rewriter
 
 KEEP = "forma_keep"
 DEPTH = "forma_depth"
@@ -27,6 +26,27 @@ void forma_snippet(){{
 """
 
 
+class _Depth(Rewriter):
+    """In plate(): `f(...)` becomes `forma_keep(f(...), forma_depth)`, and every
+    `return colour;` becomes `return vec3(forma_depth);`."""
+
+    def __init__(self, function: str, ret: A.Return):
+        super().__init__()
+        self.function, self.ret, self.calls = function, ret, 0
+
+    def rewrite(self, e: A.Expr) -> A.Expr:
+        if isinstance(e, A.Call) and e.name == self.function:
+            self.calls += 1
+            return A.Call(KEEP, [e, A.Ident(DEPTH)], pos=e.pos)
+        return e
+
+    def visit(self, s: A.Stmt) -> list:
+        out = super().visit(s)
+        if isinstance(s, A.Return):
+            return [A.Return(self.ret.value, pos=s.pos, comments=s.comments, blank=s.blank)]
+        return out
+
+
 def run(decls: list, function: str) -> list:
     """`decls` (a copy: it is changed) with plate() returning the depth map."""
     names = [d.name for d in decls if isinstance(d, A.FunctionDef) and d.body is not None]
@@ -36,49 +56,10 @@ def run(decls: list, function: str) -> list:
     local, ret = snippet.body.stmts
     plate = next(d for d in decls if isinstance(d, A.FunctionDef) and d.name == "plate"
                  and d.body is not None)
-    if _wrap_calls(plate.body, function) == 0:
+    depth = _Depth(function, ret)
+    depth.block(plate.body)
+    if depth.calls == 0:
         raise FormaError(f"plate() never calls '{function}', so it has no depth to give")
-    _replace_returns(plate.body, ret)
     plate.body.stmts.insert(0, local)
     decls.insert(decls.index(plate), keep)
     return decls
-
-
-def _wrap_calls(node, function: str) -> int:
-    """Every call `f(...)` under `node` becomes `forma_keep(f(...), forma_depth)`."""
-    count = 0
-    for f in fields(node):
-        if not f.compare:
-            continue
-        v = getattr(node, f.name)
-        items = v if isinstance(v, list) else [v]
-        for i, x in enumerate(items):
-            if not isinstance(x, A.Node):
-                continue
-            count += _wrap_calls(x, function)
-            if isinstance(x, A.Call) and x.name == function:
-                wrapped = A.Call(KEEP, [x, A.Ident(DEPTH)], pos=x.pos)
-                if isinstance(v, list):
-                    v[i] = wrapped
-                else:
-                    setattr(node, f.name, wrapped)
-                count += 1
-    return count
-
-
-def _replace_returns(node, ret: A.Return):
-    """Every `return colour;` becomes `return vec3(forma_depth);`."""
-    for f in fields(node):
-        if not f.compare:
-            continue
-        v = getattr(node, f.name)
-        items = v if isinstance(v, list) else [v]
-        for i, x in enumerate(items):
-            if isinstance(x, A.Return):
-                r = A.Return(ret.value, pos=x.pos, comments=x.comments, blank=x.blank)
-                if isinstance(v, list):
-                    v[i] = r
-                else:
-                    setattr(node, f.name, r)
-            elif isinstance(x, A.Node):
-                _replace_returns(x, ret)
