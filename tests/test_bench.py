@@ -76,7 +76,8 @@ def test_bad_quality_declarations_are_located_errors(tmp_path, bulb):
         p.write_text(src, encoding="utf-8")
         with pytest.raises(FormaError, match=says) as e:
             load_plate(p)
-        assert str(p) in str(e.value)
+        line = next(i for i, l in enumerate(src.splitlines(), 1) if '"QUALITY"' in l)
+        assert f"{p}:{line}:" in str(e.value)  # the line of the QUALITY key
 
 
 def test_plot_and_json_are_written_whole(tmp_path):

@@ -317,7 +317,7 @@ def check_entry(unit: A.Unit):
 QUALITY_KEYS = {"DIALS", "REFERENCE", "QUICK", "DEPTH"}
 
 
-def check_quality(plate: Plate, q: dict | None, names: set):
+def check_quality(plate: Plate, q: dict | None, names: set, at: Pos):
     """QUALITY: the quality dials forma bench sweeps (DIALS: param -> settings; QUICK the
     same, smaller), the REFERENCE it measures them against (dial -> value, which may lie
     past the declared range), and for a marched plate the function whose return value is
@@ -327,22 +327,22 @@ def check_quality(plate: Plate, q: dict | None, names: set):
     for key in q:
         if key not in QUALITY_KEYS:
             raise FormaError(f"unknown QUALITY key '{key}' (known: {', '.join(sorted(QUALITY_KEYS))})",
-                             pos=Pos(1, 0))
+                             pos=at)
     dials = q.get("DIALS", {})
     for group in ("DIALS", "QUICK", "REFERENCE"):
         for n, v in q.get(group, {}).items():
             if n not in names:
-                raise FormaError(f"QUALITY.{group} names '{n}', which is not a param", pos=Pos(1, 0))
+                raise FormaError(f"QUALITY.{group} names '{n}', which is not a param", pos=at)
             if group != "DIALS" and n not in dials:
                 raise FormaError(f"QUALITY.{group} names '{n}', which is not one of its DIALS",
-                                 pos=Pos(1, 0))
+                                 pos=at)
             p = plate.param(n)
             if group != "REFERENCE" and any(not p.min <= x <= p.max for x in v):
                 raise FormaError(f"QUALITY.{group}: a setting of '{n}' lies outside its range "
-                                 f"{p.min:g}..{p.max:g}", pos=Pos(1, 0))
+                                 f"{p.min:g}..{p.max:g}", pos=at)
     if "DEPTH" in q and plate.function(q["DEPTH"]) is None:
         raise FormaError(f"QUALITY.DEPTH names '{q['DEPTH']}', which is not a function of the plate",
-                         pos=Pos(1, 0))
+                         pos=at)
 
 
 def load_plate(path: Path | str, variant: str | None = None) -> Plate:
@@ -359,7 +359,8 @@ def load_plate(path: Path | str, variant: str | None = None) -> Plate:
         checker = check(unit)
         check_int_precision(unit)
         kit = find_kit(source, strict=variant is None)
-        header = check_header(*header_of(unit))
+        header_json, header_comment = header_of(unit)
+        header = check_header(header_json, header_comment)
         plate = Plate(path, source, unit, checker, header, [], kit)
         for d in unit.decls:
             if isinstance(d, A.VarDecl) and "uniform" in d.quals and not plate.is_kit(d):
@@ -370,11 +371,12 @@ def load_plate(path: Path | str, variant: str | None = None) -> Plate:
                     plate.features.append(f)
         names = {p.name for p in plate.params}
         if variant is None:
-            check_quality(plate, header.get("QUALITY"), names)
+            check_quality(plate, header.get("QUALITY"), names, _key_pos(header_comment, "QUALITY"))
         for group in header.get("CHECK", {}).get("SWEEP", {}), header.get("CHECK", {}).get("JITTER", []):
             for n in group if variant is None else ():  # a variant may bake some away
                 if n not in names:
-                    raise FormaError(f"CHECK names '{n}', which is not a param", pos=Pos(1, 0))
+                    raise FormaError(f"CHECK names '{n}', which is not a param",
+                                     pos=_key_pos(header_comment, "CHECK"))
         return plate
     except FormaError as e:
         raise e.located(str(path), source)
