@@ -211,7 +211,7 @@ def cmd_bench(args) -> int:
         print("\n".join(quality.table(points)))
         print("\n".join(quality.front_lines(points)))
         write_bench(args, plate, device, points)
-    else:
+    elif not args.compare:  # --compare prints the same default rows among its own
         print(f"{plate.name} declares no quality dials (header QUALITY): frame cost only")
         timings = bench.run(plate, names, ["canonical", "td", "blink"], warmup, repeat, False,
                             progress=lambda m: progress(0, 0, m))

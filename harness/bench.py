@@ -10,12 +10,11 @@ import platform
 import statistics
 from dataclasses import dataclass, field
 
-from transpile.backends import blink as blink_port
-from transpile.backends import td
-from transpile.backends.common import Options, param_modes
+from transpile.backends.common import Options
 from transpile.plate import Plate
 
-from . import blink, images, render
+from . import images, render
+from .quality import render_path
 
 SIZES = {"card": render.CARD, "drawer": render.DRAWER}
 
@@ -47,21 +46,9 @@ class Timing:
 
 def frame(plate: Plate, path: str, options: Options, size, warmup: int, repeat: int):
     """(median seconds, image) for one path of one variant."""
-    values = plate.defaults()
-    n = warmup + repeat
-    if path == "canonical":
-        img, times = render.render_canonical(plate, values, size, repeat=n, off=options.off)
-    elif path == "td":
-        text = td.emit(plate, options)
-        live = {p: values[p] for p in options.live or ()}
-        img, times = render.render_td(text, size, repeat=n, uniforms=live)
-    else:
-        text = blink_port.emit(plate, options)
-        binary = blink.compile_kernel(text, blink_port.kernel_name(plate), f"{plate.name}.blink")
-        modes = param_modes(plate, options, "live")
-        knobs = {k: v for k, v in values.items() if modes[k] == "live"}
-        img, times = blink.run_kernel_timed(binary, size, knobs, n)
-    return statistics.median(times[warmup:]), img
+    img, times = render_path(plate, path, plate.defaults(), size, repeat=max(2, warmup + repeat),
+                             options=options)
+    return statistics.median(times[-repeat:]), img
 
 
 def variants(plate: Plate) -> list[tuple[str, Options]]:

@@ -19,6 +19,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from transpile.backends.common import Options
 from transpile.plate import Plate
 
 from . import images, render
@@ -63,7 +64,6 @@ class Point:
 
 @dataclass
 class Reference:
-    values: dict
     colour: dict = field(default_factory=dict)   # size -> image
     depth: dict = field(default_factory=dict)
 
@@ -91,16 +91,19 @@ def reference_plate(plate: Plate, depth: bool = False) -> Plate:
                    depth=q.get("DEPTH") if depth else None)
 
 
-def render_path(plate: Plate, path: str, values: dict, size, repeat: int = 1, double: bool = False):
+def render_path(plate: Plate, path: str, values: dict, size, repeat: int = 1, double: bool = False,
+                options: Options | None = None):
+    """(image, seconds a frame) of one path: the canonical source (with `options.off`,
+    the reference for a port made without those features) or a port made with `options`."""
+    options = options or Options()
     if path == "canonical":
-        return render.render_canonical(plate, values, size, repeat=repeat)
-    if path == "blink":
-        return TARGETS["blink"].render(plate, values, size, repeat=repeat, double=double)
-    return TARGETS[path].render(plate, values, size, repeat=repeat)
+        return render.render_canonical(plate, values, size, repeat=repeat, off=options.off)
+    extra = {"double": double} if path == "blink" else {}
+    return TARGETS[path].render(plate, values, size, repeat=repeat, options=options, **extra)
 
 
 def reference(plate: Plate, sizes: dict) -> Reference:
-    ref = Reference(dict(plate.defaults(), **quality(plate).get("REFERENCE", {})))
+    ref = Reference()
     colour = reference_plate(plate)
     depth = reference_plate(plate, depth=True) if quality(plate).get("DEPTH") else None
     for name, size in sizes.items():
@@ -122,7 +125,7 @@ def depth_figures(ref: np.ndarray, got: np.ndarray) -> dict:
     return out
 
 
-def interleaved(frames: dict, warmup: int, repeat: int, progress=None) -> dict:
+def interleaved(frames: dict, warmup: int, repeat: int) -> dict:
     """Time several renders fairly on a noisy machine: each is warmed up, then they take
     turns, one frame each a round, so a slow spell falls on all of them alike.
     `frames`: key -> draw(n) giving (image, seconds of each of n frames). Returns key ->
@@ -131,9 +134,7 @@ def interleaved(frames: dict, warmup: int, repeat: int, progress=None) -> dict:
     for k, draw in frames.items():
         # two frames at least: a single render may come from the cache, and is not timed
         out[k] = draw(max(2, warmup + 1))[0]
-    for r in range(repeat):
-        if progress:
-            progress(r + 1, repeat, "timing round")
+    for _ in range(repeat):
         for k, draw in frames.items():
             times[k].append(draw(2)[1][-1])
     return {k: (statistics.median(times[k]) * 1000.0, out[k]) for k in frames}
