@@ -125,7 +125,12 @@ local:
         return forma_clamp(u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d)), 0.0f, 1.0f);
     }
 
-    SdfHit sdf_union(SdfHit a, SdfHit b) { return a.d < b.d ? a : b; }
+    // The nearer of two hits; b on a tie, as a.d < b.d ? a : b would give, which WebGL
+    // refuses on a struct.
+    SdfHit sdf_union(SdfHit a, SdfHit b) {
+        if (!(a.d < b.d)) a = b;
+        return a;
+    }
 
     // A turn of the plane; GLSL is column-major, so these are the columns (c, s), (-s, c).
     forma_mat2 sdf_rot(float a) {

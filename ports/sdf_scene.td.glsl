@@ -41,7 +41,12 @@ struct SdfHit {
     int id;
 };
 
-SdfHit sdf_union(SdfHit a, SdfHit b) { return a.d < b.d ? a : b; }
+// The nearer of two hits; b on a tie, as a.d < b.d ? a : b would give, which WebGL
+// refuses on a struct.
+SdfHit sdf_union(SdfHit a, SdfHit b) {
+    if (!(a.d < b.d)) a = b;
+    return a;
+}
 
 // A turn of the plane; GLSL is column-major, so these are the columns (c, s), (-s, c).
 mat2 sdf_rot(float a) {

@@ -52,14 +52,14 @@ struct SdfHit {
     id: i32,
 }
 
-fn sdf_union(a: SdfHit, b: SdfHit) -> SdfHit {
-    var forma_t2: SdfHit;
-    if (a.d < b.d) {
-        forma_t2 = a;
-    } else {
-        forma_t2 = b;
+// The nearer of two hits; b on a tie, as a.d < b.d ? a : b would give, which WebGL
+// refuses on a struct.
+fn sdf_union(a_in: SdfHit, b: SdfHit) -> SdfHit {
+    var a = a_in;  // WGSL's parameters are values
+    if (!(a.d < b.d)) {
+        a = b;
     }
-    return forma_t2;
+    return a;
 }
 
 // A turn of the plane; GLSL is column-major, so these are the columns (c, s), (-s, c).
@@ -205,13 +205,13 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let ndl: f32 = max(0.0, dot(n, key));
     var sh: f32 = 1.0;
     if (SDF_SHADOW) {
-        var forma_t3: f32;
+        var forma_t2: f32;
         if (ndl > 0.0) {
-            forma_t3 = sdf_shadow(p + n * 0.002, key);
+            forma_t2 = sdf_shadow(p + n * 0.002, key);
         } else {
-            forma_t3 = 0.0;
+            forma_t2 = 0.0;
         }
-        sh = forma_t3;
+        sh = forma_t2;
     }
     var col: vec3<f32> = sdf_albedo(id, p) * (0.85 * ndl * sh + 0.15 + 0.1 * n.y);
     if (SDF_FOG) {

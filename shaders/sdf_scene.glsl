@@ -25,6 +25,14 @@ precision highp float;
     "DRAWS": 10,
     "SEED": 152,
     "ENDS": true
+  },
+  "PAGE": {
+    "SWIFTSHADER": {
+      "THRESHOLDS": {
+        "mean": {"VALUE": 0.07, "WHY": "SwiftShader's own sin, cos, asin and acos, within what GLSL ES asks but not what Mesa gives: against moderngl they err by a median 760 ulps (up to 1.9e-4 absolute) for sin and cos and 2060 for asin (forma bench --page prints the probe); ANGLE over Mesa's GL draws this plate bit for bit as moderngl does, at every tuple, at the default thresholds, so the page's source is the reference and no port can follow one renderer's approximations. The turns of the scene's objects are sines and cosines: measured worst mean 0.053 levels at 1 of 11 tuples, at edges."},
+        "ch>1": {"VALUE": 0.8, "WHY": "The same edges: worst 0.61 % of channels over one level."}
+      }
+    }
   }
 }*/
 
@@ -78,7 +86,12 @@ struct SdfHit {
     int id;
 };
 
-SdfHit sdf_union(SdfHit a, SdfHit b){ return a.d < b.d ? a : b; }
+// The nearer of two hits; b on a tie, as a.d < b.d ? a : b would give, which WebGL
+// refuses on a struct.
+SdfHit sdf_union(SdfHit a, SdfHit b){
+    if (!(a.d < b.d)) a = b;
+    return a;
+}
 
 // A turn of the plane; GLSL is column-major, so these are the columns (c, s), (-s, c).
 mat2 sdf_rot(float a){

@@ -47,18 +47,17 @@ def plate_with(tmp_path, functions: str, body: str, name="w") -> str:
 def test_cheap_pure_ternaries_select_and_others_branch(tmp_path):
     text = plate_with(tmp_path, """
     float heavy(float x) { return sin(x) * cos(x); }
-    struct S { float d; };
-    S pick(S a, S b) { return a.d < b.d ? a : b; }
+    mat2 pick(mat2 a, mat2 b) { return a[0].x < b[0].x ? a : b; }
     """, """
     float s = uv.x > 0.5 ? 1.0 : 0.0;
     float h = uv.y > 0.5 ? heavy(uv.x) : 0.0;
-    S k = pick(S(uv.x), S(uv.y));
-    return vec3(s, h, k.d);
+    mat2 k = pick(mat2(uv.x), mat2(uv.y));
+    return vec3(s, h, k[0].x);
     """)
     assert "let s: f32 = select(0.0, 1.0, uv.x > 0.5);" in text
     # a call on one side: an if, so heavy() runs only when GLSL would run it
     assert "if (uv.y > 0.5) {" in text and "= heavy(uv.x);" in text
-    assert "select(b, a" not in text  # a struct cannot be selected
+    assert "select(b, a" not in text  # a matrix cannot be selected (WebGL refuses ?: on a struct)
 
 
 def test_out_parameters_are_pointers_and_in_parameters_written_are_copied(tmp_path):

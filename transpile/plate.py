@@ -283,6 +283,17 @@ def check_int_precision(unit: A.Unit):
                              "mediump in a GLSL ES 3.00 fragment shader)", pos=n.pos)
 
 
+def check_webgl(unit: A.Unit):
+    """What WebGL's shader validator refuses beyond GLSL ES 3.00, which glslang passes:
+    the page would not compile the plate. Seen in Chromium 156's ANGLE (forma render
+    --target page): "ternary operator is not allowed for structures in ESSL 1.0 and
+    webgl"."""
+    for n in unit.walk():
+        if isinstance(n, A.Ternary) and n.ty is not None and n.ty.is_struct:
+            raise FormaError(f"WebGL refuses ?: on a struct ({n.ty}): choose with an if "
+                             "(the page's ANGLE would not compile the plate)", pos=n.pos)
+
+
 def feature_of(d: A.VarDecl):
     """A file-scope `const bool` whose trailing comment says {"FEATURE": ..., "LABEL": ...}."""
     c = next((c for c in d.trailing if c.text.startswith("//")), None)
@@ -371,6 +382,7 @@ def load_plate(path: Path | str, variant: str | None = None) -> Plate:
         check_entry(unit)
         checker = check(unit)
         check_int_precision(unit)
+        check_webgl(unit)
         kit = find_kit(source, strict=variant is None)
         meta = header_of(unit)
         header = check_header(meta)
