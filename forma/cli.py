@@ -171,8 +171,17 @@ def cmd_render(args) -> int:
         raise FormaError(f"{plate.name} has no param {', '.join(sorted(unknown))}")
     check_ranges(plate, parse_values(args.set), "--set")
     size = parse_size(args.size)
+    if args.angle and args.target != "page":
+        raise FormaError("--angle is for --target page (the browser's ANGLE back end)")
     if args.target == "canonical":
         img, times = render.render_canonical(plate, values, size, args.t)
+    elif args.target == "page":
+        from harness import page
+        angle = args.angle or "swiftshader"
+        if angle not in page.ANGLES:
+            raise FormaError(f"unknown --angle '{angle}' ({', '.join(page.ANGLES)})")
+        print(f"page: {page.page(angle).info.line()}", file=sys.stderr)
+        img, times = page.render_page(plate, values, size, args.t, angle=angle)
     else:
         if args.target not in TARGETS or TARGETS[args.target].render is None:
             from harness.targets import PATHS
@@ -213,29 +222,73 @@ def cmd_diff(args) -> int:
     return 1 if fails else 0
 
 
+def page_angles(angle: str) -> list[str]:
+    """--angle swiftshader|gl|both as the back ends to render the page on."""
+    from harness.page import ANGLES
+    if angle == "both":
+        return list(ANGLES)
+    if angle not in ANGLES:
+        raise FormaError(f"unknown --angle '{angle}' ({', '.join(ANGLES)}, both)")
+    return [angle]
+
+
+def page_line(angles: list[str]) -> str:
+    """The browser and the renderer it draws with on each of `angles` (starting each)."""
+    from harness import page
+    infos = [page.page(a).info for a in angles]
+    return (f"page: {infos[0].browser}; " +
+            "; ".join(f"{a}: WebGL2 on {i.renderer}" for a, i in zip(angles, infos)))
+
+
+def check_lines(angles: list[str]) -> list[str]:
+    """What the check ran on: the page's browser and renderers first, when it draws."""
+    from harness import render, webgpu
+    lines = [page_line(angles)] if angles else []
+    lines.append(f"device: {render.context().device.renderer}; {render.td_version()[1]}; "
+                 f"WGSL on {webgpu.context().name}")
+    return lines
+
+
 def cmd_check(args) -> int:
-    from harness.check import HEAD, Checker
-    from harness import render
+    from harness.check import HEAD, Checker, Row
     checker = Checker(Path(args.out), args.ports, quiet=args.json, options=port_options(args))
+    chosen = [] if args.target == "none" else targets(args.target)
+    if not chosen and not args.page:
+        raise FormaError("--target none checks nothing without --page")
+    angles = page_angles(args.angle) if args.page else []
+    lines = check_lines(angles)
     if not args.json:
-        from harness import webgpu
-        print(f"device: {render.context().device.renderer}; {render.td_version()[1]}; "
-              f"WGSL on {webgpu.context().name}")
+        print("\n".join(lines))
         print(HEAD)
-    for path in plate_paths(args.plates):
-        try:
-            plate = load(path)
-            check_ranges(plate, checker.options.bake, "--bake")
-            checker.plate(plate, targets(args.target))
-        except FormaError as e:
-            from harness.check import Row
-            checker.add(Row(path.stem, "-", "load", {}, {}, "FAIL", e.headline()))
+
+    def run(folder: Path | None) -> None:
+        checker.report_dir = folder
+        for path in plate_paths(args.plates):
+            try:
+                plate = load(path)
+                check_ranges(plate, checker.options.bake, "--bake")
+                checker.plate(plate, chosen)
+                for angle in angles:
+                    checker.page(plate, angle)
+            except FormaError as e:
+                checker.add(Row(path.stem, "-", "load", {}, {}, "FAIL", e.headline()))
+        if folder is not None:
+            from harness import report
+            report.write_index(folder, checker.report.rows, lines, Path(args.bench))
+
+    if args.report:
+        from transpile.files import write_folder
+        write_folder(Path(args.report), run)  # the whole report, or the old one left as it was
+    else:
+        run(None)
     rows = checker.report.rows
     if args.json:
         print(json.dumps([r.as_dict() for r in rows], indent=2, sort_keys=True))
     else:
         bad = sum(r.verdict != "ok" for r in rows)
         print(f"{len(rows) - bad} passed, {bad} failed")
+        if args.report:
+            print(f"wrote {Path(args.report) / 'index.html'}")
     return 0 if checker.report.ok else 1
 
 
@@ -253,6 +306,8 @@ def cmd_bench(args) -> int:
     sizes = {s: bench.SIZES[s] for s in names}
     warmup, repeat = (1, 2) if args.quick else (args.warmup, args.repeat)
     device = bench.device()
+    if args.page:
+        return bench_page(args, plate, sizes, warmup, repeat, device)
     print(f"device: {device}")
     print(f"{plate.name}: median of {repeat} frames after {warmup} warm-up; Blink times include "
           "starting the runner process")
@@ -277,6 +332,21 @@ def cmd_bench(args) -> int:
     from harness import seed_table
     if plate.name in seed_table.STUDIES and (args.table or not args.quick):
         print("\n".join(seed_table.STUDIES[plate.name](plate, progress=progress)))
+    return 0
+
+
+def bench_page(args, plate, sizes: dict, warmup: int, repeat: int, device: str) -> int:
+    """forma bench --page: the page's frame cost beside moderngl's and the seed's."""
+    from harness import page_bench, seed_table
+    angles = page_angles(args.angle)
+    print(page_line(angles))
+    print(f"device: {device}")
+    if plate.name in seed_table.STUDIES:
+        print("seed: Chrome's ANGLE over SwiftShader on the seed's machine (measuring.md)")
+    progress = _progress()
+    print("\n".join(page_bench.table(plate, sizes, angles, warmup, repeat,
+                                     progress=lambda m: progress(0, 0, m))))
+    print("\n".join(page_bench.probe_lines(angles)))
     return 0
 
 
@@ -376,7 +446,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("render", help="render a plate through one path to EXR + PNG")
     p.add_argument("plate")
-    p.add_argument("--target", default="canonical", help="canonical, td, blink or wgsl")
+    p.add_argument("--target", default="canonical",
+                   help="canonical, page (the canonical source in headless chromium), td, blink or wgsl")
+    p.add_argument("--angle", help="--target page: ANGLE's back end, swiftshader (default, "
+                   "chromium's own without a GPU) or gl (Mesa's EGL)")
     p.add_argument("--double", action="store_true", help="blink: compile in double precision")
     p.add_argument("--set", action="append", metavar="NAME=VALUE", help="a param's value")
     p.add_argument("--size", default="318x256", help="WIDTHxHEIGHT (default: the card, 318x256)")
@@ -393,7 +466,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("check", help="the CI check: golden ports, validation, render agreement")
     p.add_argument("plates", nargs="*")
-    p.add_argument("--target", default="all")
+    p.add_argument("--target", default="all", help="the ports to check (comma-separated), "
+                   "all, or none (with --page: the page only)")
+    p.add_argument("--page", action="store_true", help="also the page: the canonical source in "
+                   "headless chromium against the moderngl render, at every tuple")
+    p.add_argument("--angle", default="both", help="--page on swiftshader, gl or both (default)")
+    p.add_argument("--report", metavar="DIR", help="write DIR/index.html: every render's images, "
+                   "metrics and verdict, failures first")
+    p.add_argument("--bench", default="bench-out", metavar="DIR",
+                   help="--report: where forma bench left PLATE.png (default bench-out)")
     p.add_argument("--json", action="store_true", help="rows as JSON on stdout")
     p.add_argument("--out", default="check-out", help="where failing renders leave images")
     p.add_argument("--ports", type=Path, default=ports, help=argparse.SUPPRESS)
@@ -409,6 +490,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true",
                    help="the plate's QUICK settings, the card only, 2 frames; no seed table")
     p.add_argument("--table", action="store_true", help="the seed's table even with --quick")
+    p.add_argument("--page", action="store_true", help="the frame cost in the page (headless "
+                   "chromium) beside moderngl's and the seed's, instead of the sweep")
+    p.add_argument("--angle", default="both", help="--page on swiftshader, gl or both (default)")
     p.add_argument("--compare", action="store_true",
                    help="also fully baked ports, and each scene switch off")
     p.add_argument("--out", default="bench-out", help="folder for PLATE.json and PLATE.png")

@@ -26,7 +26,7 @@ COUNT = {"renders": 0, "compiles": 0}
 @lru_cache(maxsize=1)
 def harness_version() -> str:
     h = hashlib.sha256()
-    for f in sorted([*HERE.glob("*.py"), *(HERE / "blink").glob("*.h")]):
+    for f in sorted([*HERE.glob("*.py"), *HERE.glob("*.js"), *(HERE / "blink").glob("*.h")]):
         h.update(f.name.encode() + b"\0" + f.read_bytes())
     return h.hexdigest()
 

@@ -25,6 +25,7 @@ class Row:
     metrics: dict
     verdict: str         # ok / FAIL
     note: str = ""
+    images: dict = field(default_factory=dict)  # canonical/port/diff PNGs, for --report
 
     def as_dict(self) -> dict:
         return {"plate": self.plate, "target": self.target, "tuple": self.tuple,
@@ -41,13 +42,16 @@ class Report:
         return all(r.verdict == "ok" for r in self.rows)
 
 
-def thresholds(plate: Plate, stress: bool = False) -> dict:
+def thresholds(plate: Plate, stress: bool = False, page: str | None = None) -> dict:
     """The defaults, with any the plate sets in its header (each with a reason); for
-    `forma stress` (float32 against float64), its STRESS.THRESHOLDS over those."""
+    `forma stress` (float32 against float64), its STRESS.THRESHOLDS over those; for the
+    page on one of ANGLE's back ends, its PAGE.<ANGLE>.THRESHOLDS."""
     out = dict(images.THRESHOLDS)
     sections = [plate.header.get("THRESHOLDS", {})]
     if stress:
         sections.append(plate.header.get("STRESS", {}).get("THRESHOLDS", {}))
+    if page:
+        sections.append(plate.header.get("PAGE", {}).get(page.upper(), {}).get("THRESHOLDS", {}))
     for section in sections:  # their shape is the schema's (transpile/schema/)
         out.update({key: spec["VALUE"] for key, spec in section.items()})
     return out
@@ -67,18 +71,19 @@ def fmt_row(r: Row) -> str:
     m = r.metrics
     nums = (f"{m['mean']:8.4f} {m['ch1']:7.4f} {m['px16']:7.4f} {m['max']:6.1f} {m['nonfinite']:4d}"
             if m else " " * 37)
-    return f"{r.plate:<14} {r.target:<9} {r.tuple:<9} {nums}  {r.verdict:<4} {r.note}"
+    return f"{r.plate:<14} {r.target:<16} {r.tuple:<9} {nums}  {r.verdict:<4} {r.note}"
 
 
-HEAD = f"{'plate':<14} {'target':<9} {'tuple':<9} {'mean':>8} {'ch>1%':>7} {'px>16%':>7} " \
+HEAD = f"{'plate':<14} {'target':<16} {'tuple':<9} {'mean':>8} {'ch>1%':>7} {'px>16%':>7} " \
        f"{'max':>6} {'nan':>4}  verdict"
 
 
 class Checker:
     def __init__(self, out_dir: Path, ports: Path = PORTS, stream=None, quiet=False,
-                 options: Options | None = None):
+                 options: Options | None = None, report_dir: Path | None = None):
         self.options = options or Options()
         self.out_dir = out_dir
+        self.report_dir = report_dir  # where every render row leaves its PNGs
         self.ports = ports
         self.stream = stream or sys.stdout  # looked up now: a caller may have replaced it
         self.quiet = quiet
@@ -119,20 +124,40 @@ class Checker:
         return True
 
     def renders(self, plate: Plate, target: Target, limits: dict):
+        def port(values, t):
+            return target.render(plate, values, render.CARD, t, options=self.options)[0]
+        self.tuples(plate, target.name, port, limits, target.backend.default_mode)
+
+    def page(self, plate: Plate, angle: str):
+        """The canonical source as the page draws it, on one of ANGLE's back ends,
+        against the same source on moderngl: is the reference what the page shows?"""
+        from . import page
+
+        def drawn(values, t):
+            return page.render_page(plate, values, render.CARD, t, angle=angle,
+                                    off=self.options.off)[0]
+        self.tuples(plate, f"page/{angle}", drawn, thresholds(plate, page=angle), None)
+
+    def tuples(self, plate: Plate, name: str, draw, limits: dict, default_mode: str | None):
+        """Every tuple of the plate: the canonical render against `draw(values, t)`."""
         tuples = plate.tuples()
         for i, values in enumerate(tuples):
             t = values.pop("u_t", 0.0) if "u_t" in values else 0.0
-            values = self.specialised_values(plate, values, target.backend.default_mode)
+            if default_mode is not None:  # a port's baked params; the page has none
+                values = self.specialised_values(plate, values, default_mode)
             canon, _ = render.render_canonical(plate, values, render.CARD, t,
                                                off=self.options.off)
-            port, _ = target.render(plate, values, render.CARD, t, options=self.options)
-            agreement = images.compare(canon, port)
+            other = draw(values, t)
+            agreement = images.compare(canon, other)
             fails = agreement.failures(limits)
             note = ""
             if fails:
-                note = "; ".join(fails) + " — images in " + str(self.keep(plate, target, i, canon, port))
-            self.add(Row(plate.name, target.name, f"#{i + 1}/{len(tuples)}", values,
-                         agreement.as_dict(), "FAIL" if fails else "ok", note))
+                note = "; ".join(fails) + " — images in " + str(self.keep(plate, name, i, canon, other))
+            row = Row(plate.name, name, f"#{i + 1}/{len(tuples)}", values,
+                      agreement.as_dict(), "FAIL" if fails else "ok", note)
+            if self.report_dir is not None:
+                row.images = self.thumbnails(plate, name, i, canon, other)
+            self.add(row)
 
     def specialised_values(self, plate: Plate, values: dict, default_mode: str) -> dict:
         """A baked param renders at its baked value: the port has no other."""
@@ -143,12 +168,27 @@ class Checker:
         return {n: (self.options.bake.get(n, plate.param(n).default) if modes[n] == "baked" else v)
                 for n, v in values.items()}
 
-    def keep(self, plate, target, i, canon, port) -> Path:
+    def thumbnails(self, plate, name: str, i: int, canon, port) -> dict:
+        """The row's three PNGs in the report's folder; their paths relative to it."""
+        rel = Path(plate.name) / _folder_name(name) / f"tuple-{i + 1}"
+        out = {}
+        for what, img in (("canonical", canon), ("port", port),
+                          ("diff", images.diff_image(canon, port))):
+            images.write_image(img, self.report_dir / rel / f"{what}.png")
+            out[what] = (rel / f"{what}.png").as_posix()
+        return out
+
+    def keep(self, plate, name: str, i, canon, port) -> Path:
         """A failing render leaves canonical, port and diff images for a person to look at."""
-        d = self.out_dir / plate.name / target.name / f"tuple-{i + 1}"
+        d = self.out_dir / plate.name / _folder_name(name) / f"tuple-{i + 1}"
         images.write_image(canon, d / "canonical.exr")
         images.write_image(canon, d / "canonical.png")
         images.write_image(port, d / "port.exr")
         images.write_image(port, d / "port.png")
         images.write_image(images.diff_image(canon, port), d / "diff.png")
         return d
+
+
+def _folder_name(target: str) -> str:
+    """A row's target as one folder name: page/gl is page-gl."""
+    return "-".join(target.split("/"))

@@ -26,6 +26,15 @@ precision highp float;
     "DRAWS": 10,
     "SEED": 149,
     "ENDS": true
+  },
+  "PAGE": {
+    "SWIFTSHADER": {
+      "THRESHOLDS": {
+        "mean": {"VALUE": 0.45, "WHY": "SwiftShader's own sin, cos, asin and acos, within what GLSL ES asks but not what Mesa gives: against moderngl they err by a median 760 ulps (up to 1.9e-4 absolute) for sin and cos and 2060 for asin (forma bench --page prints the probe); ANGLE over Mesa's GL draws this plate bit for bit as moderngl does, at every tuple, at the default thresholds, so the page's source is the reference and no port can follow one renderer's approximations. The view's rotation and the light are sines and cosines, and the folds amplify a moved ray into a moved hit: measured worst mean 0.347 levels at 1 of 11 tuples."},
+        "ch>1": {"VALUE": 7.0, "WHY": "The same, over the folded surface: worst 5.62 % of channels over one level."},
+        "px>16": {"VALUE": 0.65, "WHY": "The same, at fold edges: worst 0.50 % of pixels over 16 levels."}
+      }
+    }
   }
 }*/
 

@@ -24,6 +24,15 @@ precision highp float;
     "JITTER": ["p_elev", "p_az", "p_lightaz", "p_iter", "p_steps"]
   },
   "BACKGROUND": [4, 6, 10],
+  "PAGE": {
+    "SWIFTSHADER": {
+      "THRESHOLDS": {
+        "mean": {"VALUE": 1.0, "WHY": "SwiftShader's own sin, cos, asin and acos, within what GLSL ES asks but not what Mesa gives: against moderngl they err by a median 760 ulps (up to 1.9e-4 absolute) for sin and cos and 2060 for asin (forma bench --page prints the probe); ANGLE over Mesa's GL draws this plate bit for bit as moderngl does, at every tuple, at the default thresholds, so the page's source is the reference and no port can follow one renderer's approximations. The triplex map raises sin and cos of n·θ and n·φ through up to 16 iterations and the normal is a finite difference of the estimate, so those errors reach the surface's shading: measured worst mean 0.857 levels at 1 of 20 tuples."},
+        "ch>1": {"VALUE": 18.0, "WHY": "The same shading, spread over the lit surface: worst 15.05 % of channels over one level."},
+        "px>16": {"VALUE": 1.5, "WHY": "The same, at crevices and the silhouette where a step lands elsewhere: worst 1.27 % of pixels over 16 levels."}
+      }
+    }
+  },
   "QUALITY": {
     "DIALS": {"p_relax": [1.0, 0.85, 0.75, 0.6, 0.5], "p_steps": [64, 96, 128, 160, 192],
               "p_iter": [4, 6, 8, 12, 16]},

@@ -85,7 +85,7 @@ def test_a_wrong_port_fails_the_check(bulb, tmp_path):
     port, _ = render.render_td(wrong)
     fails = images.compare(canon, port).failures(thresholds(bulb))
     assert fails and any(f.startswith("mean") for f in fails)
-    d = Checker(tmp_path, quiet=True).keep(bulb, TARGETS["td"], 0, canon, port)
+    d = Checker(tmp_path, quiet=True).keep(bulb, "td", 0, canon, port)
     assert {p.name for p in d.iterdir()} >= {"canonical.png", "port.png", "diff.png", "port.exr"}
     assert images.read_image(d / "port.exr").shape == (256, 318, 4)
 

@@ -147,3 +147,12 @@ def tcl_word(text: str) -> str:
 def tcl_comment(text: str) -> str:
     body = comment_text(text)
     return "# " + body if body else "#"
+
+
+# ---- HTML (forma check --report) ------------------------------------------------------
+
+def html_text(text: str) -> str:
+    """Text or a double-quoted attribute value in HTML: markup characters as entities,
+    hidden characters made visible, so a plate's words never become markup."""
+    import html
+    return html.escape("".join(c if c in "\n\t" else _visible(c) for c in text), quote=True)

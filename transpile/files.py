@@ -47,9 +47,7 @@ def _temporary(path: Path, write: Callable[[str], None], mode: int = 0o666) -> s
         raise _fail(path, e)
     try:
         write(tmp)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, mode & ~umask)  # mkstemp makes it 0600; a written file is not private
+        os.chmod(tmp, mode & ~_umask())  # mkstemp makes it 0600; a written file is not private
         with open(tmp, "rb+") as f:
             os.fsync(f.fileno())
     except BaseException as e:
@@ -104,6 +102,45 @@ def write_set(files: dict[Path, str]) -> list[Path]:
     return list(changed)
 
 
+def write_folder(dest: Path, build: Callable[[Path], None]) -> None:
+    """A folder of outputs (a report) built whole in a temporary beside `dest`, then
+    moved into its place: an interrupted or failed build leaves `dest` as it was. The
+    old folder steps aside by a rename before the new one takes its name."""
+    import shutil
+    dest = Path(dest)
+    try:
+        dest.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise _fail(dest, e)
+    sweep(dest.parent)
+    try:
+        staging = Path(tempfile.mkdtemp(dir=dest.parent, prefix=PREFIX))
+    except OSError as e:
+        raise _fail(dest, e)
+    old = None
+    try:
+        build(staging)
+        os.chmod(staging, 0o777 & ~_umask())
+        if dest.exists():
+            if not dest.is_dir():
+                raise FormaError("cannot write: a file stands there, not a folder", file=str(dest))
+            old = Path(tempfile.mkdtemp(dir=dest.parent, prefix=PREFIX))
+            os.replace(dest, old)
+        os.replace(staging, dest)
+    except OSError as e:
+        raise _fail(dest, e)
+    finally:
+        for left in (staging, old):
+            if left is not None and left.exists():
+                shutil.rmtree(left, ignore_errors=True)
+
+
+def _umask() -> int:
+    umask = os.umask(0)
+    os.umask(umask)
+    return umask
+
+
 def _same(path: Path, text: str) -> bool:
     try:
         return path.is_file() and path.read_text(encoding="utf-8") == text
@@ -118,7 +155,11 @@ def sweep(folder: Path) -> None:
     except OSError:
         return
     for p in stale:
-        _remove(str(p))
+        if p.is_dir():
+            import shutil
+            shutil.rmtree(p, ignore_errors=True)
+        else:
+            _remove(str(p))
 
 
 def cache_dir() -> Path:
