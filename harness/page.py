@@ -79,9 +79,10 @@ class Page:
         self.angle = angle
         self.errors: list[str] = []
         try:
-            # --no-sandbox: chromium's sandbox refuses to start as root, as CI runs
+            # --no-sandbox: chromium's sandbox refuses to start as root, as CI runs;
+            # /dev/shm is small in containers, so shared memory goes to /tmp
             self.browser = _playwright().chromium.launch(
-                executable_path=chromium_path(), args=["--no-sandbox", *ANGLES[angle]])
+                executable_path=chromium_path(), args=["--no-sandbox", "--disable-dev-shm-usage", *ANGLES[angle]])
         except Error as e:
             raise FormaError(f"chromium did not start: {' '.join(str(e).split())[:200]}")
         self.page = self.browser.new_page()
