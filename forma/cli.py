@@ -428,6 +428,48 @@ def cmd_kit(args) -> int:
     return 0
 
 
+def next_plate_number(folder: Path, besides: Path) -> int:
+    """The first plate number from 700 that no plate in `folder` has but `besides` (the
+    one being replaced)."""
+    import json as _json
+    taken = set()
+    for path in folder.glob("*.glsl"):
+        if path.resolve() == besides.resolve():
+            continue
+        text = path.read_text(encoding="utf-8", errors="replace")
+        start, end = text.find("/*{"), text.find("}*/")
+        try:
+            taken.add(int(_json.loads(text[start + 2:end + 1]).get("PLATE")))
+        except (ValueError, TypeError, AttributeError):
+            continue
+    n = 700
+    while n in taken:
+        n += 1
+    return n
+
+
+def cmd_import(args) -> int:
+    """A Shadertoy shader as shaders/NAME.glsl, loaded back as any plate is."""
+    from transpile.importers import plate_text, shadertoy
+    from transpile.plate import check_file_name
+    src = Path(args.file)
+    name = args.name or src.stem
+    out = Path(args.out) if args.out else SHADERS / f"{name}.glsl"
+    check_file_name(out)
+    if out.exists() and not args.force:
+        raise FormaError(f"{out} exists: give --name ANOTHER, or --force to replace it")
+    given = {"author": args.author, "licence": args.licence, "source": args.source,
+             "title": args.title, "number": args.plate or next_plate_number(out.parent, out)}
+    imported = shadertoy.import_shader(src, name, given)
+    text, _ = plate_text.load_back(imported, out)
+    write_text(out, text)
+    for key, message in imported.notes:
+        pos = plate_text.header_line(text, key)
+        print(f"{out}:{pos.line}:{pos.col}: note: {message}", file=sys.stderr)
+    print(f"wrote {out} (PL. {given['number']}); next: forma port {name}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = Parser(prog="forma", description="FORMA shader ports: canonical GLSL ES 3.00 -> "
                 "TouchDesigner, BlinkScript (and .nk, setup scripts) and WGSL")
@@ -506,6 +548,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, help="default: the plate's number")
     p.add_argument("--size", default="159x128", help="WIDTHxHEIGHT (default: half the card)")
     p.set_defaults(fn=cmd_stress)
+
+    p = sub.add_parser("import", help="a Shadertoy shader as a plate in shaders/")
+    p.add_argument("kind", choices=["shadertoy"], help="what FILE is")
+    p.add_argument("file", help="the image pass's code (.glsl) or Shadertoy's JSON export")
+    p.add_argument("--name", help="the plate's name (default: FILE's stem)")
+    p.add_argument("--author", help="whose shader it is (the header's CREDIT)")
+    p.add_argument("--licence", "--license", dest="licence", help="its licence, as its author gave it")
+    p.add_argument("--source", help="where it was published")
+    p.add_argument("--title", help="the plate's title (default: the export's name, or NAME)")
+    p.add_argument("--plate", type=int, help="the plate number (default: the first free from 700)")
+    p.add_argument("-o", "--out", help="write here instead of shaders/NAME.glsl")
+    p.add_argument("--force", action="store_true", help="replace a plate of that name")
+    p.set_defaults(fn=cmd_import)
 
     p = sub.add_parser("compose", help="compose plates into one validated unit, or list clashes")
     p.add_argument("plates", nargs="+")

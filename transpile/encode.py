@@ -156,3 +156,39 @@ def html_text(text: str) -> str:
     hidden characters made visible, so a plate's words never become markup."""
     import html
     return html.escape("".join(c if c in "\n\t" else _visible(c) for c in text), quote=True)
+
+
+# ---- JSON in a block comment (a plate's header) ---------------------------------------
+
+def header_json(value) -> str:
+    """JSON that reads back as `value` and stands inside a GLSL block comment: `*/` can
+    only fall inside a string, where `\\/` is JSON's own escape for `/`; hidden
+    characters (line separators, bidi overrides, controls) are `\\uXXXX` escapes."""
+    text = _layout(value, "")
+    out = []
+    for i, c in enumerate(text):
+        if c == "/" and i and text[i - 1] == "*":
+            out.append("\\/")
+        elif unicodedata.category(c) in _HIDDEN and c not in "\n":
+            out.append("".join(f"\\u{u:04x}" for u in _utf16(c)))
+        else:
+            out.append(c)
+    return "".join(out)
+
+
+def _utf16(c: str) -> list[int]:
+    data = c.encode("utf-16-be", "surrogatepass")
+    return [int.from_bytes(data[i:i + 2], "big") for i in range(0, len(data), 2)]
+
+
+def _layout(value, indent: str) -> str:
+    """Objects a key a line, as the plates write their headers; a list of numbers on one line."""
+    import json
+    inner = indent + "  "
+    if isinstance(value, dict) and value:
+        items = [f"{inner}{json.dumps(k, ensure_ascii=False)}: {_layout(v, inner)}"
+                 for k, v in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + indent + "}"
+    if isinstance(value, list) and value and any(isinstance(v, (dict, list, str)) for v in value):
+        return "[\n" + ",\n".join(inner + _layout(v, inner) for v in value) + "\n" + indent + "]"
+    return json.dumps(value, ensure_ascii=False, separators=(", ", ": "))

@@ -1,0 +1,159 @@
+"""forma import shadertoy: a Shadertoy shader becomes a plate through the front end."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from forma.cli import main
+from harness import render
+from transpile.plate import load_plate
+
+WAVES = """// colour waves, after Shadertoy's new-shader template
+#define PI 3.14159265
+float ramp(float x) { return fract(x); }   // the kit has a ramp of its own
+void mainImage( out vec4 fragColor, in vec2 fragCoord )
+{
+    vec2 uv = fragCoord/iResolution.xy;
+    vec3 col = 0.5 + 0.5*cos(iTime+uv.xyx+vec3(0,2,4));
+    col *= 0.75 + 0.25 * ramp(uv.x * 4.0 + iMouse.x / iResolution.x + float(iFrame) * 0.0);
+    fragColor = vec4(col,1.0);
+}
+"""
+
+
+def run(argv, capsys):
+    status = main(argv)
+    out = capsys.readouterr()
+    return status, out.out, out.err
+
+
+def test_an_image_shader_becomes_a_plate_every_path_draws(tmp_path, capsys):
+    src = tmp_path / "waves.glsl"
+    src.write_text(WAVES, encoding="utf-8")
+    out = tmp_path / "plates" / "waves.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out), "--author", "A. Person",
+                          "--licence", "MIT", "--source", "https://example.org/waves"], capsys)
+    assert status == 0, err
+    text = out.read_text(encoding="utf-8")
+    plate = load_plate(out)
+    assert plate.header["CREDIT"] == "A. Person" and plate.header["LICENCE"] == "MIT"
+    assert [p.name for p in plate.params] == ["p_mouse_x", "p_mouse_y"]
+    # on the tree: the kit's own names, a comment where each changed, the clash renamed
+    assert "fragCoord / u_res;" in text and "cos(u_t + uv.xyx" in text and "p_mouse_x / u_res.x" in text
+    assert "iTime" not in text.split("*/", 1)[1].replace("iTime is u_t", "")
+    assert "// forma import: ramp is ramp_ here" in text and "float ramp_(float x)" in text
+    assert "int(floor(u_t * 60.0))" in text
+    assert "// the kit has a ramp of its own" in text  # the shader's comments kept
+    # the page's uv and Shadertoy's fragCoord: the same picture as the original's maths
+    img, _ = render.render_canonical(plate, plate.defaults(), (64, 48), t=1.5)
+    h, w = 48, 64
+    y, x = np.mgrid[0:h, 0:w]
+    u, v = (x + 0.5) / w, (h - 1 - y + 0.5) / h   # fragCoord / iResolution, rows top first
+    want = 0.5 + 0.5 * np.cos(1.5 + np.stack([u, v, u], -1) + np.array([0, 2, 4]))
+    want *= (0.75 + 0.25 * np.mod(u * 4.0, 1.0))[..., None]
+    assert np.abs(img[..., :3] - want).max() < 1e-3
+    assert status == 0 and main(["port", str(out), "--out", str(tmp_path / "ports")]) == 0
+
+
+def test_notes_say_what_is_missing_at_its_header_line(tmp_path, capsys):
+    src = tmp_path / "plain.glsl"
+    src.write_text("void mainImage(out vec4 c, in vec2 p){ c = vec4(p / iResolution.xy, 0.0, 1.0); }\n")
+    out = tmp_path / "plain_out.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 0
+    lines = out.read_text(encoding="utf-8").split("\n")
+    notes = err.strip().splitlines()
+    assert len(notes) == 3
+    for note, key in zip(notes, ("CREDIT", "LICENCE", "SOURCE")):
+        where, _, message = note.partition(": note: ")
+        line = int(where.split(":")[1])
+        assert f'"{key}"' in lines[line - 1] and message
+
+
+def test_the_export_json_gives_title_author_and_address(tmp_path, capsys):
+    doc = {"Shader": {"info": {"id": "Xs3Bz8", "name": "Tiny */ gradient", "username": "someone",
+                               "description": "a gradient\nsecond line"},
+                      "renderpass": [{"type": "image", "name": "Image", "inputs": [],
+                                      "code": "void mainImage(out vec4 o, in vec2 p)"
+                                              "{ o = vec4(p.x / iResolution.x); }"}]}}
+    src = tmp_path / "tiny.json"
+    src.write_text(json.dumps(doc), encoding="utf-8")
+    out = tmp_path / "tiny.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out), "--licence", "CC0-1.0"],
+                         capsys)
+    assert status == 0, err
+    h = load_plate(out).header
+    assert h["TITLE"] == "Tiny */ gradient" and h["CREDIT"] == "someone"
+    assert h["SOURCE"] == "https://www.shadertoy.com/view/Xs3Bz8" and h["FORMULA"] == ["a gradient"]
+
+
+@pytest.mark.parametrize("passes, message", [
+    ([{"type": "buffer", "name": "Buffer A"}, {"type": "common", "name": "Common"}],
+     "has passes Buffer A, Common besides 1 image pass(es)"),
+    ([], "has passes none besides 0 image pass(es)"),
+])
+def test_multipass_is_refused_in_one_line_naming_the_passes(tmp_path, capsys, passes, message):
+    image = [{"type": "image", "name": "Image", "inputs": [], "code": "void mainImage(out vec4 o, in vec2 p){ o = vec4(1.0); }"}]
+    doc = {"Shader": {"info": {}, "renderpass": (image if passes else []) + passes}}
+    src = tmp_path / "multi.json"
+    src.write_text(json.dumps(doc), encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "m.glsl")], capsys)
+    assert status == 2 and len(err.strip().splitlines()) >= 1 and message in err.splitlines()[0]
+    assert not (tmp_path / "m.glsl").exists()
+
+
+def test_an_image_input_is_refused_at_its_line(tmp_path, capsys):
+    src = tmp_path / "chan.glsl"
+    src.write_text("void mainImage(out vec4 o, in vec2 p)\n{\n    o = texture(iChannel0, p / iResolution.xy);\n}\n")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "c.glsl")], capsys)
+    assert status == 2
+    assert err.splitlines()[0].startswith(f"{src}:3:17: error: iChannel0: the shader reads an image input")
+    assert not (tmp_path / "c.glsl").exists()
+
+
+@pytest.mark.parametrize("code, message", [
+    ("void main(){ }", "no mainImage(out vec4, in vec2)"),
+    ("void mainImage(out vec4 o, in vec2 p){ o = vec4(p, 0.0); ", "error:"),
+    ("void mainImage(out vec4 o, in vec2 p){ o = vec4(nope); }", "nope"),
+])
+def test_a_shader_that_is_not_one_is_one_located_line(tmp_path, capsys, code, message):
+    src = tmp_path / "bad.glsl"
+    src.write_text(code + "\n")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "b.glsl")], capsys)
+    assert status == 2 and message in err.splitlines()[0] and err.startswith(str(src))
+    assert not (tmp_path / "b.glsl").exists()
+
+
+def test_an_existing_plate_is_not_replaced_without_force(tmp_path, capsys):
+    src = tmp_path / "w.glsl"
+    src.write_text(WAVES)
+    out = tmp_path / "w_out.glsl"
+    out.write_text("mine\n")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 2 and "exists" in err and out.read_text() == "mine\n"
+    assert run(["import", "shadertoy", str(src), "-o", str(out), "--force"], capsys)[0] == 0
+
+
+def test_hostile_credit_reads_back_exactly(tmp_path, capsys):
+    src = tmp_path / "w.glsl"
+    src.write_text(WAVES)
+    out = tmp_path / "h.glsl"
+    nasty = 'x */ #error "no"\u2028 \u202e [exec rm]\\'
+    assert run(["import", "shadertoy", str(src), "-o", str(out), "--author", nasty, "--title",
+                nasty, "--licence", nasty], capsys)[0] == 0
+    h = load_plate(out).header
+    assert h["CREDIT"] == h["TITLE"] == h["LICENCE"] == nasty
+    assert main(["port", str(out), "--out", str(tmp_path / "ports")]) == 0
+
+
+def test_importing_twice_gives_the_same_bytes(tmp_path, capsys):
+    src = tmp_path / "w.glsl"
+    src.write_text(WAVES)
+    a, b = tmp_path / "a" / "w.glsl", tmp_path / "b" / "w.glsl"
+    for out in (a, b):
+        assert run(["import", "shadertoy", str(src), "-o", str(out), "--plate", "777"], capsys)[0] == 0
+    assert a.read_bytes() == b.read_bytes()
+    assert (ROOT / "shaders").is_dir()

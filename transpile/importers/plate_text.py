@@ -1,0 +1,92 @@
+"""Assembling an imported shader into a plate's text, and loading it back as a plate."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .. import ast as A
+from ..encode import comment_text, fmt_num, header_json
+from ..errors import FormaError, Pos
+from ..parser import parse
+from ..writer import write
+
+# The kit's names, and the plate's entry: a foreign shader's declaration of one of these
+# is renamed (passes/rename), so the plate's own stay what the kit means by them.
+KIT_NAMES = {"u_res", "u_t", "u_phase", "u_pal_a", "u_pal_b", "u_pal_c", "u_pal_d", "ramp",
+             "cycle", "pingpong", "plate", "main"}
+
+
+@dataclass
+class ImportedParam:
+    name: str
+    type: str           # float or int
+    meta: dict          # LABEL, DEFAULT, MIN, MAX (and what else the host gave)
+    why: str            # a comment above it: where it comes from
+
+
+@dataclass
+class Imported:
+    """What an importer hands the assembler."""
+    name: str
+    header: dict
+    params: list = field(default_factory=list)     # [ImportedParam]
+    decls: list = field(default_factory=list)      # the shader's declarations, mapped
+    intro: list = field(default_factory=list)      # comment lines above them
+    entry: str = ""                                # GLSL of plate(), calling the shader
+    notes: list = field(default_factory=list)      # (header key, message): what is missing
+
+
+def param_line(p: ImportedParam) -> str:
+    import json
+    meta = json.dumps(p.meta, ensure_ascii=False, separators=(", ", ": "))
+    return f"uniform {p.type} {p.name};  // {comment_text(meta)}"
+
+
+def plate_text(imp: Imported) -> str:
+    """The plate, kit stamps restamped from shaders/kit/ as they are now."""
+    from ..plate import restamp
+    lines = ["#version 300 es", "precision highp float;", "/*" + header_json(imp.header) + "*/", "",
+             "// @kit head", "// @kit end", ""]
+    if imp.params:
+        lines.append("// The plate's params (forma import): each is one of the host's inputs.")
+        for p in imp.params:
+            lines += [f"// {comment_text(p.why)}", param_line(p)]
+        lines.append("")
+    lines += [f"// {comment_text(line)}" if line else "//" for line in imp.intro]
+    lines.append(write(A.Unit(imp.decls)).rstrip("\n"))
+    lines += ["", imp.entry.rstrip("\n"), "", "// @kit main", "// @kit end", ""]
+    return restamp("\n".join(lines))
+
+
+def load_back(imp: Imported, out: Path):
+    """The plate text, loaded as forma loads any plate (front end, schema, glslang): a
+    failure here is forma's, since the shader itself type-checked."""
+    from .. import glslang
+    from ..plate import load_plate
+    text = plate_text(imp)
+    try:
+        plate = load_plate(out, variant=text)
+        glslang.check_es(text, str(out))
+    except FormaError as e:
+        raise FormaError(f"internal error: the plate forma import made does not load "
+                         f"({e.headline()}); a bug in forma, please report it")
+    return text, plate
+
+
+def header_line(text: str, key: str) -> Pos:
+    """Where a header key stands in the plate text (for a note about it)."""
+    for i, line in enumerate(text.split("\n"), 1):
+        at = line.find(f'"{key}"')
+        if at >= 0:
+            return Pos(i, at + 1)
+    return Pos(1, 0)
+
+
+def expression(text: str) -> A.Expr:
+    """An expression of the importer's own table, parsed by the plate parser."""
+    fn = parse(f"float forma_import_expr() {{ return {text}; }}").decls[0]
+    return fn.body.stmts[0].value
+
+
+def number(v: float) -> str:
+    return fmt_num(v)

@@ -1,0 +1,225 @@
+"""`forma import shadertoy FILE`: a Shadertoy image shader as a plate.
+
+FILE is the image pass's code (`mainImage(out vec4, in vec2)`, what Shadertoy's editor
+shows) or Shadertoy's JSON export of a shader (`{"Shader": {"info": …, "renderpass":
+[…]}}`, as its API and its export give it), whose info gives the title, author and
+address. One image pass is carried; a shader with Buffer A–D, a Common tab, a sound or
+cube-map pass, or any iChannel input is refused in one line naming what it has.
+
+Shadertoy's inputs become the plate's own on the tree (INPUTS below); each declaration
+that used one carries a comment saying which, so the plate reads as a person would
+have written it.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from .. import ast as A
+from ..errors import FormaError, Pos
+from ..parser import parse
+from ..passes import rename
+from ..passes.base import Namer, Rewriter, note
+from ..typecheck import check
+from .plate_text import KIT_NAMES, Imported, ImportedParam, expression
+
+# Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
+# type-checks as Shadertoy compiles it; each maps to the plate's own.
+DECLARED = """uniform vec3 iResolution;
+uniform float iTime;
+uniform float iGlobalTime;
+uniform float iTimeDelta;
+uniform float iFrameRate;
+uniform int iFrame;
+uniform vec4 iMouse;
+uniform vec4 iDate;
+uniform float iSampleRate;
+"""
+# name -> (the plate's expression, why): a still plate has a time but no frames, no
+# pointer but its params, no clock.
+INPUTS = {
+    "iResolution": ("vec3(u_res, 1.0)", "iResolution is vec3(u_res, 1.0): the canvas in pixels"),
+    "iTime": ("u_t", "iTime is u_t, the plate's seconds"),
+    "iGlobalTime": ("u_t", "iGlobalTime (Shadertoy's old iTime) is u_t"),
+    "iTimeDelta": ("1.0 / 60.0", "iTimeDelta is a frame at 60 fps"),
+    "iFrameRate": ("60.0", "iFrameRate is 60"),
+    "iFrame": ("int(floor(u_t * 60.0))", "iFrame counts 60 a second of u_t"),
+    "iMouse": ("vec4(p_mouse_x, p_mouse_y, 0.0, 0.0)",
+               "iMouse is the params p_mouse_x, p_mouse_y, the button up"),
+    "iDate": ("vec4(0.0, 0.0, 0.0, u_t)", "iDate is 0.0.0 and u_t seconds: a plate has no clock"),
+    "iSampleRate": ("44100.0", "iSampleRate is 44100"),
+}
+# the swizzles of those that read as the plate's own names, so the code stays plain
+SWIZZLES = {
+    "iResolution": {"xy": "u_res", "x": "u_res.x", "y": "u_res.y", "yx": "u_res.yx", "z": "1.0"},
+    "iMouse": {"xy": "vec2(p_mouse_x, p_mouse_y)", "x": "p_mouse_x", "y": "p_mouse_y",
+               "zw": "vec2(0.0)", "z": "0.0", "w": "0.0"},
+}
+MOUSE = [ImportedParam(n, "float", {"LABEL": f"iMouse.{a}: the pointer, pixels from the "
+                                              f"{'left' if a == 'x' else 'bottom'}",
+                                     "DEFAULT": 0, "MIN": 0, "MAX": 4096},
+                       f"Shadertoy's iMouse.{a}; 0 is where Shadertoy starts")
+         for n, a in (("p_mouse_x", "x"), ("p_mouse_y", "y"))]
+NOT_CARRIED = {"iChannel0", "iChannel1", "iChannel2", "iChannel3", "iChannelResolution",
+               "iChannelTime"}
+ENTRY = """// Shadertoy's entry point, called as Shadertoy calls it: fragCoord in pixels from the
+// bottom-left, at the pixel centre (the plate's uv runs y-down).
+vec3 plate(vec2 uv){
+    vec4 colour = vec4(0.0, 0.0, 0.0, 1.0);
+    mainImage(colour, vec2(uv.x, 1.0 - uv.y) * u_res);
+    return colour.rgb;
+}
+"""
+
+
+def read(path: Path) -> tuple[str, dict]:
+    """(the image pass's code, what the export says of the shader)."""
+    from ..plate import read_source
+    text = read_source(path)
+    if path.suffix.lower() != ".json":
+        return text, {}
+    try:
+        doc = json.loads(text)
+        shader = doc["Shader"] if "Shader" in doc else doc
+        info, passes = shader.get("info", {}), shader["renderpass"]
+    except (ValueError, KeyError, TypeError, AttributeError) as e:
+        raise FormaError(f"not a Shadertoy export ({{\"Shader\": {{\"info\", \"renderpass\"}}}}): "
+                         f"{e}", str(path), Pos(1, 0))
+    others = [p.get("name") or p.get("type", "?") for p in passes if p.get("type") != "image"]
+    images = [p for p in passes if p.get("type") == "image"]
+    if others or len(images) != 1:
+        raise FormaError(f"this Shadertoy shader has passes {', '.join(others) or 'none'} besides "
+                         f"{len(images)} image pass(es): forma imports one image pass "
+                         "(multipass is not carried)", str(path), Pos(1, 0))
+    inputs = images[0].get("inputs") or []
+    if inputs:
+        chans = ", ".join(f"iChannel{i.get('channel', '?')} ({i.get('ctype', i.get('type', '?'))})"
+                          for i in inputs)
+        raise FormaError(f"its image pass reads {chans}: image inputs are not carried yet",
+                         str(path), Pos(1, 0))
+    return images[0].get("code", ""), info
+
+
+def mapped(decls: list) -> dict:
+    """Shadertoy's inputs replaced by the plate's own; {declaration: [why, ...]}."""
+    changed: dict = {}
+
+    class Inputs(Rewriter):
+        def __init__(self, decl):
+            super().__init__()
+            self.decl = decl
+
+        def before(self, e):
+            name = _input(e.base) if isinstance(e, A.Member) else None
+            if name in SWIZZLES and e.name in SWIZZLES[name]:
+                return self.replace(e, name, SWIZZLES[name][e.name])
+            return e
+
+        def rewrite(self, e):
+            name = _input(e)
+            return self.replace(e, name, INPUTS[name][0]) if name else e
+
+        def replace(self, e, name: str, text: str):
+            whys = changed.setdefault(id(self.decl), [])
+            if INPUTS[name][1] not in whys:
+                whys.append(INPUTS[name][1])
+            out = expression(text)
+            out.pos = e.pos
+            return out
+
+    for d in decls:
+        Inputs(d).run([d])
+    return changed
+
+
+def _input(e) -> str | None:
+    """The Shadertoy input an identifier names (as resolved by the checker), or None."""
+    sym = getattr(e, "sym", None) if isinstance(e, A.Ident) else None
+    if sym is not None and sym.name in INPUTS and sym.kind == "uniform":
+        return sym.name
+    return None
+
+
+def refuse_channels(unit: A.Unit, file: str, code: str) -> None:
+    for n in unit.walk():
+        if isinstance(n, A.Ident) and n.name in NOT_CARRIED:
+            raise FormaError(f"{n.name}: the shader reads an image input, and image inputs are "
+                             "not carried yet", file, n.pos, code)
+
+
+def import_shader(path: Path, name: str, given: dict) -> Imported:
+    code, info = read(path)
+    file = str(path)
+    try:
+        unit = parse(code)
+        refuse_channels(unit, file, code)
+        prelude = parse(DECLARED).decls
+        for d in prelude:
+            d.pos = Pos(0, 0)
+        check(A.Unit(prelude + unit.decls))
+    except FormaError as e:
+        raise e.located(file, code)
+    if not any(isinstance(d, A.FunctionDef) and d.name == "mainImage" and d.body is not None
+               for d in unit.decls):
+        raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,
+                         Pos(1, 0), code)
+    used = {n.sym.name for d in unit.decls for n in d.walk()
+            if isinstance(n, A.Ident) and getattr(n, "sym", None) is not None
+            and n.sym.name in INPUTS and n.sym.kind == "uniform"}
+    reserved = KIT_NAMES | ({"p_mouse_x", "p_mouse_y"} if "iMouse" in used else set())
+    if any(isinstance(d, A.VarDecl) and any(x.name == "fragColor" for x in d.declarators)
+           for d in unit.decls):
+        reserved.add("fragColor")  # the kit's main() declares its output so, after all else
+    renamed = rename.run(unit.decls, reserved, Namer(prelude + unit.decls))
+    changes = mapped(unit.decls)
+    for d in unit.decls:
+        whys = changes.get(id(d), [])
+        whys += [f"{old} is {new} here: the plate's kit has its own {old}"
+                 for old, new in renamed.items() if _declares(d, new)]
+        if whys:
+            d.comments = list(d.comments) + [note("forma import: " + "; ".join(whys))]
+    given = dict(given, used=used)
+    return Imported(name=name, header=header(info, given, name, path),
+                    params=MOUSE if "iMouse" in used else [], decls=unit.decls,
+                    intro=[f"The shader as imported from Shadertoy (forma import shadertoy "
+                           f"{path.name}); Shadertoy's inputs mapped to the plate's own, as the "
+                           "comment at each declaration says."],
+                    entry=ENTRY, notes=missing(given, info))
+
+
+def _declares(d: A.Node, name: str) -> bool:
+    return any(getattr(n, "name", None) == name and isinstance(n, (A.Declarator, A.FunctionDef, A.Param))
+               for n in d.walk())
+
+
+def header(info: dict, given: dict, name: str, path: Path) -> dict:
+    """The plate's header: what the user gave, else what the export says."""
+    author = given.get("author") or info.get("username")
+    source = given.get("source") or (f"https://www.shadertoy.com/view/{info['id']}"
+                                     if info.get("id") else None)
+    h = {"FORMA": 1, "PLATE": given["number"], "TITLE": given.get("title") or info.get("name") or name,
+         "ORDER": "IMPORTED / SHADERTOY",
+         "CREDIT": author or "not given at import",
+         "SOURCE": source or f"{path.name}, as given to forma import",
+         "LICENCE": given.get("licence") or "not given at import",
+         "STANDING": "Imported from Shadertoy by forma import: the image pass as written, its "
+                     "inputs mapped to the plate's own.",
+         "FORMULA": [line for line in (info.get("description") or "").split("\n")[:1] if line.strip()]
+         or ["Shadertoy image shader"],
+         "PALETTE": "GEOMETRY", "PHASE": 0.5,
+         # a tuple at each time; a shader with the pointer also draws it about
+         "CHECK": {"DRAWS": 3 if "iMouse" in given.get("used", ()) else 1,
+                   "SEED": given["number"], "TIMES": [0, 1.5]}}
+    return h
+
+
+def missing(given: dict, info: dict) -> list:
+    out = []
+    if not (given.get("author") or info.get("username")):
+        out.append(("CREDIT", "no author given (--author): the plate says 'not given at import'"))
+    if not given.get("licence"):
+        out.append(("LICENCE", "no licence given (--licence): a shader without one may not be "
+                    "redistributed; ask its author"))
+    if not (given.get("source") or info.get("id")):
+        out.append(("SOURCE", "no source address given (--source)"))
+    return out
