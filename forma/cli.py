@@ -171,17 +171,19 @@ def cmd_render(args) -> int:
         raise FormaError(f"{plate.name} has no param {', '.join(sorted(unknown))}")
     check_ranges(plate, parse_values(args.set), "--set")
     size = parse_size(args.size)
+    from harness.inputs import for_plate, parse as parse_inputs
+    images_in = for_plate(plate, parse_inputs(args.input))
     if args.angle and args.target != "page":
         raise FormaError("--angle is for --target page (the browser's ANGLE back end)")
     if args.target == "canonical":
-        img, times = render.render_canonical(plate, values, size, args.t)
+        img, times = render.render_canonical(plate, values, size, args.t, inputs=images_in)
     elif args.target == "page":
         from harness import page
         angle = args.angle or "swiftshader"
         if angle not in page.ANGLES:
             raise FormaError(f"unknown --angle '{angle}' ({', '.join(page.ANGLES)})")
         print(f"page: {page.page(angle).info.line()}", file=sys.stderr)
-        img, times = page.render_page(plate, values, size, args.t, angle=angle)
+        img, times = page.render_page(plate, values, size, args.t, angle=angle, inputs=images_in)
     else:
         if args.target not in TARGETS or TARGETS[args.target].render is None:
             from harness.targets import PATHS
@@ -189,7 +191,8 @@ def cmd_render(args) -> int:
         if args.target == "td":
             print(render.td_version()[1], file=sys.stderr)
         extra = {"double": True} if args.double and args.target == "blink" else {}
-        img, times = TARGETS[args.target].render(plate, values, size, args.t, **extra)
+        img, times = TARGETS[args.target].render(plate, values, size, args.t, inputs=images_in,
+                                                 **extra)
     images.write_image(img, out)
     png = out.with_suffix(".png")
     if out.suffix.lower() == ".exr":
@@ -251,7 +254,9 @@ def check_lines(angles: list[str]) -> list[str]:
 
 def cmd_check(args) -> int:
     from harness.check import HEAD, Checker, Row
-    checker = Checker(Path(args.out), args.ports, quiet=args.json, options=port_options(args))
+    from harness.inputs import parse as parse_inputs
+    checker = Checker(Path(args.out), args.ports, quiet=args.json, options=port_options(args),
+                      inputs=parse_inputs(args.input))
     chosen = [] if args.target == "none" else targets(args.target)
     if not chosen and not args.page:
         raise FormaError("--target none checks nothing without --page")
@@ -496,6 +501,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", metavar="NAME=VALUE", help="a param's value")
     p.add_argument("--size", default="318x256", help="WIDTHxHEIGHT (default: the card, 318x256)")
     p.add_argument("--t", type=float, default=0.0, help="u_t, in seconds")
+    p.add_argument("--input", action="append", metavar="INDEX=FILE",
+                   help="the image on image input INDEX: a file OpenImageIO reads, or ramp, "
+                        "checker, noise, alpha-edge (default: the input's DEFAULT)")
     p.add_argument("-o", "--output", help="image path (.exr also writes a .png beside it)")
     p.set_defaults(fn=cmd_render)
 
@@ -515,6 +523,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--angle", default="both", help="--page on swiftshader, gl or both (default)")
     p.add_argument("--report", metavar="DIR", help="write DIR/index.html: every render's images, "
                    "metrics and verdict, failures first")
+    p.add_argument("--input", action="append", metavar="INDEX=FILE",
+                   help="the image on image input INDEX, fed to every path alike")
     p.add_argument("--bench", default="bench-out", metavar="DIR",
                    help="--report: where forma bench left PLATE.png (default bench-out)")
     p.add_argument("--json", action="store_true", help="rows as JSON on stdout")

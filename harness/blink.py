@@ -98,17 +98,26 @@ def compile_error(stderr: str, file: str, text: str) -> FormaError:
     return FormaError(f"does not compile as Blink: {first}", file, Pos(1, 0), text)
 
 
-def run_kernel(binary: Path, size: tuple[int, int], knobs: dict) -> np.ndarray:
-    """Render (or recall the same render); top row first (Nuke's rows run bottom-up)."""
-    parts = ["blink", binary.name, list(size), sorted((k, float(v)) for k, v in knobs.items())]
-    return cache.image(parts, lambda: _run(binary, size, knobs))
+def run_kernel(binary: Path, size: tuple[int, int], knobs: dict, inputs: list | None = None
+               ) -> np.ndarray:
+    """Render (or recall the same render); top row first (Nuke's rows run bottom-up).
+    `inputs`: the images on the node's inputs, in order, top row first."""
+    from .inputs import digest
+    inputs = inputs or []
+    parts = ["blink", binary.name, list(size), sorted((k, float(v)) for k, v in knobs.items()),
+             digest(inputs)]
+    return cache.image(parts, lambda: _run(binary, size, knobs, inputs))
 
 
-def _run(binary: Path, size: tuple[int, int], knobs: dict) -> np.ndarray:
+def _run(binary: Path, size: tuple[int, int], knobs: dict, inputs: list = ()) -> np.ndarray:
     w, h = size
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out.raw"
         args = [str(binary), str(w), str(h), str(out)] + [f"{k}={float(v)!r}" for k, v in knobs.items()]
+        for i, img in enumerate(inputs):  # Nuke's rows run bottom-up
+            raw = Path(tmp) / f"input{i}.raw"
+            np.ascontiguousarray(img[::-1], dtype="<f4").tofile(raw)
+            args.append(f"--input={raw}:{img.shape[1]}:{img.shape[0]}")
         proc = subprocess.run(args, capture_output=True, text=True)
         if proc.returncode != 0:
             raise FormaError(f"the Blink kernel failed to run: {proc.stderr.strip()}")
@@ -116,15 +125,16 @@ def _run(binary: Path, size: tuple[int, int], knobs: dict) -> np.ndarray:
     return img[::-1].copy()
 
 
-def run_kernel_timed(binary: Path, size: tuple[int, int], knobs: dict, repeat: int = 1):
+def run_kernel_timed(binary: Path, size: tuple[int, int], knobs: dict, repeat: int = 1,
+                     inputs: list | None = None):
     """Render `repeat` times: the last image and each run's seconds (the process
     included: Nuke's own overhead is not emulated, so these are upper bounds)."""
     import time
     if repeat == 1:
-        return run_kernel(binary, size, knobs), []
+        return run_kernel(binary, size, knobs, inputs), []
     times, img = [], None
     for _ in range(repeat):
         t0 = time.perf_counter()
-        img = _run(binary, size, knobs)
+        img = _run(binary, size, knobs, inputs or [])
         times.append(time.perf_counter() - t0)
     return img, times

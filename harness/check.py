@@ -80,8 +80,10 @@ HEAD = f"{'plate':<14} {'target':<16} {'tuple':<9} {'mean':>8} {'ch>1%':>7} {'px
 
 class Checker:
     def __init__(self, out_dir: Path, ports: Path = PORTS, stream=None, quiet=False,
-                 options: Options | None = None, report_dir: Path | None = None):
+                 options: Options | None = None, report_dir: Path | None = None,
+                 inputs: dict | None = None):
         self.options = options or Options()
+        self.inputs = inputs or {}  # --input: index -> image, for every path alike
         self.out_dir = out_dir
         self.report_dir = report_dir  # where every render row leaves its PNGs
         self.ports = ports
@@ -125,7 +127,8 @@ class Checker:
 
     def renders(self, plate: Plate, target: Target, limits: dict):
         def port(values, t):
-            return target.render(plate, values, render.CARD, t, options=self.options)[0]
+            return target.render(plate, values, render.CARD, t, options=self.options,
+                                 inputs=self.images(plate))[0]
         self.tuples(plate, target.name, port, limits, target.backend.default_mode)
 
     def page(self, plate: Plate, angle: str):
@@ -135,7 +138,7 @@ class Checker:
 
         def drawn(values, t):
             return page.render_page(plate, values, render.CARD, t, angle=angle,
-                                    off=self.options.off)[0]
+                                    off=self.options.off, inputs=self.images(plate))[0]
         self.tuples(plate, f"page/{angle}", drawn, thresholds(plate, page=angle), None)
 
     def tuples(self, plate: Plate, name: str, draw, limits: dict, default_mode: str | None):
@@ -146,7 +149,7 @@ class Checker:
             if default_mode is not None:  # a port's baked params; the page has none
                 values = self.specialised_values(plate, values, default_mode)
             canon, _ = render.render_canonical(plate, values, render.CARD, t,
-                                               off=self.options.off)
+                                               off=self.options.off, inputs=self.images(plate))
             other = draw(values, t)
             agreement = images.compare(canon, other)
             fails = agreement.failures(limits)
@@ -158,6 +161,11 @@ class Checker:
             if self.report_dir is not None:
                 row.images = self.thumbnails(plate, name, i, canon, other)
             self.add(row)
+
+    def images(self, plate: Plate) -> list:
+        """The images on the plate's inputs: --input where given, else each DEFAULT."""
+        from .inputs import for_plate
+        return for_plate(plate, self.inputs)
 
     def specialised_values(self, plate: Plate, values: dict, default_mode: str) -> dict:
         """A baked param renders at its baked value: the port has no other."""

@@ -69,19 +69,45 @@ class GL:
         return self.programs[key]
 
     def render(self, vertex: str, fragment: str, size: tuple[int, int], uniforms: dict,
-               what: str = "shader", repeat: int = 1) -> tuple[np.ndarray, list[float]]:
+               what: str = "shader", repeat: int = 1, textures: list | None = None
+               ) -> tuple[np.ndarray, list[float]]:
         """Render `repeat` times; the image of the last and each frame's seconds. A single
-        render comes from the cache when the same thing was drawn before."""
+        render comes from the cache when the same thing was drawn before. `textures`:
+        (sampler uniform, image) in order; a name given twice is a sampler array."""
+        textures = textures or []
         if repeat == 1:
+            from .inputs import digest
             parts = ["gl", self.device.renderer, vertex, fragment, list(size),
-                     sorted((k, v) for k, v in uniforms.items())]
-            img = cache.image(parts, lambda: self.draw(vertex, fragment, size, uniforms, what, 1)[0])
+                     sorted((k, v) for k, v in uniforms.items()),
+                     [n for n, _ in textures], digest([im for _, im in textures])]
+            img = cache.image(parts, lambda: self.draw(vertex, fragment, size, uniforms, what, 1,
+                                                       textures)[0])
             return img, []
-        return self.draw(vertex, fragment, size, uniforms, what, repeat)
+        return self.draw(vertex, fragment, size, uniforms, what, repeat, textures)
 
-    def draw(self, vertex, fragment, size, uniforms, what, repeat):
+    def bind(self, prog, textures: list) -> list:
+        """Each image as an RGBA16F texture, linear, clamped to the edge, no mipmaps (as
+        a plate's image input is sampled everywhere), bottom row first."""
+        units: dict = {}
+        made = []
+        for unit, (name, img) in enumerate(textures):
+            h, w = img.shape[:2]
+            tex = self.ctx.texture((w, h), 4, data=np.ascontiguousarray(img[::-1], "f2").tobytes(),
+                                   dtype="f2")
+            tex.repeat_x = tex.repeat_y = False
+            tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR)
+            tex.use(location=unit)
+            units.setdefault(name, []).append(unit)
+            made.append(tex)
+        for name, us in units.items():
+            if name in prog:
+                prog[name].value = us[0] if len(us) == 1 and prog[name].array_length == 1 else us
+        return made
+
+    def draw(self, vertex, fragment, size, uniforms, what, repeat, textures=()):
         prog = self.program(vertex, fragment, what)
         self.current()
+        made = self.bind(prog, list(textures))
         for name, value in uniforms.items():
             if name in prog:
                 prog[name].value = value
@@ -99,6 +125,8 @@ class GL:
         img = np.frombuffer(data, dtype="f4").reshape(size[1], size[0], 4)[::-1].copy()
         vao.release()
         fbo.release()
+        for tex in made:
+            tex.release()
         return img, times
 
 

@@ -59,9 +59,37 @@ function formaUniforms(gl, p, values) {
       case gl.INT_VEC3: case gl.BOOL_VEC3: gl.uniform3iv(at, v.map(Math.trunc)); break;
       case gl.INT_VEC4: case gl.BOOL_VEC4: gl.uniform4iv(at, v.map(Math.trunc)); break;
       case gl.UNSIGNED_INT: gl.uniform1uiv(at, v.map(Math.trunc)); break;
+      case gl.SAMPLER_2D: gl.uniform1i(at, v[0]); break;  // the texture unit
       default: throw new Error("uniform " + name + " has a type the page does not set");
     }
   }
+}
+
+function formaFloats(b64) {
+  const s = atob(b64);
+  const bytes = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) bytes[i] = s.charCodeAt(i);
+  return new Float32Array(bytes.buffer);
+}
+
+// Each image input as the page binds it: RGBA16F (filterable in WebGL2, where RGBA32F
+// is not), bottom row first, linear, clamped to the edge, no mipmaps.
+function formaTextures(gl, textures) {
+  const made = [];
+  textures.forEach((t, unit) => {
+    const tex = gl.createTexture();
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, t.w, t.h, 0, gl.RGBA, gl.FLOAT, formaFloats(t.data));
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    made.push(tex);
+  });
+  gl.activeTexture(gl.TEXTURE0);
+  return made;
 }
 
 function formaBase64(bytes) {
@@ -71,11 +99,14 @@ function formaBase64(bytes) {
 }
 
 // `repeat` frames, each timed with a one-pixel readback as its sync, then every pixel.
-function formaRender(vertex, fragment, triangle, w, h, values, repeat) {
+function formaRender(vertex, fragment, triangle, w, h, values, repeat, textures) {
   const gl = formaGL;
   let p;
   try { p = formaProgram(gl, vertex, fragment); } catch (e) { return {error: String(e.message)}; }
+  const inputs = formaTextures(gl, textures || []);
+  (textures || []).forEach((t, unit) => { values[t.name] = unit; });
   const tex = gl.createTexture();
+  gl.activeTexture(gl.TEXTURE0 + inputs.length);  // the target's unit is none of theirs
   gl.bindTexture(gl.TEXTURE_2D, tex);
   gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, w, h);
   const fbo = gl.createFramebuffer();
@@ -104,6 +135,8 @@ function formaRender(vertex, fragment, triangle, w, h, values, repeat) {
   gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, pixels);
   const err = gl.getError();
   gl.deleteFramebuffer(fbo); gl.deleteTexture(tex); gl.deleteBuffer(vbo);
+  inputs.forEach((t) => gl.deleteTexture(t));
+  gl.activeTexture(gl.TEXTURE0);
   if (err !== gl.NO_ERROR) return {error: "WebGL error 0x" + err.toString(16)};
   return {pixels: formaBase64(new Uint8Array(pixels.buffer)), times: times};
 }

@@ -97,11 +97,14 @@ class Page:
         self.info = Info(f"Chromium {self.browser.version}", got["renderer"])
 
     def draw(self, fragment: str, size: tuple[int, int], uniforms: dict, what: str,
-             repeat: int) -> tuple[np.ndarray, list[float]]:
+             repeat: int, textures=()) -> tuple[np.ndarray, list[float]]:
         w, h = size
-        got = self.page.evaluate("([v, f, t, w, h, u, n]) => formaRender(v, f, t, w, h, u, n)",
+        tex = [{"name": name, "w": img.shape[1], "h": img.shape[0],
+                "data": base64.b64encode(np.ascontiguousarray(img[::-1], "<f4").tobytes()).decode()}
+               for name, img in textures]
+        got = self.page.evaluate("([v, f, t, w, h, u, n, x]) => formaRender(v, f, t, w, h, u, n, x)",
                                  [ES_VERTEX, fragment, TRIANGLE.tolist(), w, h,
-                                  _js_values(uniforms), repeat])
+                                  _js_values(uniforms), repeat, tex])
         if got.get("error"):
             raise FormaError(f"the page's WebGL2 ({self.info.renderer}) rejected the {what}: "
                              f"{' '.join(got['error'].split())[:300]}")
@@ -110,13 +113,18 @@ class Page:
         return img, [ms / 1000.0 for ms in got["times"]]
 
     def render(self, fragment: str, size: tuple[int, int], uniforms: dict, what: str = "shader",
-               repeat: int = 1) -> tuple[np.ndarray, list[float]]:
-        """As GL.render: `repeat` timed frames, or one cached image."""
+               repeat: int = 1, textures=()) -> tuple[np.ndarray, list[float]]:
+        """As GL.render: `repeat` timed frames, or one cached image; `textures`
+        (sampler uniform, image), as the page binds its image inputs."""
+        textures = list(textures)
         if repeat == 1:
+            from .inputs import digest
             parts = ["page", self.info.browser, self.info.renderer, fragment, list(size),
-                     sorted(_js_values(uniforms).items())]
-            return cache.image(parts, lambda: self.draw(fragment, size, uniforms, what, 1)[0]), []
-        return self.draw(fragment, size, uniforms, what, repeat)
+                     sorted(_js_values(uniforms).items()), [n for n, _ in textures],
+                     digest([img for _, img in textures])]
+            return cache.image(parts, lambda: self.draw(fragment, size, uniforms, what, 1,
+                                                        textures)[0]), []
+        return self.draw(fragment, size, uniforms, what, repeat, textures)
 
     def close(self) -> None:
         self.browser.close()
@@ -128,14 +136,15 @@ def _js_values(uniforms: dict) -> dict:
 
 
 def render_page(plate, values: dict, size=None, t: float = 0.0, repeat: int = 1,
-                angle: str = "swiftshader", off=frozenset()):
-    """The canonical source in the page, with the uniforms render.canonical_uniforms
-    gives moderngl: the same file, the same values, another renderer."""
+                angle: str = "swiftshader", off=frozenset(), inputs: list | None = None):
+    """The canonical source in the page, with the uniforms and images moderngl is given:
+    the same file, the same values, another renderer."""
     from . import render
     size = size or render.CARD
     source = plate.source if not off else render.canonical_without(plate, off)
     return page(angle).render(source, size, render.canonical_uniforms(plate, values, size, t),
-                              what=f"canonical source {plate.path.name}", repeat=repeat)
+                              what=f"canonical source {plate.path.name}", repeat=repeat,
+                              textures=render.canonical_textures(plate, inputs))
 
 
 # What the page's float functions give against moderngl's, in units in the last place:

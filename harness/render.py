@@ -44,12 +44,21 @@ def canonical_uniforms(plate: Plate, values: dict, size: tuple[int, int], t: flo
 
 
 def render_canonical(plate: Plate, values: dict, size=CARD, t: float = 0.0, repeat: int = 1,
-                     off=frozenset()):
+                     off=frozenset(), inputs: list | None = None):
     """The canonical file unmodified, as #version 300 es; with features `off`, the
-    plate printed with those switched off (the reference for a port made without them)."""
+    plate printed with those switched off (the reference for a port made without them).
+    `inputs`: an image per image input (default: each one's DEFAULT, harness/inputs.py)."""
     source = plate.source if not off else canonical_without(plate, off)
     return context().render(ES_VERTEX, source, size, canonical_uniforms(plate, values, size, t),
-                            what=f"canonical source {plate.path.name}", repeat=repeat)
+                            what=f"canonical source {plate.path.name}", repeat=repeat,
+                            textures=canonical_textures(plate, inputs))
+
+
+def canonical_textures(plate: Plate, inputs: list | None) -> list:
+    """(sampler uniform, image) for each image input, as the page binds them."""
+    from .inputs import for_plate
+    images = inputs if inputs is not None else for_plate(plate)
+    return [(im.name, img) for im, img in zip(plate.images, images)]
 
 
 def canonical_without(plate: Plate, off) -> str:
@@ -72,15 +81,18 @@ def td_version() -> tuple[str, str]:
 
 
 def render_td(port_text: str, size=CARD, t: float = 0.0, repeat: int = 1, what="TD port",
-              uniforms: dict | None = None):
+              uniforms: dict | None = None, inputs: list | None = None):
     """The TD port exactly as pasted, behind TouchDesigner's declarations; `uniforms`
-    are its live params, as the Vectors page would set them."""
+    are its live params, as the Vectors page would set them; `inputs` the images wired
+    into the TOP's inputs, in order."""
     version, _ = td_version()
-    fragment = version + "\n" + td.DECLARED + port_text
+    inputs = inputs or []
+    fragment = version + "\n" + td.declared(len(inputs)) + port_text
     vertex = TD_VERTEX.format(version=version.split()[1])
     values = {"uTDOutputInfo.res": (1.0 / size[0], 1.0 / size[1], float(size[0]), float(size[1])),
               "u_t": float(t), **{k: float(v) for k, v in (uniforms or {}).items()}}
-    return context().render(vertex, fragment, size, values, what=what, repeat=repeat)
+    return context().render(vertex, fragment, size, values, what=what, repeat=repeat,
+                            textures=[("sTD2DInputs", img) for img in inputs])
 
 
 def nonfinite(img: np.ndarray) -> int:

@@ -90,11 +90,14 @@ class Connector:
 
     def connect(self, other):
         self.source = other
+        ins = self.op.inputConnectors
+        if self.op.kind == "glslTOP" and ins[-1] is self:  # a free one follows, as in TD
+            ins.append(Connector(self.op))
 
 
 # the parameters each kind has, as far as a setup script touches them
 PARS = {"glslTOP": ["pixeldat", "outputresolution", "resolutionw", "resolutionh", "format"],
-        "outTOP": [], "baseCOMP": [], "textDAT": []}
+        "outTOP": [], "inTOP": [], "baseCOMP": [], "textDAT": []}
 
 
 class OP:
@@ -147,6 +150,7 @@ def fake_td(root: OP) -> types.ModuleType:
     td = types.ModuleType("td")
     td.op = lambda path: root if path == root.path else None
     td.glslTOP, td.textDAT, td.baseCOMP, td.outTOP = "glslTOP", "textDAT", "baseCOMP", "outTOP"
+    td.inTOP = "inTOP"
     return td
 
 

@@ -15,6 +15,7 @@ from transpile.backends.common import (Options, param_modes, prepare, reached_pa
 from transpile.plate import Plate
 
 from . import blink, nuke_run, render, setup_run, webgpu
+from .inputs import for_plate
 
 ROOT = Path(__file__).resolve().parent.parent
 PORTS = ROOT / "ports"
@@ -48,7 +49,7 @@ class Target:
 
 
 def _render_td(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, repeat: int = 1,
-               options: Options | None = None):
+               options: Options | None = None, inputs: list | None = None):
     # TD params are consts, so a tuple is a port emitted at those values; live ones are
     # uniforms, set as the Vectors page would
     options = options or Options()
@@ -56,11 +57,12 @@ def _render_td(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, rep
     text = td.emit(plate, opts)
     live = {p.name: values.get(p.name, p.default) for p in plate.params
             if options.live is not None and p.name in options.live}
-    return render.render_td(text, size, t, repeat, what=f"TD port of {plate.name}", uniforms=live)
+    return render.render_td(text, size, t, repeat, what=f"TD port of {plate.name}", uniforms=live,
+                            inputs=inputs if inputs is not None else for_plate(plate))
 
 
 def _render_blink(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, repeat: int = 1,
-                  double: bool = False, options: Options | None = None):
+                  double: bool = False, options: Options | None = None, inputs: list | None = None):
     # Blink params are knobs: one compile of the port, then each tuple is knob values
     options = options or Options()
     text = _emitted(blink_port.BACKEND, plate, options)
@@ -70,18 +72,19 @@ def _render_blink(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, 
     knobs = {n: v for n, v in values.items() if n in knob_names}  # a knob per reached param
     if reads_time(prep.reach):
         knobs["u_t"] = t
-    return blink.run_kernel_timed(binary, size, knobs, repeat)
+    return blink.run_kernel_timed(binary, size, knobs, repeat,
+                                  inputs if inputs is not None else for_plate(plate))
 
 
 def _render_wgsl(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, repeat: int = 1,
-                 options: Options | None = None):
+                 options: Options | None = None, inputs: list | None = None):
     # WGSL params live in a uniform struct: one module, then each tuple is its bytes
     options = options or Options()
     backend = registry()["wgsl"]
     text = _emitted(backend, plate, options)
     modes = param_modes(plate, options, backend.default_mode)
     live = {n: v for n, v in values.items() if modes.get(n) == "live"}
-    return webgpu.render(plate, text, live, size, t, repeat, options)
+    return webgpu.render(plate, text, live, size, t, repeat, options, inputs)
 
 
 _EMITTED: dict = {}

@@ -78,7 +78,27 @@ class WebGPU:
         except Exception as e:
             raise wgsl_port.naga_error(str(e), file)
 
-    def render(self, text: str, size, values: list, file: str, repeat: int = 1):
+    def texture_entries(self, bound: list) -> list:
+        """Bind group entries for (texture binding, sampler binding, image): each an
+        rgba16float texture, bottom row first as GL's, a linear clamp-to-edge sampler."""
+        wgpu = self.wgpu
+        out = []
+        for tb, sb, img in bound:
+            h, w = img.shape[:2]
+            tex = self.device.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.rgba16float,
+                                             usage=wgpu.TextureUsage.TEXTURE_BINDING | wgpu.TextureUsage.COPY_DST)
+            data = np.ascontiguousarray(img[::-1], dtype=np.float16)
+            self.device.queue.write_texture({"texture": tex}, data.tobytes(),
+                                            {"bytes_per_row": w * 8, "rows_per_image": h}, (w, h, 1))
+            smp = self.device.create_sampler(mag_filter="linear", min_filter="linear",
+                                             mipmap_filter="nearest", address_mode_u="clamp-to-edge",
+                                             address_mode_v="clamp-to-edge")
+            out.append({"binding": tb, "resource": tex.create_view()})
+            if sb is not None:  # a texture only fetched from has no sampler
+                out.append({"binding": sb, "resource": smp})
+        return out
+
+    def render(self, text: str, size, values: list, file: str, repeat: int = 1, bound=()):
         w, h = size
         wgpu = self.wgpu
         module = self.module(text if self.float_target else text + BITS_ENTRY, file)
@@ -92,7 +112,8 @@ class WebGPU:
         data = pack(values)
         ubo = self.device.create_buffer_with_data(data=data, usage=wgpu.BufferUsage.UNIFORM)
         group = self.device.create_bind_group(layout=pipeline.get_bind_group_layout(0), entries=[
-            {"binding": 0, "resource": {"buffer": ubo, "offset": 0, "size": len(data)}}])
+            {"binding": 0, "resource": {"buffer": ubo, "offset": 0, "size": len(data)}},
+            *self.texture_entries(list(bound))])
         tex = self.device.create_texture(size=(w, h, 1), format=fmt,
                                          usage=wgpu.TextureUsage.RENDER_ATTACHMENT | wgpu.TextureUsage.COPY_SRC)
         view = tex.create_view()
@@ -156,16 +177,22 @@ def validate(text: str, file: str) -> None:
     marker.touch()
 
 
-def render(plate, text: str, values: dict, size, t: float, repeat: int = 1, options=None):
-    """The WGSL port of `plate` at `values`: (image, seconds per frame)."""
+def render(plate, text: str, values: dict, size, t: float, repeat: int = 1, options=None,
+           inputs: list | None = None):
+    """The WGSL port of `plate` at `values`: (image, seconds per frame). `inputs`: an
+    image per image input of the plate (default: each one's DEFAULT)."""
+    from .inputs import digest, for_plate
     u = {"u_res": (float(size[0]), float(size[1])), "u_t": float(t)}
     filled = []
     for name, ty, off in wgsl_port.layout(plate, options):
         v = u[name] if name in u else values.get(name, plate.param(name).default)
         filled.append((name, ty, off, v))
+    images = inputs if inputs is not None else for_plate(plate)
+    bound = [(tb, sb, images[im.index]) for im, tb, sb in wgsl_port.image_bindings(plate, options)]
     ctx = context()
     if repeat > 1:
-        return ctx.render(text, size, filled, f"{plate.name}.wgsl", repeat)
-    parts = ["wgpu", ctx.name, text, [list(x) for x in filled], list(size)]
-    img = cache.image(parts, lambda: ctx.render(text, size, filled, f"{plate.name}.wgsl")[0])
+        return ctx.render(text, size, filled, f"{plate.name}.wgsl", repeat, bound)
+    parts = ["wgpu", ctx.name, text, [list(x) for x in filled], list(size),
+             [(tb, sb) for tb, sb, _ in bound], digest([img for _, _, img in bound])]
+    img = cache.image(parts, lambda: ctx.render(text, size, filled, f"{plate.name}.wgsl", 1, bound)[0])
     return img, []

@@ -105,13 +105,50 @@ def test_multipass_is_refused_in_one_line_naming_the_passes(tmp_path, capsys, pa
     assert not (tmp_path / "m.glsl").exists()
 
 
-def test_an_image_input_is_refused_at_its_line(tmp_path, capsys):
+def test_an_image_channel_becomes_an_image_input_every_path_reads(tmp_path, capsys):
+    from harness import inputs
+    from harness.targets import TARGETS
     src = tmp_path / "chan.glsl"
-    src.write_text("void mainImage(out vec4 o, in vec2 p)\n{\n    o = texture(iChannel0, p / iResolution.xy);\n}\n")
+    src.write_text("void mainImage(out vec4 o, in vec2 p)\n{\n"
+                   "    vec2 uv = p / iChannelResolution[1].xy;\n"
+                   "    o = texture(iChannel1, uv) * 0.5 + texture(iChannel0, p / iResolution.xy);\n}\n")
+    out = tmp_path / "chan_out.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 0, err
+    text = out.read_text(encoding="utf-8")
+    plate = load_plate(out)
+    assert [im.name for im in plate.images] == ["iChannel0", "iChannel1"]
+    assert "precision highp sampler2D;" in text
+    assert "p / vec3(vec2(textureSize(iChannel1, 0)), 1.0).xy" in text
+    given = inputs.for_plate(plate, {0: inputs.noise((32, 20)), 1: inputs.checker((16, 16))})
+    ref = render.render_canonical(plate, plate.defaults(), (48, 32), inputs=given)[0]
+    for t in ("td", "blink", "wgsl"):
+        got = TARGETS[t].render(plate, plate.defaults(), (48, 32), inputs=given)[0]
+        assert np.abs(got - ref).max() < 2e-3, t
+
+
+@pytest.mark.parametrize("code, message", [
+    ("void mainImage(out vec4 o, in vec2 p){\n  o = vec4(iChannelTime[0]); }",
+     "2:12: error: iChannelTime (a channel's playback time: a plate's images are stills) is not carried"),
+    ("void mainImage(out vec4 o, in vec2 p){\n  int k = 1; o = vec4(iChannelResolution[k], 1.0); }",
+     "2:23: error: iChannelResolution[i] with an index that is not a literal 0..3"),
+])
+def test_what_a_channel_cannot_be_is_refused_at_its_line(tmp_path, capsys, code, message):
+    src = tmp_path / "chan.glsl"
+    src.write_text(code + "\n")
     status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "c.glsl")], capsys)
-    assert status == 2
-    assert err.splitlines()[0].startswith(f"{src}:3:17: error: iChannel0: the shader reads an image input")
+    assert status == 2 and message in err.splitlines()[0], err
     assert not (tmp_path / "c.glsl").exists()
+
+
+def test_a_buffer_or_cubemap_channel_in_the_export_is_refused(tmp_path, capsys):
+    doc = {"Shader": {"info": {}, "renderpass": [{"type": "image", "name": "Image", "code":
+           "void mainImage(out vec4 o, in vec2 p){ o = vec4(1.0); }",
+           "inputs": [{"channel": 0, "ctype": "texture"}, {"channel": 1, "ctype": "cubemap"}]}]}}
+    src = tmp_path / "cube.json"
+    src.write_text(json.dumps(doc), encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "c.glsl")], capsys)
+    assert status == 2 and "iChannel1 (cubemap): forma carries image (texture) inputs only" in err
 
 
 @pytest.mark.parametrize("code, message", [

@@ -26,6 +26,8 @@ def glslang_type(text: str) -> str | None:
         return f"{inner}[{arr.group(1)}]"
     if "structure{" in text:
         return "struct"
+    if "sampler2D" in text.split():
+        return "sampler2D"
     m = re.search(r"(\d)-component vector of (float|int|uint|bool)", text)
     if m:
         prefix = {"float": "vec", "int": "ivec", "uint": "uvec", "bool": "bvec"}[m.group(2)]

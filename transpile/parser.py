@@ -21,7 +21,7 @@ BINARY_PREC = [  # lowest first
     {"<", ">", "<=", ">="}, {"<<", ">>"}, {"+", "-"}, {"*", "/", "%"},
 ]
 REFUSED = {  # reserved in ES 3.00, or outside what the FORMA front end carries
-    "attribute", "varying", "sampler2D", "sampler3D", "samplerCube", "buffer", "shared",
+    "attribute", "varying", "sampler3D", "samplerCube", "buffer", "shared",
     "asm", "class", "union", "enum", "typedef", "template", "this", "goto", "inline",
     "noinline", "volatile", "public", "static", "extern", "external", "interface",
     "long", "short", "double", "half", "fixed", "unsigned", "superp", "input", "output",

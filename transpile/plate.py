@@ -54,6 +54,16 @@ class Param:
 
 
 @dataclass
+class ImageInput:
+    """An image the plate reads: a `uniform sampler2D`, the host's input `index`."""
+    name: str
+    index: int
+    label: str
+    default: str       # the image forma check feeds it (harness/inputs.py)
+    decl: A.VarDecl = field(repr=False, default=None)
+
+
+@dataclass
 class Feature:
     """A scene switch: a `const bool` the plate guards code with, on as the page runs."""
     name: str          # the GLSL constant, e.g. BULB_SHADOW
@@ -73,6 +83,7 @@ class Plate:
     params: list
     kit_lines: list                     # [(first, last)] line ranges of the kit stamps
     features: list = field(default_factory=list)
+    images: list = field(default_factory=list)   # [ImageInput], the host's inputs in order
 
     @property
     def name(self) -> str:
@@ -247,6 +258,19 @@ def check_header(meta: Metadata) -> dict:
     return h
 
 
+def image_of(d: A.VarDecl, index: int) -> ImageInput:
+    """`uniform sampler2D NAME; // {"LABEL": ...}`: the host's input `index`."""
+    decl = d.declarators[0]
+    if len(d.declarators) != 1:
+        raise FormaError("declare one image per uniform, so each carries its metadata", pos=d.pos)
+    c = next((c for c in d.trailing if c.text.startswith("//")), None)
+    if c is None or not c.text[2:].strip().startswith("{"):
+        raise FormaError(f"image '{decl.name}' has no metadata: end its line with "
+                         '// {"LABEL": ...}', pos=decl.pos)
+    m = Metadata(c, 2).check("image", f"image '{decl.name}'")
+    return ImageInput(decl.name, index, m["LABEL"], m.get("DEFAULT", "ramp"), d)
+
+
 def param_of(d: A.VarDecl) -> Param:
     decl = d.declarators[0]
     if len(d.declarators) != 1:
@@ -281,6 +305,19 @@ def check_int_precision(unit: A.Unit):
         if isinstance(n, A.Expr) and n.ty is not None and n.ty.scalar == "uint":
             raise FormaError("uint arithmetic needs 'precision highp int;' (ints default to "
                              "mediump in a GLSL ES 3.00 fragment shader)", pos=n.pos)
+
+
+def check_sampler_precision(unit: A.Unit):
+    """An image input needs highp samplers: a fragment shader's sampler2D defaults to
+    lowp in GLSL ES 3.00, and measured on llvmpipe texture() then returns half-precision
+    values (5e-4 from the texel), where TouchDesigner's and Nuke's reads are full floats."""
+    if any(isinstance(d, A.Precision) and d.precision == "highp" and d.type.name == "sampler2D"
+           for d in unit.decls):
+        return
+    for d in unit.decls:
+        if isinstance(d, A.VarDecl) and d.type.name == "sampler2D" and "highp" not in d.quals:
+            raise FormaError("an image input needs 'precision highp sampler2D;' (samplers "
+                             "default to lowp in a GLSL ES 3.00 fragment shader)", pos=d.pos)
 
 
 def check_webgl(unit: A.Unit):
@@ -383,13 +420,17 @@ def load_plate(path: Path | str, variant: str | None = None) -> Plate:
         checker = check(unit)
         check_int_precision(unit)
         check_webgl(unit)
+        check_sampler_precision(unit)
         kit = find_kit(source, strict=variant is None)
         meta = header_of(unit)
         header = check_header(meta)
         plate = Plate(path, source, unit, checker, header, [], kit)
         for d in unit.decls:
             if isinstance(d, A.VarDecl) and "uniform" in d.quals and not plate.is_kit(d):
-                plate.params.append(param_of(d))
+                if d.type.name == "sampler2D":
+                    plate.images.append(image_of(d, len(plate.images)))
+                else:
+                    plate.params.append(param_of(d))
             elif isinstance(d, A.VarDecl) and "const" in d.quals and d.type.name == "bool":
                 f = feature_of(d)
                 if f is not None:

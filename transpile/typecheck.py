@@ -125,6 +125,9 @@ class Checker:
         quals = set(d.quals)
         for decl in d.declarators:
             t = self.resolve_type(d.type, decl.array)
+            if t.name == "sampler2D" and not (top and "uniform" in quals and t.array is None):
+                raise _err(decl, "a sampler2D is an image input: declare it "
+                           f"'uniform sampler2D {decl.name};' at file scope, one image a uniform")
             if decl.init is not None:
                 it = self.expr(decl.init)
                 if it != t:
@@ -149,6 +152,9 @@ class Checker:
         ptypes, pquals = [], []
         for p in fn.params:
             ptypes.append(self.resolve_type(p.type, p.array))
+            if ptypes[-1].name == "sampler2D":
+                raise _err(p, "a sampler2D parameter is not carried: read the image where its "
+                           "uniform is declared, and pass coordinates or colours")
             pquals.append(next((q for q in ("out", "inout") if q in p.quals), "in"))
         info = self.find_overload(fn, ret, ptypes, pquals)
         info.defs.append(fn)

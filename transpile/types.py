@@ -5,7 +5,9 @@ from dataclasses import dataclass
 from typing import Optional
 
 # name -> (scalar, rows, columns): a vector is rows x 1, a matCxR is R rows x C columns
-BASIC_TYPES: dict[str, tuple[str, int, int]] = {"void": ("void", 0, 0)}
+BASIC_TYPES: dict[str, tuple[str, int, int]] = {"void": ("void", 0, 0),
+                                              # an image input (a plate's uniform only)
+                                              "sampler2D": ("sampler2D", 0, 0)}
 for _s, _p in (("float", "vec"), ("int", "ivec"), ("uint", "uvec"), ("bool", "bvec")):
     BASIC_TYPES[_s] = (_s, 1, 1)
     for _n in (2, 3, 4):
@@ -120,7 +122,12 @@ BUILTINS: dict[str, list[str]] = {
     "equal": ["B(T,T)", "B(I,I)", "B(U,U)", "B(B,B)"],
     "notEqual": ["B(T,T)", "B(I,I)", "B(U,U)", "B(B,B)"],
     "any": ["b(B)"], "all": ["b(B)"], "not": ["B(B)"],
+    # image inputs (ES 3.00 §8.8), for sampler2D: the forms a plate's image reads take
+    "texture": ["vec4(sampler2D,vec2)"], "textureLod": ["vec4(sampler2D,vec2,f)"],
+    "texelFetch": ["vec4(sampler2D,ivec2,i)"], "textureSize": ["ivec2(sampler2D,i)"],
 }
+SAMPLER = "sampler2D"
+TEXTURE_FUNCTIONS = {"texture", "textureLod", "texelFetch", "textureSize"}
 VECTOR_ONLY = {"lessThan", "lessThanEqual", "greaterThan", "greaterThanEqual", "equal",
                "notEqual", "any", "all", "not"}
 _FAMILY = {"T": "float", "I": "int", "U": "uint", "B": "bool"}

@@ -155,17 +155,44 @@ typedef Vec<int, 4> int4;
 // ---- the kernel API ------------------------------------------------------------------
 enum KernelGranularity { ePixelWise, eComponentWise };
 enum ImageAccess { eRead, eWrite };
+enum AccessPattern { eAccessPoint, eAccessRanged1D, eAccessRanged2D, eAccessRandom };
+enum EdgeMethod { eEdgeNone, eEdgeClamped, eEdgeConstant };
 template <KernelGranularity G> struct ImageComputationKernel {};
 struct Bounds {
     int x1, y1, x2, y2;
     int width() const { return x2 - x1; }
     int height() const { return y2 - y1; }
 };
-template <ImageAccess A> struct Image {
+// Only what a port declares exists: the output (eWrite, point access) and inputs read at
+// any pixel with the edge clamped (F 15.2 Image Objects, Random Access). Any other
+// combination has no definition, so a kernel that declares one does not compile.
+template <ImageAccess A, AccessPattern P = eAccessPoint, EdgeMethod E = eEdgeNone> struct Image;
+template <> struct Image<eWrite, eAccessPoint, eEdgeNone> {
     Bounds bounds;
     float4* at;  // the pixel process() writes, set by the runner
     float4& operator()() { return *at; }
 };
+struct InputImage;
+// the kernel's inputs in declaration order (Nuke's input order), for the runner to fill
+struct Inputs { InputImage* images[16]; int n; };
+inline Inputs*& inputs() { static Inputs* r = 0; return r; }
+struct InputImage {
+    Bounds bounds;
+    const float4* data;  // rows bottom-up, as Nuke's
+    InputImage() : bounds{0, 0, 0, 0}, data(0) {
+        Inputs* r = inputs();
+        if (r && r->n < 16) r->images[r->n++] = this;
+    }
+    InputImage(const InputImage&) = default;  // a thread's copy of the kernel registers nothing
+    InputImage& operator=(const InputImage&) = default;
+    // eEdgeClamped: a position outside the bounds reads the nearest edge pixel
+    float4 operator()(int x, int y) const {
+        x = x < bounds.x1 ? bounds.x1 : (x >= bounds.x2 ? bounds.x2 - 1 : x);
+        y = y < bounds.y1 ? bounds.y1 : (y >= bounds.y2 ? bounds.y2 - 1 : y);
+        return data[(y - bounds.y1) * bounds.width() + (x - bounds.x1)];
+    }
+};
+template <> struct Image<eRead, eAccessRandom, eEdgeClamped> : InputImage {};
 
 // defineParam registers each knob, so the runner can set it by name as Nuke would
 struct Knob { const char* name; forma_real* f; int* i; };

@@ -21,8 +21,9 @@
 #include <thread>
 #include <vector>
 
-// usage: runner WIDTH HEIGHT OUT.raw [knob=value ...]; writes float32 RGBA, rows bottom-up;
-//        runner --knobs: the knobs define() makes, a name a line
+// usage: runner WIDTH HEIGHT OUT.raw [knob=value ...] [--input=FILE:W:H ...]; writes
+//        float32 RGBA, rows bottom-up; each --input is float32 RGBA, rows bottom-up, the
+//        kernel's inputs in order; runner --knobs: the knobs define() makes, a name a line
 int main(int argc, char** argv) {
     if (argc == 2 && std::strcmp(argv[1], "--knobs") == 0) {  // what Nuke makes knobs of
         forma_blink::Registry reg{};
@@ -36,10 +37,40 @@ int main(int argc, char** argv) {
     const int w = std::atoi(argv[1]), h = std::atoi(argv[2]);
     forma_blink::Registry reg{};
     forma_blink::registry() = &reg;
+    forma_blink::Inputs ins{};
+    forma_blink::inputs() = &ins;
     FORMA_KERNEL k;
     k.dst.bounds = forma_blink::Bounds{0, 0, w, h};
     k.define();
+    std::vector<std::vector<forma_blink::float4>> pixels;
     for (int a = 4; a < argc; a++) {
+        if (std::strncmp(argv[a], "--input=", 8) == 0) {
+            char path[4096];
+            int iw = 0, ih = 0;
+            const char* spec = argv[a] + 8;
+            const char* c2 = std::strrchr(spec, ':');
+            const char* c1 = c2 ? c2 - 1 : 0;
+            while (c1 && c1 > spec && *c1 != ':') c1--;
+            if (!c2 || !c1 || c1 == c2 || (size_t)(c1 - spec) >= sizeof path) {
+                std::fprintf(stderr, "bad --input %s\n", spec); return 5; }
+            std::memcpy(path, spec, (size_t)(c1 - spec));
+            path[c1 - spec] = 0;
+            iw = std::atoi(c1 + 1);
+            ih = std::atoi(c2 + 1);
+            size_t j = pixels.size();
+            if ((int)j >= ins.n) { std::fprintf(stderr, "the kernel reads %d inputs\n", ins.n); return 5; }
+            std::vector<float> raw((size_t)iw * ih * 4);
+            FILE* f = std::fopen(path, "rb");
+            if (!f || std::fread(raw.data(), sizeof(float), raw.size(), f) != raw.size()) {
+                std::fprintf(stderr, "cannot read %s\n", path); return 5; }
+            std::fclose(f);
+            pixels.emplace_back((size_t)iw * ih);
+            for (size_t i = 0; i < pixels[j].size(); i++)
+                for (int c = 0; c < 4; c++) pixels[j][i][c] = (forma_real)raw[i * 4 + c];
+            ins.images[j]->data = pixels[j].data();
+            ins.images[j]->bounds = forma_blink::Bounds{0, 0, iw, ih};
+            continue;
+        }
         const char* eq = std::strchr(argv[a], '=');
         bool found = false;
         for (int i = 0; eq && i < reg.n; i++) {
@@ -51,6 +82,10 @@ int main(int argc, char** argv) {
             }
         }
         if (!found) { std::fprintf(stderr, "no knob for %s\n", argv[a]); return 3; }
+    }
+    if ((int)pixels.size() != ins.n) {
+        std::fprintf(stderr, "the kernel reads %d inputs, given %d\n", ins.n, (int)pixels.size());
+        return 5;
     }
     k.init();
     std::vector<forma_blink::float4> px((size_t)w * h);

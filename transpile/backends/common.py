@@ -182,6 +182,17 @@ def reached_kit_uniforms(reach: Reach) -> list[str]:
     return [n for n in KIT_UNIFORMS if reach.has_symbol(n)]
 
 
+def wrapped(text: str) -> list[str]:
+    """A long line of a port's header as lines a reader need not scroll."""
+    import textwrap
+    return textwrap.wrap(text, 76, break_long_words=False, break_on_hyphens=False)
+
+
+def reached_images(plate: Plate, reach: Reach) -> list:
+    """The image inputs plate() reads (each keeps its index: the host's input number)."""
+    return [im for im in plate.images if reach.has_symbol(im.name)]
+
+
 def reached_params(plate: Plate, reach: Reach, modes: dict | None = None, mode: str | None = None) -> list:
     return [p for p in plate.params if reach.has_symbol(p.name)
             and (mode is None or modes[p.name] == mode)]

@@ -25,11 +25,19 @@ class ImportedParam:
 
 
 @dataclass
+class ImportedImage:
+    name: str
+    meta: dict          # LABEL (and DEFAULT)
+    why: str
+
+
+@dataclass
 class Imported:
     """What an importer hands the assembler."""
     name: str
     header: dict
     params: list = field(default_factory=list)     # [ImportedParam]
+    images: list = field(default_factory=list)     # [ImportedImage], the inputs in order
     decls: list = field(default_factory=list)      # the shader's declarations, mapped
     intro: list = field(default_factory=list)      # comment lines above them
     entry: str = ""                                # GLSL of plate(), calling the shader
@@ -42,11 +50,24 @@ def param_line(p: ImportedParam) -> str:
     return f"uniform {p.type} {p.name};  // {comment_text(meta)}"
 
 
+def image_line(im: ImportedImage) -> str:
+    import json
+    meta = json.dumps(im.meta, ensure_ascii=False, separators=(", ", ": "))
+    return f"uniform sampler2D {im.name};  // {comment_text(meta)}"
+
+
 def plate_text(imp: Imported) -> str:
     """The plate, kit stamps restamped from shaders/kit/ as they are now."""
     from ..plate import restamp
-    lines = ["#version 300 es", "precision highp float;", "/*" + header_json(imp.header) + "*/", "",
-             "// @kit head", "// @kit end", ""]
+    lines = ["#version 300 es", "precision highp float;"]
+    if imp.images:  # samplers default to lowp (plate.check_sampler_precision)
+        lines.append("precision highp sampler2D;")
+    lines += ["/*" + header_json(imp.header) + "*/", "", "// @kit head", "// @kit end", ""]
+    if imp.images:
+        lines.append("// The plate's image inputs (forma import), the host's inputs in this order.")
+        for im in imp.images:
+            lines += [f"// {comment_text(im.why)}", image_line(im)]
+        lines.append("")
     if imp.params:
         lines.append("// The plate's params (forma import): each is one of the host's inputs.")
         for p in imp.params:

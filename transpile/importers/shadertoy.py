@@ -21,7 +21,7 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer, Rewriter, note
 from ..typecheck import check
-from .plate_text import KIT_NAMES, Imported, ImportedParam, expression
+from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, expression
 
 # Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
 # type-checks as Shadertoy compiles it; each maps to the plate's own.
@@ -34,7 +34,14 @@ uniform int iFrame;
 uniform vec4 iMouse;
 uniform vec4 iDate;
 uniform float iSampleRate;
+uniform sampler2D iChannel0;
+uniform sampler2D iChannel1;
+uniform sampler2D iChannel2;
+uniform sampler2D iChannel3;
+uniform vec3 iChannelResolution[4];
+uniform float iChannelTime[4];
 """
+CHANNELS = ("iChannel0", "iChannel1", "iChannel2", "iChannel3")
 # name -> (the plate's expression, why): a still plate has a time but no frames, no
 # pointer but its params, no clock.
 INPUTS = {
@@ -49,6 +56,7 @@ INPUTS = {
     "iDate": ("vec4(0.0, 0.0, 0.0, u_t)", "iDate is 0.0.0 and u_t seconds: a plate has no clock"),
     "iSampleRate": ("44100.0", "iSampleRate is 44100"),
 }
+RESOLUTION_WHY = "iChannelResolution[k] is channel k's size, from textureSize"
 # the swizzles of those that read as the plate's own names, so the code stays plain
 SWIZZLES = {
     "iResolution": {"xy": "u_res", "x": "u_res.x", "y": "u_res.y", "yx": "u_res.yx", "z": "1.0"},
@@ -60,8 +68,7 @@ MOUSE = [ImportedParam(n, "float", {"LABEL": f"iMouse.{a}: the pointer, pixels f
                                      "DEFAULT": 0, "MIN": 0, "MAX": 4096},
                        f"Shadertoy's iMouse.{a}; 0 is where Shadertoy starts")
          for n, a in (("p_mouse_x", "x"), ("p_mouse_y", "y"))]
-NOT_CARRIED = {"iChannel0", "iChannel1", "iChannel2", "iChannel3", "iChannelResolution",
-               "iChannelTime"}
+NOT_CARRIED = {"iChannelTime": "iChannelTime (a channel's playback time: a plate's images are stills)"}
 ENTRY = """// Shadertoy's entry point, called as Shadertoy calls it: fragCoord in pixels from the
 // bottom-left, at the pixel centre (the plate's uv runs y-down).
 vec3 plate(vec2 uv){
@@ -73,7 +80,8 @@ vec3 plate(vec2 uv){
 
 
 def read(path: Path) -> tuple[str, dict]:
-    """(the image pass's code, what the export says of the shader)."""
+    """(the image pass's code, what the export says of the shader; info["channels"] the
+    image pass's texture inputs, {channel: what Shadertoy bound there})."""
     from ..plate import read_source
     text = read_source(path)
     if path.suffix.lower() != ".json":
@@ -92,12 +100,14 @@ def read(path: Path) -> tuple[str, dict]:
                          f"{len(images)} image pass(es): forma imports one image pass "
                          "(multipass is not carried)", str(path), Pos(1, 0))
     inputs = images[0].get("inputs") or []
-    if inputs:
+    others = [i for i in inputs if i.get("ctype", i.get("type")) != "texture"]
+    if others:
         chans = ", ".join(f"iChannel{i.get('channel', '?')} ({i.get('ctype', i.get('type', '?'))})"
-                          for i in inputs)
-        raise FormaError(f"its image pass reads {chans}: image inputs are not carried yet",
-                         str(path), Pos(1, 0))
-    return images[0].get("code", ""), info
+                          for i in others)
+        raise FormaError(f"its image pass reads {chans}: forma carries image (texture) inputs "
+                         "only", str(path), Pos(1, 0))
+    channels = {int(i.get("channel", 0)): i for i in inputs}
+    return images[0].get("code", ""), dict(info, channels=channels)
 
 
 def mapped(decls: list) -> dict:
@@ -113,6 +123,10 @@ def mapped(decls: list) -> dict:
             name = _input(e.base) if isinstance(e, A.Member) else None
             if name in SWIZZLES and e.name in SWIZZLES[name]:
                 return self.replace(e, name, SWIZZLES[name][e.name])
+            k = _channel_resolution(e)
+            if k is not None:
+                return self.replace(e, "iChannelResolution",
+                                    f"vec3(vec2(textureSize(iChannel{k}, 0)), 1.0)")
             return e
 
         def rewrite(self, e):
@@ -121,8 +135,9 @@ def mapped(decls: list) -> dict:
 
         def replace(self, e, name: str, text: str):
             whys = changed.setdefault(id(self.decl), [])
-            if INPUTS[name][1] not in whys:
-                whys.append(INPUTS[name][1])
+            why = INPUTS[name][1] if name in INPUTS else RESOLUTION_WHY
+            if why not in whys:
+                whys.append(why)
             out = expression(text)
             out.pos = e.pos
             return out
@@ -140,11 +155,29 @@ def _input(e) -> str | None:
     return None
 
 
-def refuse_channels(unit: A.Unit, file: str, code: str) -> None:
+def _channel_resolution(e) -> int | None:
+    """k for iChannelResolution[k] with a literal k (the checker resolved the name)."""
+    if isinstance(e, A.Index) and isinstance(e.base, A.Ident) \
+            and getattr(e.base.sym, "name", None) == "iChannelResolution" \
+            and getattr(e.base.sym, "kind", None) == "uniform" \
+            and isinstance(e.index, A.Literal) and e.index.kind == "int":
+        return int(e.index.text)
+    return None
+
+
+def refuse_unmapped(unit: A.Unit, file: str, code: str) -> None:
+    """What has no counterpart in a plate, and iChannelResolution other than [0..3]."""
     for n in unit.walk():
         if isinstance(n, A.Ident) and n.name in NOT_CARRIED:
-            raise FormaError(f"{n.name}: the shader reads an image input, and image inputs are "
-                             "not carried yet", file, n.pos, code)
+            raise FormaError(f"{NOT_CARRIED[n.name]} is not carried", file, n.pos, code)
+        if isinstance(n, A.Index) and isinstance(n.base, A.Ident) \
+                and n.base.name == "iChannelResolution" and _channel_resolution(n) is None:
+            raise FormaError("iChannelResolution[i] with an index that is not a literal 0..3 "
+                             "is not carried", file, n.base.pos, code)
+        if isinstance(n, A.Ident) and n.name == "iChannelResolution" and not any(
+                isinstance(m, A.Index) and m.base is n for m in unit.walk()):
+            raise FormaError("iChannelResolution as a whole array is not carried: index it",
+                             file, n.pos, code)
 
 
 def import_shader(path: Path, name: str, given: dict) -> Imported:
@@ -152,11 +185,11 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
     file = str(path)
     try:
         unit = parse(code)
-        refuse_channels(unit, file, code)
         prelude = parse(DECLARED).decls
         for d in prelude:
             d.pos = Pos(0, 0)
         check(A.Unit(prelude + unit.decls))
+        refuse_unmapped(unit, file, code)
     except FormaError as e:
         raise e.located(file, code)
     if not any(isinstance(d, A.FunctionDef) and d.name == "mainImage" and d.body is not None
@@ -181,10 +214,33 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
     given = dict(given, used=used)
     return Imported(name=name, header=header(info, given, name, path),
                     params=MOUSE if "iMouse" in used else [], decls=unit.decls,
+                    images=channels(unit, info.get("channels", {})),
                     intro=[f"The shader as imported from Shadertoy (forma import shadertoy "
                            f"{path.name}); Shadertoy's inputs mapped to the plate's own, as the "
                            "comment at each declaration says."],
                     entry=ENTRY, notes=missing(given, info))
+
+
+def channels(unit: A.Unit, bound: dict) -> list:
+    """The iChannels the shader reads, in channel order, as the plate's image inputs
+    (iChannelResolution[k] reads channel k's size)."""
+    read = set()
+    for n in unit.walk():
+        if isinstance(n, A.Ident) and n.name in CHANNELS and getattr(n.sym, "kind", None) == "uniform":
+            read.add(int(n.name[-1]))
+        k = _channel_resolution(n)
+        if k is not None:
+            read.add(k)
+    out = []
+    for k in sorted(read):
+        what = bound.get(k, {})
+        src = what.get("src") or what.get("filepath")
+        label = f"Shadertoy's iChannel{k}" + (f" ({src})" if src else "")
+        wrap = (what.get("sampler") or {}).get("wrap")
+        why = (f"Shadertoy's iChannel{k}, an image; read bilinear and clamped to the edge"
+               + (f" (Shadertoy's channel said wrap '{wrap}')" if wrap and wrap != "clamp" else ""))
+        out.append(ImportedImage(f"iChannel{k}", {"LABEL": label}, why))
+    return out
 
 
 def _declares(d: A.Node, name: str) -> bool:

@@ -9,7 +9,7 @@ from __future__ import annotations
 from ...encode import tcl_comment, tcl_word
 from ...plate import Plate
 from ..target import Backend
-from ..common import Options, fmt_num, prepare, reached_params, reads_time
+from ..common import Options, fmt_num, prepare, reached_images, reached_params, reads_time
 
 # The node as public BlinkScript nodes are written (../shared/docs/targets.md: greenvfx
 # STMap.nk, TomMinor, MrLixm/AgXc, obulka, Nuke 10-16), in their order. Knob names of
@@ -40,7 +40,8 @@ def emit(plate: Plate, kernel_text: str, options: Options | None = None) -> str:
     reach = prep.reach
     lines = [tcl_comment(f"FORMA — PL. {plate.number} · {plate.title} — paste into Nuke's node graph"),
              *NK["preamble"], "BlinkScript {"]
-    lines += [f" {k} {v}" for k, v in NK["head"]]
+    inputs = str(len(reached_images(plate, reach)))  # the kernel's eRead images
+    lines += [f" {k} {inputs if k == 'inputs' else v}" for k, v in NK["head"]]
     lines.append(f" kernelSource {tcl_word(kernel_text)}")
     lines.append(" {} {}".format(*NK["rebuild"]))
     if reads_time(reach):

@@ -12,8 +12,8 @@ from ...parser import parse
 from ..target import Backend
 from ...plate import Plate
 from ..common import (Options, PortWriter, baked_line, body_decls, fmt_float, fmt_range,
-                     header_lines, kit_constants, prepare, reached_kit_uniforms,
-                     reached_params, reads_time)
+                     header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
+                     reached_params, reads_time, wrapped)
 
 TABLE = {
     # TD inserts #version itself; a #version line in the DAT is an error (D).
@@ -22,6 +22,10 @@ TABLE = {
     "u_res": "#define u_res (uTDOutputInfo.res.zw)",
     # A loose uniform takes its value from a Vectors-page entry of the same name (D).
     "u_t": ("uniform float u_t;", "// absTime.seconds on the Vectors page; unset = still"),
+    # A TOP's inputs are sampled through sTD2DInputs[i], declared by TouchDesigner as
+    # `uniform sampler2D sTD2DInputs[TD_NUM_2D_INPUTS];` (D); an image input is that
+    # input by name. texture t runs up from the bottom-left, as the plate's image does.
+    "input": ("#define {name} sTD2DInputs[{index}]", "input {index} of the GLSL TOP: {label}"),
     # vUV.st is the texture coordinate, origin bottom-left; declare the output yourself
     # and write colours through TDOutputSwizzle (D).
     # The pixel centre is the page's, bit for bit: vUV is interpolated, so it is floored
@@ -48,6 +52,14 @@ struct TDTexInfo { vec4 res; vec4 depth; };
 uniform TDTexInfo uTDOutputInfo;
 vec4 TDOutputSwizzle(vec4 c) { return c; }
 """
+INPUTS_DECLARED = """#define TD_NUM_2D_INPUTS {n}
+uniform sampler2D sTD2DInputs[TD_NUM_2D_INPUTS];
+"""
+
+
+def declared(inputs: int) -> str:
+    """What TouchDesigner declares for a TOP with `inputs` inputs wired (D)."""
+    return DECLARED + (INPUTS_DECLARED.format(n=inputs) if inputs else "")
 VERSION = "#version 460"  # D: TouchDesigner compiles GLSL 4.60
 
 HOW_STILL = [
@@ -62,6 +74,9 @@ HOW_TIMED = [
     "GLSL TOP's Vectors 1 page with the expression absTime.seconds.",
 ]
 HOW_CONSTS = "Params are consts — edit to tweak; each comment gives its declared range."
+HOW_INPUTS = ("Wire its image inputs into the GLSL TOP in this order: {inputs}. Set the TOP's "
+              "Input Smoothness to Linear and Input Extend Mode to Hold, as the page samples "
+              "them (bilinear, clamped to the edge, no mipmaps).")
 
 
 class TDWriter(PortWriter):
@@ -85,11 +100,18 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     timed = reads_time(reach)
     live = reached_params(plate, reach, prep.modes, "live")
     how = (HOW_TIMED if timed else HOW_STILL) + [HOW_CONSTS] + ([HOW_LIVE] if live else [])
+    images = reached_images(plate, reach)
+    if images:
+        how += wrapped(HOW_INPUTS.format(inputs="; ".join(f"{im.index}: {im.label}" for im in images)))
     w = TDWriter()
     for line in header_lines(plate, how + baked_line(prep)):
         w.emit(line)
     w.blank()
     declare_kit(w, plate, reach)
+    for im in images:
+        line, note = TABLE["input"]
+        w.emit_commented(line.format(name=im.name, index=im.index),
+                         line_comment(note.format(index=im.index, label=im.label)))
     for p in reached_params(plate, reach, prep.modes, "const"):
         value = options.values.get(p.name, p.default)
         text = str(int(value)) if p.type.name == "int" else fmt_float(value)
@@ -125,7 +147,7 @@ def validate(text: str, file: str, plate=None, tools=None) -> None:
     as Vulkan GLSL with relaxed rules (-V -R), which is how TouchDesigner compiles it.
     --aml/--amb assign the locations and bindings TouchDesigner assigns itself."""
     from ... import glslang
-    prelude = VERSION + "\n" + DECLARED
+    prelude = VERSION + "\n" + declared(len(plate.images) if plate is not None else 0)
     glslang.check(text, file, ["-S", "frag"], "TD port as GLSL 4.60", prelude)
     glslang.check(text, file, ["-S", "frag", "-V", "-R", "--aml", "--amb", "-o", "/dev/null"],
                   "TD port as Vulkan GLSL", prelude)

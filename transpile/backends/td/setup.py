@@ -12,8 +12,8 @@ from __future__ import annotations
 from ...encode import py_comment, py_string
 from ...plate import Plate
 from ..target import Backend
-from ..common import (Options, fmt_float, generated_line, prepare, reached_params,
-                      reads_time)
+from ..common import (Options, fmt_float, generated_line, prepare, reached_images,
+                      reached_params, reads_time)
 from . import emit as emit_port
 
 TABLE = {
@@ -38,6 +38,9 @@ TABLE = {
     "time": "absTime.seconds",
     # the COMP's output: an Out TOP wired from the GLSL TOP (Connector.connect, OP_Class)
     "out": "out1",
+    # an image input: an In TOP inside the COMP (the COMP's input i, wired from outside),
+    # connected to the GLSL TOP's input i, which its shader reads as sTD2DInputs[i] (D)
+    "in": "in{n}",
 }
 
 
@@ -52,6 +55,7 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     prep = prepare(plate, options, BACKEND.default_mode)
     live = reached_params(plate, prep.reach, prep.modes, "live")
     timed = reads_time(prep.reach)
+    images = reached_images(plate, prep.reach)
     name = plate.name
     lines = [py_comment(l) for l in [
         f"FORMA — PL. {plate.number} · {plate.title.upper()} — TouchDesigner setup",
@@ -63,11 +67,16 @@ def emit(plate: Plate, options: Options | None = None) -> str:
         *(["u_t is wired to absTime.seconds."] if timed else []),
         *([f"Each live param is a parameter on the COMP's '{TABLE['custom_page']}' page (its",
            "label and range), bound to its uniform."] if live else []),
+        *([f"Its image inputs are the COMP's inputs, In TOPs wired to the GLSL TOP in order:"]
+          + [f"    input {im.index}: {im.label}" for im in images] if images else []),
         generated_line(plate),
     ]]
     uniforms = ([("u_t", TABLE["time"])] if timed else []) + [
         (p.name, TABLE["bind"].format(par=par_name(p.name))) for p in live]
-    lines += setup_head(plate, options, bool(uniforms)) + build_network(name)
+    lines += setup_head(plate, options, bool(uniforms), bool(images)) + build_network(name)
+    for im in images:  # connected in order, so input i is sTD2DInputs[i]
+        lines.append(f"inp = comp.create(inTOP, {py_string(TABLE['in'].format(n=im.index + 1))})")
+        lines.append(f"top.inputConnectors[{im.index}].connect(inp)")
     if live:
         lines.append(f"page = comp.appendCustomPage({py_string(TABLE['custom_page'])})")
     for p in live:
@@ -78,11 +87,12 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     return "\n".join(lines) + "\n"
 
 
-def setup_head(plate: Plate, options: Options, binds: bool) -> list[str]:
+def setup_head(plate: Plate, options: Options, binds: bool, inputs: bool = False) -> list[str]:
     vec_new, vec_old = TABLE["vector_new"], TABLE["vector_old"]
     seq = TABLE["vector_seq"]
+    names = "op, baseCOMP, glslTOP, " + ("inTOP, " if inputs else "") + "outTOP"
     head = [
-        "from td import op, baseCOMP, glslTOP, outTOP  # TouchDesigner's own module",
+        f"from td import {names}  # TouchDesigner's own module",
         "",
         f"WHERE = {py_string(TABLE['where'])}  # the COMP to build in",
         f"PIXEL = {py_string(emit_port(plate, options))}",

@@ -20,8 +20,8 @@ from ...passes import base, prototypes, rename, split_decls, swizzle
 from ...plate import Plate
 from ..target import Backend
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
-                      header_lines, kit_constants, prepare, reached_kit_uniforms,
-                      reached_params, reads_time)
+                      header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
+                      reached_params, reads_time, wrapped)
 from ... import valid
 from . import lowering, table
 from .rules import RULES
@@ -37,6 +37,8 @@ HOW = [
     "are the page's, already for display, and an -srgb format would encode them twice.",
 ]
 HOW_TIMED = ["u_t is seconds; 0 is the still frame."]
+HOW_INPUTS = ("Its image inputs: bind each as a texture_2d<f32> and a sampler (linear, "
+              "clamp-to-edge, no mipmaps) at the bindings below: {inputs}.")
 HOW_LOWERED = [
     "Transpiled from the shader this plate runs on the page (GLSL ES 3.00): types",
     "as WGSL names them, out/inout parameters as pointers, GLSL's floored mod as",
@@ -68,15 +70,41 @@ ENTRY = [
 ]
 
 
-def lower(prep: Prepared) -> tuple[list, dict, dict, set]:
+def image_names(plate: Plate) -> dict:
+    """Each image input's texture and sampler names in the module."""
+    out = {}
+    for im in plate.images:
+        name = im.name
+        while name in table.RESERVED:
+            name += "_"
+        out[im.name] = (name, f"{name}_sampler")
+    return out
+
+
+def image_bindings(plate: Plate, options: Options | None = None) -> list[tuple]:
+    """(image input, texture binding, sampler binding or None) in group 0, for each
+    input the port reads: binding 0 is Params; input i takes 1 + 2i, and 2 + 2i for its
+    sampler where the port samples it (texelFetch and textureSize need none, and a
+    binding the shader does not use is not in its layout)."""
+    prep = prepare(plate, options or Options(), BACKEND.default_mode)
+    sampled = {n.args[0].name for d in body_decls(prep) for n in d.walk()
+               if isinstance(n, A.Call) and n.name in ("texture", "textureLod") and n.args
+               and isinstance(n.args[0], A.Ident)}
+    return [(im, 1 + 2 * im.index, 2 + 2 * im.index if im.name in sampled else None)
+            for im in reached_images(plate, prep.reach)]
+
+
+def lower(prep: Prepared, images: dict | None = None) -> tuple[list, dict, dict, set]:
     """The prepared declarations lowered for WGSL (on a copy); the helpers they use;
     for each `in` parameter the body writes, the name its value arrives as; and the
     variables the functions write (the rest are `let`)."""
     decls = prototypes.run(base.lowered_copy(body_decls(prep)))
     namer = base.Namer(decls)
+    for tex, smp in (images or {}).values():
+        namer.taken |= {tex, smp}
     decls = split_decls.run(decls, namer)
     decls = swizzle.run(decls, namer, table)
-    helpers = lowering.run(decls, namer)
+    helpers = lowering.run(decls, namer, images)
     rename.run(decls, table.RESERVED, namer)
     valid.check(decls, RULES, table.NAME)
     copies, changed = {}, set()
@@ -101,17 +129,22 @@ def arriving_name(name: str, namer) -> str:
 def emit(plate: Plate, options: Options | None = None) -> str:
     options = options or Options()
     prep = prepare(plate, options, BACKEND.default_mode)
-    decls, helpers, copies, changed = lower(prep)
+    names = image_names(plate)
+    decls, helpers, copies, changed = lower(prep, names)
     timed = reads_time(prep.reach)
     live = reached_params(plate, prep.reach, prep.modes, "live")
     consts = reached_params(plate, prep.reach, prep.modes, "const")
     uniforms = {"u_res", "u_t"} | {p.name for p in live}
     w = WGSLWriter(uniforms, copies, changed)
-    for line in header_lines(plate, HOW + (HOW_TIMED if timed else []) + baked_line(prep)
-                             + HOW_LOWERED):
+    reads = reached_images(plate, prep.reach)
+    how_inputs = wrapped(HOW_INPUTS.format(inputs="; ".join(f"{im.index}: {im.label}" for im in reads))) \
+        if reads else []
+    for line in header_lines(plate, HOW + (HOW_TIMED if timed else []) + how_inputs
+                             + baked_line(prep) + HOW_LOWERED):
         w.emit(line)
     w.blank()
     params_struct(w, plate, live, timed)
+    textures(w, plate, options, names)
     kit(w, plate, prep)
     for p in consts:  # only with --live: the rest are baked, or consts to edit
         value = options.values.get(p.name, p.default)
@@ -148,6 +181,17 @@ def params_struct(w: WGSLWriter, plate: Plate, live: list, timed: bool) -> None:
     w.depth = 0
     w.emit("}")
     w.emit("@group(0) @binding(0) var<uniform> params: Params;")
+
+
+def textures(w: WGSLWriter, plate: Plate, options: Options, names: dict) -> None:
+    """Each image input the port reads: its texture and a sampler, for the host to bind."""
+    for im, tex, smp in image_bindings(plate, options):
+        t, s = names[im.name]
+        w.emit_commented(f"@group(0) @binding({tex}) var {t}: texture_2d<f32>;",
+                         line_comment(f"input {im.index}: {im.label}"))
+        if smp is not None:
+            w.emit_commented(f"@group(0) @binding({smp}) var {s}: sampler;",
+                             line_comment("linear, clamped to the edge, as the page samples it"))
 
 
 def kit(w: WGSLWriter, plate: Plate, prep: Prepared) -> None:

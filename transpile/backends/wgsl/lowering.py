@@ -38,9 +38,10 @@ def wgsl_type(ty: Type) -> str:
 class Builtins(Rewriter):
     target = T
 
-    def __init__(self, namer):
+    def __init__(self, namer, images: dict | None = None):
         super().__init__(namer)
         self.helpers: dict[str, str] = {}   # helper name -> text
+        self.images = images or {}          # image input -> (texture, sampler) names
 
     def rewrite(self, e):
         if isinstance(e, A.Call) and e.fn == "builtin":
@@ -53,8 +54,25 @@ class Builtins(Rewriter):
             raise refuse(e, f"'{e.op}' of whole {e.left.ty} values (compare members)", T)
         return e
 
+    def image(self, e: A.Call) -> A.Expr:
+        """An image read through its texture and sampler (table.IMAGE_READS)."""
+        tex_name, smp_name = self.images[e.args[0].name]
+        tex = A.Ident(tex_name, ty=e.args[0].ty, pos=e.args[0].pos)
+        read = table.IMAGE_READS[e.name]
+        if e.name in ("texture", "textureLod"):
+            smp = A.Ident(smp_name, ty=e.args[0].ty, pos=e.args[0].pos)
+            lod = e.args[2] if e.name == "textureLod" else A.Literal("float", "0.0", ty=Type("float"))
+            return A.Call(read, [tex, smp, e.args[1], lod], ty=e.ty, fn="builtin", pos=e.pos)
+        if e.name == "texelFetch":
+            return A.Call(read, [tex, e.args[1], e.args[2]], ty=e.ty, fn="builtin", pos=e.pos)
+        size = A.Call(read, [tex, e.args[1]], ty=vec("uint", 2), fn="builtin", pos=e.pos)
+        return A.Call("ivec2", [size], ty=e.ty, fn="ctor", pos=e.pos)
+
     def builtin(self, e: A.Call) -> A.Expr:
         name, args = e.name, e.args
+        if name in table.IMAGE_READS and args and isinstance(args[0], A.Ident) \
+                and args[0].name in self.images:
+            return self.image(e)
         if name in table.REFUSED:
             raise refuse(e, table.REFUSED[name], T)
         if name in table.COMPARE:
@@ -360,10 +378,11 @@ def overloads(decls: list, namer) -> None:
                 n.name = new[id(n.fn)]
 
 
-def run(decls: list, namer) -> dict:
-    """Lower in place; the helpers the port needs, {name: text}."""
+def run(decls: list, namer, images: dict | None = None) -> dict:
+    """Lower in place; the helpers the port needs, {name: text}. `images`: each image
+    input's texture and sampler names."""
     overloads(decls, namer)
-    b = Builtins(namer)
+    b = Builtins(namer, images)
     b.run(decls)
     Conversions(namer).run(decls)
     Ternaries(namer).run(decls)

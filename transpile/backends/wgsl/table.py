@@ -71,6 +71,12 @@ SPLAT = {"min": (1,), "max": (1,), "clamp": (1, 2), "step": (0,), "smoothstep": 
 # a helper, one per type the port uses (WGSL has no overloads of user functions).
 # GLSL's modf writes the whole part through an out argument; WGSL's returns a struct.
 HELPED = {"mod", "modf", "inverse", "matrixCompMult", "outerProduct"}
+# An image input is a texture_2d<f32> and a sampler (W 6.5, 17.7): texture() is
+# textureSampleLevel at level 0 (textureSample needs uniform control flow, W 17.7.12, and
+# an input has one level), textureLod the same at its level, texelFetch textureLoad,
+# textureSize textureDimensions, as ivec2.
+IMAGE_READS = {"texture": "textureSampleLevel", "textureLod": "textureSampleLevel",
+               "texelFetch": "textureLoad", "textureSize": "textureDimensions"}
 # Vector comparisons: GLSL's lessThan & co. are WGSL's operators on vectors (W 8.8).
 COMPARE = {"lessThan": "<", "lessThanEqual": "<=", "greaterThan": ">",
            "greaterThanEqual": ">=", "equal": "==", "notEqual": "!="}
@@ -88,7 +94,8 @@ REFUSED = {
 # A plate's own function or variable named like a WGSL builtin the port calls (atan2,
 # inverseSqrt, select, bitcast...) would shadow it: those names are reserved too.
 RESERVED |= SAME | set(RENAMED.values()) | set(RENAMED_BY_ARITY.values()) | {
-    "select", "bitcast", "arrayLength", "dpdx", "dpdy", "countOneBits", "firstLeadingBit",
+    "select", "bitcast", "arrayLength", "textureSampleLevel", "textureLoad",
+    "textureDimensions", "texture_2d", "dpdx", "dpdy", "countOneBits", "firstLeadingBit",
     "extractBits", "insertBits", "reverseBits", "quantizeToF16", "saturate", "frexp", "ldexp",
     "modf", "pack4x8snorm", "pack4x8unorm", "unpack4x8snorm", "unpack4x8unorm"}
 

@@ -1,0 +1,156 @@
+"""Image inputs: a plate's `uniform sampler2D`, read the same way by every path.
+
+The TD port reads sTD2DInputs[i]; the Blink kernel an Image<eRead, eAccessRandom,
+eEdgeClamped> through helpers that sample as GL does; the WGSL port a texture and a
+sampler. The harness feeds every path the same images (harness/inputs.py).
+"""
+from __future__ import annotations
+
+import textwrap
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from forma.cli import main
+from harness import inputs, render, setup_run
+from harness.targets import TARGETS
+from transpile.backends.blink import nk
+from transpile.errors import FormaError
+from transpile.plate import kit_text, load_plate
+
+PATHS = ("td", "blink", "wgsl")
+
+
+def image_plate(tmp_path, body: str, decls: str = "", name="img", head="precision highp sampler2D;"):
+    src = "\n".join([
+        "#version 300 es", "precision highp float;", head,
+        '/*{"FORMA": 1, "PLATE": 992, "TITLE": "images", "CREDIT": "test", "FORMULA": [],'
+        ' "PALETTE": "FRACTALS", "PHASE": 0.5}*/',
+        kit_text("head").rstrip("\n"),
+        'uniform sampler2D i_a;  // {"LABEL": "first", "DEFAULT": "noise"}',
+        textwrap.dedent(decls),
+        "vec3 plate(vec2 uv) {", textwrap.indent(textwrap.dedent(body), "    "), "}",
+        kit_text("main").rstrip("\n"), ""])
+    path = tmp_path / f"{name}.glsl"
+    path.write_text(src, encoding="utf-8")
+    return path
+
+
+def every_path(plate, size, given=None):
+    images = inputs.for_plate(plate, given)
+    out = {"canonical": render.render_canonical(plate, plate.defaults(), size, inputs=images)[0]}
+    for t in PATHS:
+        out[t] = TARGETS[t].render(plate, plate.defaults(), size, inputs=images)[0]
+    return out
+
+
+def test_an_image_read_at_its_pixel_centres_is_the_image_upright_on_every_path(tmp_path):
+    """At the image's own size, texture() at each pixel's centre gives that pixel: the
+    image comes back exactly, top row first, so no path flips or shifts it."""
+    plate = load_plate(image_plate(tmp_path, "return texture(i_a, vec2(uv.x, 1.0 - uv.y)).rgb;"))
+    img = inputs.noise((40, 30))
+    for name, got in every_path(plate, (40, 30), {0: img}).items():
+        assert np.abs(got[..., :3] - img[..., :3]).max() < 1e-5, name  # float rounding of st
+
+
+def gl_bilinear(img: np.ndarray, s: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """GL's LINEAR, CLAMP_TO_EDGE sample of an image stored bottom row first, in float64."""
+    rows = img[::-1].astype(np.float64)
+    h, w = rows.shape[:2]
+    x, y = s * w - 0.5, t * h - 0.5
+    x0, y0 = np.floor(x), np.floor(y)
+    ax, ay = (x - x0)[..., None], (y - y0)[..., None]
+
+    def at(i, j):
+        return rows[np.clip(j, 0, h - 1).astype(int), np.clip(i, 0, w - 1).astype(int)]
+    below = at(x0, y0) * (1 - ax) + at(x0 + 1, y0) * ax
+    above = at(x0, y0 + 1) * (1 - ax) + at(x0 + 1, y0 + 1) * ax
+    return below * (1 - ay) + above * ay
+
+
+def test_texture_is_bilinear_and_clamped_to_the_edge_on_every_path(tmp_path):
+    """A magnified, shifted read that runs past every edge, against GL's rule in numpy."""
+    plate = load_plate(image_plate(tmp_path, "vec2 st = vec2(uv.x, 1.0 - uv.y) * 1.6 - 0.3;\n"
+                                             "return texture(i_a, st).rgb;"))
+    img = inputs.checker((24, 16), cells=4)
+    size = (64, 48)
+    y, x = np.mgrid[0:size[1], 0:size[0]]
+    s, t = (x + 0.5) / size[0] * 1.6 - 0.3, (size[1] - 1 - y + 0.5) / size[1] * 1.6 - 0.3
+    want = gl_bilinear(img, s, t)[..., :3]
+    for name, got in every_path(plate, size, {0: img}).items():
+        assert np.abs(got[..., :3] - want).max() < 2e-3, name
+
+
+def test_texel_fetch_and_texture_size_read_whole_pixels(tmp_path):
+    plate = load_plate(image_plate(tmp_path, """
+        ivec2 n = textureSize(i_a, 0);
+        ivec2 p = ivec2(vec2(uv.x, 1.0 - uv.y) * vec2(n));
+        return texelFetch(i_a, p, 0).rgb * 0.5 + vec3(float(n.x) / 64.0, float(n.y) / 64.0, 0.0);
+    """))
+    img = inputs.noise((20, 12))
+    results = every_path(plate, (40, 24), {0: img})
+    for name, got in results.items():
+        assert np.abs(got - results["canonical"]).max() < 1e-6, name
+    assert abs(results["canonical"][0, 0, 0] - (img[0, 0, 0] * 0.5 + 20 / 64)) < 1e-6
+
+
+def test_the_image_warp_plate_reads_a_file_given_with_input(tmp_path, capsys):
+    from harness import images
+    path = tmp_path / "in.exr"
+    images.write_image(inputs.ramp((50, 30)), path)
+    plate = load_plate(ROOT / "tests" / "plates" / "image_warp.glsl")
+    default = render.render_canonical(plate, plate.defaults())[0]
+    given = inputs.parse([f"0={path}"])
+    assert np.array_equal(given[0], inputs.ramp((50, 30)))
+    other = render.render_canonical(plate, plate.defaults(), inputs=inputs.for_plate(plate, given))[0]
+    assert np.abs(default - other).max() > 0.1  # the input is really read
+    status = main(["check", str(ROOT / "tests" / "plates" / "image_warp.glsl"), "--ports",
+                   str(ROOT / "tests" / "ports"), "--input", f"0={path}", "--out", str(tmp_path / "co")])
+    assert status == 0, capsys.readouterr().out
+
+
+@pytest.mark.parametrize("decls, body, message", [
+    ("", "sampler2D s = i_a; return vec3(0.0);", "a sampler2D is an image input"),
+    ("vec4 get(sampler2D s) { return texture(s, vec2(0.5)); }", "return get(i_a).rgb;",
+     "a sampler2D parameter is not carried"),
+    ('uniform sampler2D i_b;', "return texture(i_b, uv).rgb;", "image 'i_b' has no metadata"),
+])
+def test_what_an_image_input_cannot_be_is_one_located_line(tmp_path, decls, body, message):
+    with pytest.raises(FormaError) as e:
+        load_plate(image_plate(tmp_path, body, decls))
+    assert message in e.value.headline() and e.value.pos is not None
+
+
+def test_a_lowp_sampler_is_refused_because_llvmpipe_reads_it_in_half_precision(tmp_path):
+    with pytest.raises(FormaError) as e:
+        load_plate(image_plate(tmp_path, "return texture(i_a, uv).rgb;", head=""))
+    assert "precision highp sampler2D" in e.value.headline()
+
+
+def test_the_host_files_wire_each_input(tmp_path):
+    plate = load_plate(ROOT / "tests" / "plates" / "image_warp.glsl")
+    knobs = nk.read_back(TARGETS["nk"].emit(plate))
+    assert knobs["inputs"] == "2"
+    built = setup_run.run(TARGETS["tdsetup"].emit(plate), "image_warp.td.py")
+    comp = built["children"]["image_warp"]
+    assert comp["children"]["glsl1"]["inputs"] == ["/project1/image_warp/in1",
+                                                   "/project1/image_warp/in2"]
+    assert comp["children"]["in1"]["kind"] == "inTOP"
+    blink = TARGETS["blink"].emit(plate)
+    assert blink.index("Image<eRead, eAccessRandom, eEdgeClamped> i_src;") < \
+        blink.index("Image<eRead, eAccessRandom, eEdgeClamped> i_over;") < blink.index("Image<eWrite> dst;")
+    wgsl = TARGETS["wgsl"].emit(plate)
+    assert "@group(0) @binding(1) var i_src: texture_2d<f32>;" in wgsl
+    assert "@group(0) @binding(4) var i_over_sampler: sampler;" in wgsl
+    td = TARGETS["td"].emit(plate)
+    assert "#define i_src sTD2DInputs[0]" in td and "#define i_over sTD2DInputs[1]" in td
+
+
+def test_a_kernel_given_the_wrong_number_of_inputs_says_so(tmp_path):
+    from harness import blink
+    plate = load_plate(ROOT / "tests" / "plates" / "image_warp.glsl")
+    binary = blink.compile_kernel(TARGETS["blink"].emit(plate), "Forma_image_warp", "w.blink")
+    with pytest.raises(FormaError) as e:
+        blink._run(binary, (8, 8), {}, [inputs.ramp((4, 4))])
+    assert "reads 2 inputs, given 1" in e.value.headline()
