@@ -453,6 +453,17 @@ def next_plate_number(folder: Path, besides: Path) -> int:
     return n
 
 
+def read_header_json(path: Path) -> dict:
+    """A JSON object of header keys, read as a plate's metadata is (located errors)."""
+    from transpile.metadata import parse_json
+    from transpile.plate import read_source
+    text = read_source(path)
+    value = parse_json(text, str(path))
+    if not isinstance(value, dict):
+        raise FormaError("--header takes a JSON object of header keys", str(path))
+    return value
+
+
 def cmd_import(args) -> int:
     """A Shadertoy shader as shaders/NAME.glsl, loaded back as any plate is."""
     from transpile.importers import plate_text, shadertoy
@@ -466,12 +477,15 @@ def cmd_import(args) -> int:
     given = {"author": args.author, "licence": args.licence, "source": args.source,
              "title": args.title, "number": args.plate or next_plate_number(out.parent, out)}
     imported = shadertoy.import_shader(src, name, given)
+    if args.header:  # keys the user adds (THRESHOLDS with their WHY, CHECK): the schema judges
+        imported.header.update(read_header_json(Path(args.header)))
     text, _ = plate_text.load_back(imported, out)
     write_text(out, text)
     for key, message in imported.notes:
         pos = plate_text.header_line(text, key)
         print(f"{out}:{pos.line}:{pos.col}: note: {message}", file=sys.stderr)
-    print(f"wrote {out} (PL. {given['number']}); next: forma port {name}")
+    print(f"wrote {out} (PL. {given['number']}); next: forma port "
+          f"{name if same_folder(out.parent, SHADERS) else out}")
     return 0
 
 
@@ -568,6 +582,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--source", help="where it was published")
     p.add_argument("--title", help="the plate's title (default: the export's name, or NAME)")
     p.add_argument("--plate", type=int, help="the plate number (default: the first free from 700)")
+    p.add_argument("--header", metavar="FILE.json", help="header keys to add, e.g. THRESHOLDS "
+                   "with their WHY, or CHECK")
     p.add_argument("-o", "--out", help="write here instead of shaders/NAME.glsl")
     p.add_argument("--force", action="store_true", help="replace a plate of that name")
     p.set_defaults(fn=cmd_import)

@@ -73,28 +73,29 @@ class GL:
                ) -> tuple[np.ndarray, list[float]]:
         """Render `repeat` times; the image of the last and each frame's seconds. A single
         render comes from the cache when the same thing was drawn before. `textures`:
-        (sampler uniform, image) in order; a name given twice is a sampler array."""
+        (sampler uniform, image, wrap) in order, wrap "clamp" or "repeat"; a name given
+        twice is a sampler array."""
         textures = textures or []
         if repeat == 1:
             from .inputs import digest
             parts = ["gl", self.device.renderer, vertex, fragment, list(size),
                      sorted((k, v) for k, v in uniforms.items()),
-                     [n for n, _ in textures], digest([im for _, im in textures])]
+                     [(n, w) for n, _, w in textures], digest([im for _, im, _ in textures])]
             img = cache.image(parts, lambda: self.draw(vertex, fragment, size, uniforms, what, 1,
                                                        textures)[0])
             return img, []
         return self.draw(vertex, fragment, size, uniforms, what, repeat, textures)
 
     def bind(self, prog, textures: list) -> list:
-        """Each image as an RGBA16F texture, linear, clamped to the edge, no mipmaps (as
-        a plate's image input is sampled everywhere), bottom row first."""
+        """Each image as an RGBA16F texture, linear, clamped to the edge or repeating,
+        no mipmaps (as a plate's image input is sampled everywhere), bottom row first."""
         units: dict = {}
         made = []
-        for unit, (name, img) in enumerate(textures):
+        for unit, (name, img, wrap) in enumerate(textures):
             h, w = img.shape[:2]
             tex = self.ctx.texture((w, h), 4, data=np.ascontiguousarray(img[::-1], "f2").tobytes(),
                                    dtype="f2")
-            tex.repeat_x = tex.repeat_y = False
+            tex.repeat_x = tex.repeat_y = wrap == "repeat"
             tex.filter = (self.ctx.LINEAR, self.ctx.LINEAR)
             tex.use(location=unit)
             units.setdefault(name, []).append(unit)

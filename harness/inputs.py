@@ -27,34 +27,35 @@ def _grid(size):
 
 def ramp(size=SIZE) -> np.ndarray:
     u, v = _grid(size)
-    return _rgba(np.stack([u, 1.0 - v, 0.5 * (u + v), np.ones_like(u)], -1))
+    return as_input(np.stack([u, 1.0 - v, 0.5 * (u + v), np.ones_like(u)], -1))
 
 
 def checker(size=SIZE, cells: int = 8) -> np.ndarray:
     u, v = _grid(size)
     on = (np.floor(u * cells) + np.floor(v * cells * size[1] / size[0])) % 2
     c = np.where(on[..., None] > 0, [0.9, 0.85, 0.2, 1.0], [0.1, 0.2, 0.6, 1.0])
-    return _rgba(c)
+    return as_input(c)
 
 
 def noise(size=SIZE, seed: int = 14) -> np.ndarray:
     rng = np.random.default_rng(seed)
     c = rng.random((size[1], size[0], 4))
     c[..., 3] = 1.0
-    return _rgba(c)
+    return as_input(c)
 
 
 def alpha_edge(size=SIZE) -> np.ndarray:
     """Colour everywhere, alpha falling from 1 to 0 across a soft diagonal edge."""
     u, v = _grid(size)
     a = np.clip((u + v - 0.8) * 4.0, 0.0, 1.0)
-    return _rgba(np.stack([0.8 * u, 0.4 + 0.2 * v, 1.0 - u, a], -1))
+    return as_input(np.stack([0.8 * u, 0.4 + 0.2 * v, 1.0 - u, a], -1))
 
 
 GENERATED = {"ramp": ramp, "checker": checker, "noise": noise, "alpha-edge": alpha_edge}
 
 
-def _rgba(c: np.ndarray) -> np.ndarray:
+def as_input(c: np.ndarray) -> np.ndarray:
+    """An RGBA array as every path reads it: float32 holding float16 values."""
     return np.ascontiguousarray(c.astype(np.float16).astype(np.float32))
 
 
@@ -64,7 +65,7 @@ def from_file(path: Path) -> np.ndarray:
     img = read_image(Path(path))
     if img.shape[2] == 3:
         img = np.concatenate([img, np.ones(img.shape[:2] + (1,), np.float32)], -1)
-    return _rgba(np.nan_to_num(img[..., :4]))
+    return as_input(np.nan_to_num(img[..., :4]))
 
 
 def for_plate(plate, given: dict | None = None) -> list[np.ndarray]:

@@ -73,7 +73,7 @@ function formaFloats(b64) {
 }
 
 // Each image input as the page binds it: RGBA16F (filterable in WebGL2, where RGBA32F
-// is not), bottom row first, linear, clamped to the edge, no mipmaps.
+// is not), bottom row first, linear, clamped to the edge or repeating, no mipmaps.
 function formaTextures(gl, textures) {
   const made = [];
   textures.forEach((t, unit) => {
@@ -84,8 +84,9 @@ function formaTextures(gl, textures) {
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16F, t.w, t.h, 0, gl.RGBA, gl.FLOAT, formaFloats(t.data));
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    const wrap = t.wrap === "repeat" ? gl.REPEAT : gl.CLAMP_TO_EDGE;
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrap);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrap);
     made.push(tex);
   });
   gl.activeTexture(gl.TEXTURE0);

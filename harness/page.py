@@ -99,9 +99,9 @@ class Page:
     def draw(self, fragment: str, size: tuple[int, int], uniforms: dict, what: str,
              repeat: int, textures=()) -> tuple[np.ndarray, list[float]]:
         w, h = size
-        tex = [{"name": name, "w": img.shape[1], "h": img.shape[0],
+        tex = [{"name": name, "w": img.shape[1], "h": img.shape[0], "wrap": wrap,
                 "data": base64.b64encode(np.ascontiguousarray(img[::-1], "<f4").tobytes()).decode()}
-               for name, img in textures]
+               for name, img, wrap in textures]
         got = self.page.evaluate("([v, f, t, w, h, u, n, x]) => formaRender(v, f, t, w, h, u, n, x)",
                                  [ES_VERTEX, fragment, TRIANGLE.tolist(), w, h,
                                   _js_values(uniforms), repeat, tex])
@@ -120,8 +120,8 @@ class Page:
         if repeat == 1:
             from .inputs import digest
             parts = ["page", self.info.browser, self.info.renderer, fragment, list(size),
-                     sorted(_js_values(uniforms).items()), [n for n, _ in textures],
-                     digest([img for _, img in textures])]
+                     sorted(_js_values(uniforms).items()), [(n, w) for n, _, w in textures],
+                     digest([img for _, img, _ in textures])]
             return cache.image(parts, lambda: self.draw(fragment, size, uniforms, what, 1,
                                                         textures)[0]), []
         return self.draw(fragment, size, uniforms, what, repeat, textures)

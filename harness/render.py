@@ -55,10 +55,10 @@ def render_canonical(plate: Plate, values: dict, size=CARD, t: float = 0.0, repe
 
 
 def canonical_textures(plate: Plate, inputs: list | None) -> list:
-    """(sampler uniform, image) for each image input, as the page binds them."""
+    """(sampler uniform, image, wrap) for each image input, as the page binds them."""
     from .inputs import for_plate
     images = inputs if inputs is not None else for_plate(plate)
-    return [(im.name, img) for im, img in zip(plate.images, images)]
+    return [(im.name, img, im.wrap) for im, img in zip(plate.images, images)]
 
 
 def canonical_without(plate: Plate, off) -> str:
@@ -81,7 +81,7 @@ def td_version() -> tuple[str, str]:
 
 
 def render_td(port_text: str, size=CARD, t: float = 0.0, repeat: int = 1, what="TD port",
-              uniforms: dict | None = None, inputs: list | None = None):
+              uniforms: dict | None = None, inputs: list | None = None, wraps: list | None = None):
     """The TD port exactly as pasted, behind TouchDesigner's declarations; `uniforms`
     are its live params, as the Vectors page would set them; `inputs` the images wired
     into the TOP's inputs, in order."""
@@ -92,7 +92,8 @@ def render_td(port_text: str, size=CARD, t: float = 0.0, repeat: int = 1, what="
     values = {"uTDOutputInfo.res": (1.0 / size[0], 1.0 / size[1], float(size[0]), float(size[1])),
               "u_t": float(t), **{k: float(v) for k, v in (uniforms or {}).items()}}
     return context().render(vertex, fragment, size, values, what=what, repeat=repeat,
-                            textures=[("sTD2DInputs", img) for img in inputs])
+                            textures=[("sTD2DInputs", img, w) for img, w in
+                                      zip(inputs, wraps or ["clamp"] * len(inputs))])
 
 
 def nonfinite(img: np.ndarray) -> int:

@@ -79,20 +79,22 @@ class WebGPU:
             raise wgsl_port.naga_error(str(e), file)
 
     def texture_entries(self, bound: list) -> list:
-        """Bind group entries for (texture binding, sampler binding, image): each an
-        rgba16float texture, bottom row first as GL's, a linear clamp-to-edge sampler."""
+        """Bind group entries for (texture binding, sampler binding, image, wrap): each
+        an rgba16float texture, bottom row first as GL's, a linear sampler clamped to the
+        edge or repeating."""
         wgpu = self.wgpu
         out = []
-        for tb, sb, img in bound:
+        for tb, sb, img, wrap in bound:
             h, w = img.shape[:2]
             tex = self.device.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.rgba16float,
                                              usage=wgpu.TextureUsage.TEXTURE_BINDING | wgpu.TextureUsage.COPY_DST)
             data = np.ascontiguousarray(img[::-1], dtype=np.float16)
             self.device.queue.write_texture({"texture": tex}, data.tobytes(),
                                             {"bytes_per_row": w * 8, "rows_per_image": h}, (w, h, 1))
+            mode = "repeat" if wrap == "repeat" else "clamp-to-edge"
             smp = self.device.create_sampler(mag_filter="linear", min_filter="linear",
-                                             mipmap_filter="nearest", address_mode_u="clamp-to-edge",
-                                             address_mode_v="clamp-to-edge")
+                                             mipmap_filter="nearest", address_mode_u=mode,
+                                             address_mode_v=mode)
             out.append({"binding": tb, "resource": tex.create_view()})
             if sb is not None:  # a texture only fetched from has no sampler
                 out.append({"binding": sb, "resource": smp})
@@ -188,11 +190,12 @@ def render(plate, text: str, values: dict, size, t: float, repeat: int = 1, opti
         v = u[name] if name in u else values.get(name, plate.param(name).default)
         filled.append((name, ty, off, v))
     images = inputs if inputs is not None else for_plate(plate)
-    bound = [(tb, sb, images[im.index]) for im, tb, sb in wgsl_port.image_bindings(plate, options)]
+    bound = [(tb, sb, images[im.index], im.wrap)
+             for im, tb, sb in wgsl_port.image_bindings(plate, options)]
     ctx = context()
     if repeat > 1:
         return ctx.render(text, size, filled, f"{plate.name}.wgsl", repeat, bound)
     parts = ["wgpu", ctx.name, text, [list(x) for x in filled], list(size),
-             [(tb, sb) for tb, sb, _ in bound], digest([img for _, _, img in bound])]
+             [(tb, sb, w) for tb, sb, _, w in bound], digest([img for _, _, img, _ in bound])]
     img = cache.image(parts, lambda: ctx.render(text, size, filled, f"{plate.name}.wgsl", 1, bound)[0])
     return img, []

@@ -22,13 +22,14 @@ from transpile.plate import kit_text, load_plate
 PATHS = ("td", "blink", "wgsl")
 
 
-def image_plate(tmp_path, body: str, decls: str = "", name="img", head="precision highp sampler2D;"):
+def image_plate(tmp_path, body: str, decls: str = "", name="img", head="precision highp sampler2D;",
+                meta='{"LABEL": "first", "DEFAULT": "noise"}'):
     src = "\n".join([
         "#version 300 es", "precision highp float;", head,
         '/*{"FORMA": 1, "PLATE": 992, "TITLE": "images", "CREDIT": "test", "FORMULA": [],'
         ' "PALETTE": "FRACTALS", "PHASE": 0.5}*/',
         kit_text("head").rstrip("\n"),
-        'uniform sampler2D i_a;  // {"LABEL": "first", "DEFAULT": "noise"}',
+        f'uniform sampler2D i_a;  // {meta}',
         textwrap.dedent(decls),
         "vec3 plate(vec2 uv) {", textwrap.indent(textwrap.dedent(body), "    "), "}",
         kit_text("main").rstrip("\n"), ""])
@@ -54,8 +55,9 @@ def test_an_image_read_at_its_pixel_centres_is_the_image_upright_on_every_path(t
         assert np.abs(got[..., :3] - img[..., :3]).max() < 1e-5, name  # float rounding of st
 
 
-def gl_bilinear(img: np.ndarray, s: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """GL's LINEAR, CLAMP_TO_EDGE sample of an image stored bottom row first, in float64."""
+def gl_bilinear(img: np.ndarray, s: np.ndarray, t: np.ndarray, wrap="clamp") -> np.ndarray:
+    """GL's LINEAR, CLAMP_TO_EDGE (or REPEAT) sample of an image stored bottom row first,
+    in float64."""
     rows = img[::-1].astype(np.float64)
     h, w = rows.shape[:2]
     x, y = s * w - 0.5, t * h - 0.5
@@ -63,22 +65,33 @@ def gl_bilinear(img: np.ndarray, s: np.ndarray, t: np.ndarray) -> np.ndarray:
     ax, ay = (x - x0)[..., None], (y - y0)[..., None]
 
     def at(i, j):
+        if wrap == "repeat":
+            return rows[np.mod(j, h).astype(int), np.mod(i, w).astype(int)]
         return rows[np.clip(j, 0, h - 1).astype(int), np.clip(i, 0, w - 1).astype(int)]
     below = at(x0, y0) * (1 - ax) + at(x0 + 1, y0) * ax
     above = at(x0, y0 + 1) * (1 - ax) + at(x0 + 1, y0 + 1) * ax
     return below * (1 - ay) + above * ay
 
 
-def test_texture_is_bilinear_and_clamped_to_the_edge_on_every_path(tmp_path):
-    """A magnified, shifted read that runs past every edge, against GL's rule in numpy."""
+@pytest.mark.parametrize("wrap", ["clamp", "repeat"])
+def test_texture_is_bilinear_and_clamped_or_repeating_on_every_path(tmp_path, wrap):
+    """A magnified, shifted read that runs past every edge, against GL's rule in numpy;
+    the page's own too (harness/page.js binds the same), where chromium is here."""
+    meta = '{"LABEL": "first", "WRAP": "%s"}' % wrap
     plate = load_plate(image_plate(tmp_path, "vec2 st = vec2(uv.x, 1.0 - uv.y) * 1.6 - 0.3;\n"
-                                             "return texture(i_a, st).rgb;"))
+                                             "return texture(i_a, st).rgb;", meta=meta))
+    assert plate.images[0].wrap == wrap
     img = inputs.checker((24, 16), cells=4)
     size = (64, 48)
     y, x = np.mgrid[0:size[1], 0:size[0]]
     s, t = (x + 0.5) / size[0] * 1.6 - 0.3, (size[1] - 1 - y + 0.5) / size[1] * 1.6 - 0.3
-    want = gl_bilinear(img, s, t)[..., :3]
-    for name, got in every_path(plate, size, {0: img}).items():
+    want = gl_bilinear(img, s, t, wrap)[..., :3]
+    results = every_path(plate, size, {0: img})
+    from harness import page
+    if page.missing() is None:
+        results["page"] = page.render_page(plate, plate.defaults(), size, angle="gl",
+                                           inputs=[img])[0]
+    for name, got in results.items():
         assert np.abs(got[..., :3] - want).max() < 2e-3, name
 
 

@@ -115,6 +115,17 @@ class Located:
         return self.at[path]
 
 
+def parse_json(text: str, file: str) -> Any:
+    """A JSON file read as strictly as a plate's metadata (no duplicate keys, NaN or
+    1e999), or a located error."""
+    try:
+        return Located(text).value
+    except JSONDecodeError as e:
+        before = text[:e.pos]
+        line, col = before.count("\n") + 1, e.pos - before.rfind("\n")
+        raise FormaError(f"malformed JSON: {e.msg}", file, Pos(line, col), text)
+
+
 class Metadata:
     """The JSON in one comment: its value, and the file position of any key in it."""
 

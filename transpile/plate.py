@@ -61,6 +61,7 @@ class ImageInput:
     label: str
     default: str       # the image forma check feeds it (harness/inputs.py)
     decl: A.VarDecl = field(repr=False, default=None)
+    wrap: str = "clamp"  # outside 0..1: the edge pixel, or the image again (repeat)
 
 
 @dataclass
@@ -268,7 +269,8 @@ def image_of(d: A.VarDecl, index: int) -> ImageInput:
         raise FormaError(f"image '{decl.name}' has no metadata: end its line with "
                          '// {"LABEL": ...}', pos=decl.pos)
     m = Metadata(c, 2).check("image", f"image '{decl.name}'")
-    return ImageInput(decl.name, index, m["LABEL"], m.get("DEFAULT", "ramp"), d)
+    return ImageInput(decl.name, index, m["LABEL"], m.get("DEFAULT", "ramp"), d,
+                      m.get("WRAP", "clamp"))
 
 
 def param_of(d: A.VarDecl) -> Param:

@@ -193,6 +193,13 @@ struct InputImage {
     }
 };
 template <> struct Image<eRead, eAccessRandom, eEdgeClamped> : InputImage {};
+// eEdgeNone: Blink leaves a read outside the bounds undefined, so here it stops the run
+template <> struct Image<eRead, eAccessRandom, eEdgeNone> : InputImage {
+    float4 operator()(int x, int y) const {
+        if (x < bounds.x1 || x >= bounds.x2 || y < bounds.y1 || y >= bounds.y2) __builtin_trap();
+        return InputImage::operator()(x, y);
+    }
+};
 
 // defineParam registers each knob, so the runner can set it by name as Nuke would
 struct Knob { const char* name; forma_real* f; int* i; };

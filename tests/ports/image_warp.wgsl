@@ -8,8 +8,8 @@
 // Render to a linear colour format (bgra8unorm, rgba8unorm, rgba16float): the colours
 // are the page's, already for display, and an -srgb format would encode them twice.
 // Its image inputs: bind each as a texture_2d<f32> and a sampler (linear,
-// clamp-to-edge, no mipmaps) at the bindings below: 0: the image to swirl; 1:
-// laid over it by its alpha.
+// clamp-to-edge or repeat, no mipmaps) at the bindings below: 0: the image to
+// swirl; 1: laid over it by its alpha.
 // Transpiled from the shader this plate runs on the page (GLSL ES 3.00): types
 // as WGSL names them, out/inout parameters as pointers, GLSL's floored mod as
 // forma_mod_*, ?: as select() where both sides are cheap and pure (else if/else),

@@ -45,6 +45,7 @@ class Prepared:
     baked: dict        # param or feature constant -> the value folded in
     features: list     # the plate's features still in the code
     off: list = field(default_factory=list)  # the features switched off, by key
+    images: list = field(default_factory=list)  # the plate's image inputs (ImageInput)
 
 
 def param_modes(plate: Plate, options: Options, default: str) -> dict:
@@ -73,7 +74,7 @@ def prepare(plate: Plate, options: Options, default_mode: str) -> Prepared:
     decls = specialise.run(lowered_copy(plate.unit.decls), baked) if baked else plate.unit.decls
     reach = reachable(A.Unit(decls))
     features = [f for f in plate.features if f.key not in options.off and reach.has_symbol(f.name)]
-    return Prepared(decls, reach, modes, baked, features, sorted(options.off))
+    return Prepared(decls, reach, modes, baked, features, sorted(options.off), list(plate.images))
 
 
 def fmt_range(p) -> str:
@@ -186,6 +187,12 @@ def wrapped(text: str) -> list[str]:
     """A long line of a port's header as lines a reader need not scroll."""
     import textwrap
     return textwrap.wrap(text, 76, break_long_words=False, break_on_hyphens=False)
+
+
+def input_list(images: list) -> str:
+    """The header's list of image inputs: index, label, and whether it repeats."""
+    return "; ".join(f"{im.index}: {im.label}" + (" (repeats)" if im.wrap == "repeat" else "")
+                     for im in images)
 
 
 def reached_images(plate: Plate, reach: Reach) -> list:

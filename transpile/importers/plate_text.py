@@ -42,6 +42,7 @@ class Imported:
     intro: list = field(default_factory=list)      # comment lines above them
     entry: str = ""                                # GLSL of plate(), calling the shader
     notes: list = field(default_factory=list)      # (header key, message): what is missing
+    precisions: list = field(default_factory=list)  # the host's own precision statements
 
 
 def param_line(p: ImportedParam) -> str:
@@ -59,7 +60,7 @@ def image_line(im: ImportedImage) -> str:
 def plate_text(imp: Imported) -> str:
     """The plate, kit stamps restamped from shaders/kit/ as they are now."""
     from ..plate import restamp
-    lines = ["#version 300 es", "precision highp float;"]
+    lines = ["#version 300 es", "precision highp float;", *imp.precisions]
     if imp.images:  # samplers default to lowp (plate.check_sampler_precision)
         lines.append("precision highp sampler2D;")
     lines += ["/*" + header_json(imp.header) + "*/", "", "// @kit head", "// @kit end", ""]

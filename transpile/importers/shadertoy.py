@@ -70,10 +70,13 @@ MOUSE = [ImportedParam(n, "float", {"LABEL": f"iMouse.{a}: the pointer, pixels f
          for n, a in (("p_mouse_x", "x"), ("p_mouse_y", "y"))]
 NOT_CARRIED = {"iChannelTime": "iChannelTime (a channel's playback time: a plate's images are stills)"}
 ENTRY = """// Shadertoy's entry point, called as Shadertoy calls it: fragCoord in pixels from the
-// bottom-left, at the pixel centre (the plate's uv runs y-down).
+// bottom-left, at the pixel centre (the plate's uv runs y-down). uv is a pixel centre on
+// every path, so floor() + 0.5 gives Shadertoy's gl_FragCoord to the bit, where uv times
+// u_res alone can round a hash's input to a neighbouring float.
 vec3 plate(vec2 uv){
+    vec2 fragCoord = floor(vec2(uv.x, 1.0 - uv.y) * u_res) + 0.5;
     vec4 colour = vec4(0.0, 0.0, 0.0, 1.0);
-    mainImage(colour, vec2(uv.x, 1.0 - uv.y) * u_res);
+    mainImage(colour, fragCoord);
     return colour.rgb;
 }
 """
@@ -218,7 +221,9 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
                     intro=[f"The shader as imported from Shadertoy (forma import shadertoy "
                            f"{path.name}); Shadertoy's inputs mapped to the plate's own, as the "
                            "comment at each declaration says."],
-                    entry=ENTRY, notes=missing(given, info))
+                    entry=ENTRY, notes=missing(given, info),
+                    # Shadertoy's own prefix to every shader declares highp ints
+                    precisions=["precision highp int;"])
 
 
 def channels(unit: A.Unit, bound: dict) -> list:
@@ -236,10 +241,13 @@ def channels(unit: A.Unit, bound: dict) -> list:
         what = bound.get(k, {})
         src = what.get("src") or what.get("filepath")
         label = f"Shadertoy's iChannel{k}" + (f" ({src})" if src else "")
-        wrap = (what.get("sampler") or {}).get("wrap")
-        why = (f"Shadertoy's iChannel{k}, an image; read bilinear and clamped to the edge"
-               + (f" (Shadertoy's channel said wrap '{wrap}')" if wrap and wrap != "clamp" else ""))
-        out.append(ImportedImage(f"iChannel{k}", {"LABEL": label}, why))
+        # Shadertoy's texture channels repeat unless set to clamp; the export says which
+        wrap = (what.get("sampler") or {}).get("wrap", "repeat")
+        wrap = "clamp" if wrap == "clamp" else "repeat"
+        why = (f"Shadertoy's iChannel{k}, an image, read bilinear and "
+               + ("clamped to the edge" if wrap == "clamp" else "repeating")
+               + (" as its export says" if what.get("sampler") else ", Shadertoy's default"))
+        out.append(ImportedImage(f"iChannel{k}", {"LABEL": label, "WRAP": wrap}, why))
     return out
 
 

@@ -77,7 +77,12 @@ class Swizzles(Rewriter):
         target = a.target
         if not is_simple(target.base):
             raise refuse(a, f"a write to .{target.name} of an expression with side effects", self.target)
-        value = self.expr(a.value)
+        op, value = a.op, a.value
+        if op == "*=" and value.ty is not None and value.ty.is_matrix:
+            # v.yz *= m is v.yz = v.yz * m, the row vector times the matrix, not a
+            # component-wise product: written whole before it is split
+            op, value = "=", A.Binary("*", copy_expr(target), value, ty=target.ty, pos=a.pos)
+        value = self.expr(value)
         # evaluated once, as GLSL does, however many components it is written to
         # (`col.xy *= f(x)` must not call f twice)
         if not is_simple(value) and not scalar_ctor(value):
@@ -86,7 +91,7 @@ class Swizzles(Rewriter):
         for i, c in enumerate(swizzle_indices(target.name)):
             lhs = A.Member(copy_expr(self.expr(target.base)), XYZW[c],
                            ty=Type(target.ty.scalar), pos=target.pos)
-            out.append(A.ExprStmt(A.Assign(a.op, lhs, component(value, i), ty=lhs.ty, pos=a.pos),
+            out.append(A.ExprStmt(A.Assign(op, lhs, component(value, i), ty=lhs.ty, pos=a.pos),
                                   pos=s.pos))
         out[0].comments, out[0].blank, out[0].gap = s.comments, s.blank, s.gap
         out[-1].trailing = s.trailing

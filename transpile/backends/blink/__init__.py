@@ -17,7 +17,7 @@ from ...passes import base, builtins, prototypes, rename, split_decls, steps, sw
 from ...plate import Plate
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
-                      reached_params, reads_time, wrapped)
+                      reached_params, reads_time, wrapped, input_list)
 from ... import valid
 from ..target import Backend
 from . import table
@@ -44,7 +44,8 @@ HOW_LOWERED = [
     "default, with no warning and no error.",
 ]
 HOW_INPUTS = ("Its image inputs, in the node's input order: {inputs}; each is read at any pixel, "
-              "bilinear between pixel centres and clamped to the edge, as the page samples it.")
+              "bilinear between pixel centres, clamped to the edge or repeating, as the page "
+              "samples it.")
 PROCESS = [
     "void process(int2 pos) {",
     "    // FORMA's uv runs y-down like its canvas; Nuke's rows run up",
@@ -59,17 +60,16 @@ def kernel_name(plate: Plate) -> str:
     return f"Forma_{plate.name}"
 
 
-def image_members(decls: list) -> dict:
-    """Each image input's member name in the kernel (from its uniform declaration)."""
-    return {x.name: images.member_name(x.name, table.RESERVED) for d in decls
-            if isinstance(d, A.VarDecl) and d.type.name == "sampler2D" for x in d.declarators}
+def image_members(prep: Prepared) -> dict:
+    """Each image input's member name in the kernel, and how it wraps."""
+    return {im.name: (images.member_name(im.name, table.RESERVED), im.wrap) for im in prep.images}
 
 
 def lower(prep: Prepared) -> tuple[list, set]:
     """The prepared declarations, lowered for Blink (on a copy: the passes rewrite it);
     and the helpers they use."""
     decls = constants.run(prototypes.run(base.lowered_copy(body_decls(prep))))
-    reads = images.run(decls, image_members(prep.decls))
+    reads = images.run(decls, image_members(prep))
     decls = steps.run(decls, table.STEPLESS)
     namer = base.Namer(decls)
     for p in (split_decls, order, comparisons):
@@ -79,7 +79,7 @@ def lower(prep: Prepared) -> tuple[list, set]:
     decls = swizzle.run(decls, namer, table)
     decls = uint.run(decls, namer)
     used = builtins.run(decls, table) | base.with_dependencies(mats, matrices.HELPERS)
-    used |= {f"struct:{n}" for n in structs} | {f"image:{k}:{m}" for k, m in reads}
+    used |= {f"struct:{n}" for n in structs} | {f"image:{k}:{m}:{w}" for k, m, w in reads}
     decls = single_exit.run(decls, namer)
     rename.run(decls, table.RESERVED, namer)
     for d in decls:
@@ -111,21 +111,22 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     options = options or Options()
     prep = prepare(plate, options, BACKEND.default_mode)
     reach = prep.reach
-    members = image_members(prep.decls)
+    members = image_members(prep)
     decls, used = lower(prep)
     inputs = reached_images(plate, reach)
     timed = reads_time(reach)
     w = BlinkWriter()
     how = HOW + (HOW_TIMED if timed else HOW_STILL) + baked_line(prep) + HOW_LOWERED
     if inputs:
-        how += wrapped(HOW_INPUTS.format(inputs="; ".join(f"{im.index}: {im.label}" for im in inputs)))
+        how += wrapped(HOW_INPUTS.format(inputs=input_list(inputs)))
     for line in header_lines(plate, how):
         w.emit(line)
     w.emit(f"kernel {kernel_name(plate)} : ImageComputationKernel<ePixelWise>")
     w.emit("{")
     w.depth = 1
     for im in inputs:  # Nuke's inputs, in the order declared
-        w.emit_commented(f"Image<eRead, eAccessRandom, eEdgeClamped> {members[im.name]};",
+        member, wrap = members[im.name]
+        w.emit_commented(f"{images.DECLARATION[wrap]} {member};",
                          line_comment(f"input {im.index}: {im.label}"))
     w.emit("Image<eWrite> dst;")
     knobs(w, plate, prep, options, timed)
@@ -244,9 +245,9 @@ def struct_type(prep: Prepared, name: str):
 
 def helpers(w, used: set):
     for key in sorted(k for k in used if k.startswith("image:")):
-        _, kind, member = key.split(":")
+        _, kind, member, wrap = key.split(":")
         w.blank()
-        for line in images.helper_text(kind, member).split("\n"):
+        for line in images.helper_text(kind, member, wrap).split("\n"):
             w.emit(line)
     mats = [k for k in matrices.HELPERS if k in used]
     if mats:

@@ -13,7 +13,7 @@ from ..target import Backend
 from ...plate import Plate
 from ..common import (Options, PortWriter, baked_line, body_decls, fmt_float, fmt_range,
                      header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
-                     reached_params, reads_time, wrapped)
+                     reached_params, reads_time, wrapped, input_list)
 
 TABLE = {
     # TD inserts #version itself; a #version line in the DAT is an error (D).
@@ -75,8 +75,8 @@ HOW_TIMED = [
 ]
 HOW_CONSTS = "Params are consts — edit to tweak; each comment gives its declared range."
 HOW_INPUTS = ("Wire its image inputs into the GLSL TOP in this order: {inputs}. Set the TOP's "
-              "Input Smoothness to Linear and Input Extend Mode to Hold, as the page samples "
-              "them (bilinear, clamped to the edge, no mipmaps).")
+              "Input Smoothness to Linear and Input Extend Mode to Hold (Repeat for an input "
+              "that repeats), as the page samples them (bilinear, no mipmaps).")
 
 
 class TDWriter(PortWriter):
@@ -102,7 +102,7 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     how = (HOW_TIMED if timed else HOW_STILL) + [HOW_CONSTS] + ([HOW_LIVE] if live else [])
     images = reached_images(plate, reach)
     if images:
-        how += wrapped(HOW_INPUTS.format(inputs="; ".join(f"{im.index}: {im.label}" for im in images)))
+        how += wrapped(HOW_INPUTS.format(inputs=input_list(images)))
     w = TDWriter()
     for line in header_lines(plate, how + baked_line(prep)):
         w.emit(line)

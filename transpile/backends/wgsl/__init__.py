@@ -21,7 +21,7 @@ from ...plate import Plate
 from ..target import Backend
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
-                      reached_params, reads_time, wrapped)
+                      reached_params, reads_time, wrapped, input_list)
 from ... import valid
 from . import lowering, table
 from .rules import RULES
@@ -38,7 +38,7 @@ HOW = [
 ]
 HOW_TIMED = ["u_t is seconds; 0 is the still frame."]
 HOW_INPUTS = ("Its image inputs: bind each as a texture_2d<f32> and a sampler (linear, "
-              "clamp-to-edge, no mipmaps) at the bindings below: {inputs}.")
+              "clamp-to-edge or repeat, no mipmaps) at the bindings below: {inputs}.")
 HOW_LOWERED = [
     "Transpiled from the shader this plate runs on the page (GLSL ES 3.00): types",
     "as WGSL names them, out/inout parameters as pointers, GLSL's floored mod as",
@@ -137,7 +137,7 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     uniforms = {"u_res", "u_t"} | {p.name for p in live}
     w = WGSLWriter(uniforms, copies, changed)
     reads = reached_images(plate, prep.reach)
-    how_inputs = wrapped(HOW_INPUTS.format(inputs="; ".join(f"{im.index}: {im.label}" for im in reads))) \
+    how_inputs = wrapped(HOW_INPUTS.format(inputs=input_list(reads))) \
         if reads else []
     for line in header_lines(plate, HOW + (HOW_TIMED if timed else []) + how_inputs
                              + baked_line(prep) + HOW_LOWERED):
@@ -190,8 +190,9 @@ def textures(w: WGSLWriter, plate: Plate, options: Options, names: dict) -> None
         w.emit_commented(f"@group(0) @binding({tex}) var {t}: texture_2d<f32>;",
                          line_comment(f"input {im.index}: {im.label}"))
         if smp is not None:
+            how = "repeating" if im.wrap == "repeat" else "clamped to the edge"
             w.emit_commented(f"@group(0) @binding({smp}) var {s}: sampler;",
-                             line_comment("linear, clamped to the edge, as the page samples it"))
+                             line_comment(f"linear, {how}, as the page samples it"))
 
 
 def kit(w: WGSLWriter, plate: Plate, prep: Prepared) -> None:

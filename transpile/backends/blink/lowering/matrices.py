@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from .... import ast as A
 from ....types import Type, vec
-from ....passes.base import Rewriter, refuse
+from ....passes.base import Rewriter, copy_expr, is_simple, refuse
 
 
 def is_mat(t) -> bool:
@@ -43,6 +43,12 @@ class Matrices(Rewriter):
     def before(self, e):
         if isinstance(e, A.Assign) and e.op != "=" and is_mat(e.target.ty):
             raise refuse(e, f"'{e.op}' on a matrix", "Blink")
+        if isinstance(e, A.Assign) and e.op == "*=" and is_mat(e.value.ty):
+            # v *= m is v = v * m, a row vector times the matrix (ro.yz *= rot(a))
+            if not is_simple(e.target if not isinstance(e.target, A.Member) else e.target.base):
+                raise refuse(e, "'*=' by a matrix on an expression with side effects", "Blink")
+            product = A.Binary("*", copy_expr(e.target), e.value, ty=e.target.ty, pos=e.pos)
+            return A.Assign("=", e.target, product, ty=e.ty, pos=e.pos)
         return e
 
     def rewrite(self, e):
