@@ -465,8 +465,8 @@ def read_header_json(path: Path) -> dict:
 
 
 def cmd_import(args) -> int:
-    """A Shadertoy shader as shaders/NAME.glsl, loaded back as any plate is."""
-    from transpile.importers import plate_text, shadertoy
+    """A Shadertoy or ISF shader as shaders/NAME.glsl, loaded back as any plate is."""
+    from transpile.importers import isf, plate_text, shadertoy
     from transpile.plate import check_file_name
     src = Path(args.file)
     name = args.name or src.stem
@@ -476,7 +476,7 @@ def cmd_import(args) -> int:
         raise FormaError(f"{out} exists: give --name ANOTHER, or --force to replace it")
     given = {"author": args.author, "licence": args.licence, "source": args.source,
              "title": args.title, "number": args.plate or next_plate_number(out.parent, out)}
-    imported = shadertoy.import_shader(src, name, given)
+    imported = {"shadertoy": shadertoy, "isf": isf}[args.kind].import_shader(src, name, given)
     if args.header:  # keys the user adds (THRESHOLDS with their WHY, CHECK): the schema judges
         imported.header.update(read_header_json(Path(args.header)))
     text, _ = plate_text.load_back(imported, out)
@@ -573,9 +573,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--size", default="159x128", help="WIDTHxHEIGHT (default: half the card)")
     p.set_defaults(fn=cmd_stress)
 
-    p = sub.add_parser("import", help="a Shadertoy shader as a plate in shaders/")
-    p.add_argument("kind", choices=["shadertoy"], help="what FILE is")
-    p.add_argument("file", help="the image pass's code (.glsl) or Shadertoy's JSON export")
+    p = sub.add_parser("import", help="a Shadertoy or ISF shader as a plate in shaders/")
+    p.add_argument("kind", choices=["shadertoy", "isf"], help="what FILE is")
+    p.add_argument("file", help="Shadertoy: the image pass's code (.glsl) or its JSON export; "
+                   "ISF: the .fs file")
     p.add_argument("--name", help="the plate's name (default: FILE's stem)")
     p.add_argument("--author", help="whose shader it is (the header's CREDIT)")
     p.add_argument("--licence", "--license", dest="licence", help="its licence, as its author gave it")

@@ -194,3 +194,89 @@ def test_importing_twice_gives_the_same_bytes(tmp_path, capsys):
         assert run(["import", "shadertoy", str(src), "-o", str(out), "--plate", "777"], capsys)[0] == 0
     assert a.read_bytes() == b.read_bytes()
     assert (ROOT / "shaders").is_dir()
+
+
+# ---- ISF -------------------------------------------------------------------------------
+
+ISF = """/*{
+    "DESCRIPTION": "a test: a ring on an image",
+    "CREDIT": "by a tester",
+    "ISFVSN": "2.0",
+    "INPUTS": [
+        {"NAME": "inputImage", "TYPE": "image"},
+        {"NAME": "level", "TYPE": "float", "DEFAULT": 0.5, "MIN": 0.0, "MAX": 1.0, "LABEL": "Level"},
+        {"NAME": "tint", "TYPE": "color", "DEFAULT": [1.0, 0.5, 0.25, 1.0]},
+        {"NAME": "centre", "TYPE": "point2D", "DEFAULT": [0.5, 0.5]},
+        {"NAME": "invert", "TYPE": "bool", "DEFAULT": true},
+        {"NAME": "mode", "TYPE": "long", "VALUES": [0, 1, 2], "LABELS": ["a", "b", "c"], "DEFAULT": 1}
+    ]
+}*/
+float ring(vec2 p) { return smoothstep(0.2, 0.21, length(p - isf_FragNormCoord * 0.0)); }
+float edge() { return ring(isf_FragNormCoord - centre); }
+
+void main() {
+    vec4 src = IMG_NORM_PIXEL(inputImage, isf_FragNormCoord);
+    vec4 px = IMG_PIXEL(inputImage, gl_FragCoord.xy);
+    vec4 c = mix(src, tint, edge() * level) + px * 0.1 + vec4(IMG_SIZE(inputImage).x / RENDERSIZE.x * 0.01);
+    if (invert) c.rgb = 1.0 - c.rgb;
+    if (mode == 2) { gl_FragColor = vec4(0.0, sin(TIME), 0.0, 1.0); return; }
+    gl_FragColor = c;
+}
+"""
+
+
+def test_an_isf_shader_becomes_a_plate_every_path_draws(tmp_path, capsys):
+    from harness import inputs
+    from harness.targets import TARGETS
+    src = tmp_path / "ring.fs"
+    src.write_text(ISF, encoding="utf-8")
+    out = tmp_path / "ring.glsl"
+    status, _, err = run(["import", "isf", str(src), "-o", str(out), "--licence", "MIT"], capsys)
+    assert status == 0, err
+    plate = load_plate(out)
+    text = out.read_text(encoding="utf-8")
+    assert plate.header["CREDIT"] == "by a tester" and plate.header["FORMULA"] == ["a test: a ring on an image"]
+    params = {p.name: p for p in plate.params}
+    assert list(params) == ["level", "tint_r", "tint_g", "tint_b", "tint_a", "centre_x", "centre_y",
+                            "invert", "mode"]
+    assert params["level"].label == "Level" and (params["level"].min, params["level"].max) == (0.0, 1.0)
+    assert params["invert"].type.name == "int" and params["invert"].default == 1
+    assert (params["mode"].min, params["mode"].max, params["mode"].default) == (0, 2, 1)
+    assert [im.name for im in plate.images] == ["inputImage"]
+    # the pixel reaches the helpers that read it as parameters; the outputs, a return
+    assert "float edge(vec2 isf_FragNormCoord) {" in text and "edge(isf_FragNormCoord)" in text
+    assert "vec4 isf_main(vec2 isf_FragNormCoord, vec4 isf_FragCoord) {" in text
+    assert "return isf_FragColor; }" in text and "if (invert != 0)" in text
+    assert "texture(inputImage, isf_FragCoord.xy / vec2(textureSize(inputImage, 0)))" in text
+    for values in (plate.defaults(), dict(plate.defaults(), mode=2, invert=0)):
+        given = inputs.for_plate(plate, {0: inputs.noise((40, 30))})
+        ref = render.render_canonical(plate, values, (48, 32), t=0.7, inputs=given)[0]
+        for t in ("td", "blink", "wgsl"):
+            got = TARGETS[t].render(plate, values, (48, 32), 0.7, inputs=given)[0]
+            assert np.abs(got - ref).max() < 2e-3, (t, values)
+    assert abs(ref[0, 0, 1] - np.sin(0.7)) < 1e-5  # mode 2: the green of sin(TIME)
+
+
+@pytest.mark.parametrize("header, body, message", [
+    ('"PASSES": [{"TARGET": "buf"}, {}]', "", "has 2 PASSES: forma imports one pass"),
+    ('"IMPORTED": {"a": {"PATH": "a.png"}}', "", "IMPORTs images from files"),
+    ('"INPUTS": [{"NAME": "go", "TYPE": "event"}]', "", "INPUT 'go' is an event input"),
+    ("", "vec4 f() { gl_FragColor = vec4(1.0); return vec4(0.0); }",
+     "gl_FragColor written outside main() is not carried"),
+])
+def test_what_isf_cannot_carry_is_one_line(tmp_path, capsys, header, body, message):
+    src = tmp_path / "bad.fs"
+    src.write_text("/*{" + header + "}*/\n" + body + "\nvoid main() { gl_FragColor = vec4(1.0); }\n")
+    status, _, err = run(["import", "isf", str(src), "-o", str(tmp_path / "b.glsl")], capsys)
+    assert status == 2 and message in err.splitlines()[0], err
+    assert not (tmp_path / "b.glsl").exists()
+
+
+def test_an_isf_file_without_its_header_or_main_is_refused(tmp_path, capsys):
+    for text, message in (("void main() {}\n", "no /*{ ... }*/ JSON header"),
+                          ("/*{}*/\nvoid f() {}\n", "no main()"),
+                          ('/*{"INPUTS": [}*/\nvoid main() {}\n', "malformed JSON")):
+        src = tmp_path / "x.fs"
+        src.write_text(text)
+        status, _, err = run(["import", "isf", str(src), "-o", str(tmp_path / "x.glsl")], capsys)
+        assert status == 2 and message in err, err

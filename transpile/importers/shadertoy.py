@@ -19,9 +19,10 @@ from .. import ast as A
 from ..errors import FormaError, Pos
 from ..parser import parse
 from ..passes import rename
-from ..passes.base import Namer, Rewriter, note
+from ..passes.base import Namer
 from ..typecheck import check
-from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, expression
+from .mapping import Mapper, annotate, used_inputs
+from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam
 
 # Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
 # type-checks as Shadertoy compiles it; each maps to the plate's own.
@@ -115,47 +116,12 @@ def read(path: Path) -> tuple[str, dict]:
 
 def mapped(decls: list) -> dict:
     """Shadertoy's inputs replaced by the plate's own; {declaration: [why, ...]}."""
-    changed: dict = {}
-
-    class Inputs(Rewriter):
-        def __init__(self, decl):
-            super().__init__()
-            self.decl = decl
-
-        def before(self, e):
-            name = _input(e.base) if isinstance(e, A.Member) else None
-            if name in SWIZZLES and e.name in SWIZZLES[name]:
-                return self.replace(e, name, SWIZZLES[name][e.name])
-            k = _channel_resolution(e)
-            if k is not None:
-                return self.replace(e, "iChannelResolution",
-                                    f"vec3(vec2(textureSize(iChannel{k}, 0)), 1.0)")
-            return e
-
-        def rewrite(self, e):
-            name = _input(e)
-            return self.replace(e, name, INPUTS[name][0]) if name else e
-
-        def replace(self, e, name: str, text: str):
-            whys = changed.setdefault(id(self.decl), [])
-            why = INPUTS[name][1] if name in INPUTS else RESOLUTION_WHY
-            if why not in whys:
-                whys.append(why)
-            out = expression(text)
-            out.pos = e.pos
-            return out
-
-    for d in decls:
-        Inputs(d).run([d])
-    return changed
-
-
-def _input(e) -> str | None:
-    """The Shadertoy input an identifier names (as resolved by the checker), or None."""
-    sym = getattr(e, "sym", None) if isinstance(e, A.Ident) else None
-    if sym is not None and sym.name in INPUTS and sym.kind == "uniform":
-        return sym.name
-    return None
+    def resolution(e):
+        k = _channel_resolution(e)
+        return None if k is None else ("iChannelResolution",
+                                       f"vec3(vec2(textureSize(iChannel{k}, 0)), 1.0)",
+                                       RESOLUTION_WHY)
+    return Mapper(INPUTS, SWIZZLES, resolution).map(decls)
 
 
 def _channel_resolution(e) -> int | None:
@@ -199,21 +165,13 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
                for d in unit.decls):
         raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,
                          Pos(1, 0), code)
-    used = {n.sym.name for d in unit.decls for n in d.walk()
-            if isinstance(n, A.Ident) and getattr(n, "sym", None) is not None
-            and n.sym.name in INPUTS and n.sym.kind == "uniform"}
+    used = used_inputs(unit.decls, INPUTS)
     reserved = KIT_NAMES | ({"p_mouse_x", "p_mouse_y"} if "iMouse" in used else set())
     if any(isinstance(d, A.VarDecl) and any(x.name == "fragColor" for x in d.declarators)
            for d in unit.decls):
         reserved.add("fragColor")  # the kit's main() declares its output so, after all else
     renamed = rename.run(unit.decls, reserved, Namer(prelude + unit.decls))
-    changes = mapped(unit.decls)
-    for d in unit.decls:
-        whys = changes.get(id(d), [])
-        whys += [f"{old} is {new} here: the plate's kit has its own {old}"
-                 for old, new in renamed.items() if _declares(d, new)]
-        if whys:
-            d.comments = list(d.comments) + [note("forma import: " + "; ".join(whys))]
+    annotate(unit.decls, mapped(unit.decls), renamed)
     given = dict(given, used=used)
     return Imported(name=name, header=header(info, given, name, path),
                     params=MOUSE if "iMouse" in used else [], decls=unit.decls,
@@ -249,11 +207,6 @@ def channels(unit: A.Unit, bound: dict) -> list:
                + (" as its export says" if what.get("sampler") else ", Shadertoy's default"))
         out.append(ImportedImage(f"iChannel{k}", {"LABEL": label, "WRAP": wrap}, why))
     return out
-
-
-def _declares(d: A.Node, name: str) -> bool:
-    return any(getattr(n, "name", None) == name and isinstance(n, (A.Declarator, A.FunctionDef, A.Param))
-               for n in d.walk())
 
 
 def header(info: dict, given: dict, name: str, path: Path) -> dict:

@@ -1,0 +1,305 @@
+"""`forma import isf FILE.fs`: an ISF (Interactive Shader Format) fragment shader as a plate.
+
+ISF is GLSL after a JSON header (docs.isf.video): INPUTS declare uniforms with their
+metadata, a host declares RENDERSIZE, TIME, TIMEDELTA, DATE, FRAMEINDEX, PASSINDEX and
+the varying isf_FragNormCoord, and reads images through IMG_PIXEL, IMG_NORM_PIXEL,
+IMG_THIS_PIXEL, IMG_THIS_NORM_PIXEL and IMG_SIZE. One pass is carried; PASSES with a
+second pass or a target buffer, IMPORTED images, and event and audio inputs are
+refused in one line.
+
+The shader becomes a plate on the tree: each INPUT a param (its LABEL, DEFAULT, MIN and
+MAX as they are; a color's four components and a point2D's two as a param each, a bool
+as an int 0..1, a long as an int over its VALUES) or an image input; the built-ins the
+plate's own (TIME is u_t, RENDERSIZE u_res); main() a function `isf_main` of the pixel
+that returns what it wrote to gl_FragColor, which plate() calls.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from .. import ast as A
+from ..errors import FormaError, Pos
+from ..lexer import Comment
+from ..parser import parse
+from ..passes import rename
+from ..passes.base import Namer
+from ..typecheck import check
+from .mapping import Mapper, annotate
+from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, expression
+
+BUILTINS = """uniform vec2 RENDERSIZE;
+uniform float TIME;
+uniform float TIMEDELTA;
+uniform vec4 DATE;
+uniform int FRAMEINDEX;
+uniform int PASSINDEX;
+"""
+INPUTS = {
+    "RENDERSIZE": ("u_res", "RENDERSIZE is u_res, the canvas in pixels"),
+    "TIME": ("u_t", "TIME is u_t, the plate's seconds"),
+    "TIMEDELTA": ("1.0 / 60.0", "TIMEDELTA is a frame at 60 fps"),
+    "FRAMEINDEX": ("int(floor(u_t * 60.0))", "FRAMEINDEX counts 60 a second of u_t"),
+    "DATE": ("vec4(0.0, 0.0, 0.0, u_t)", "DATE is 0.0.0 and u_t seconds: a plate has no clock"),
+    "PASSINDEX": ("0", "PASSINDEX is 0: one pass"),
+}
+# ISF's image functions (ISF spec, "ISF built-in functions"), as GLSL ES 3.00 reads them:
+# pixel coordinates from the bottom-left, normalised ones 0..1, the image upright.
+IMAGE_CALLS = {
+    "IMG_NORM_PIXEL": "texture(A0, A1)",
+    "IMG_PIXEL": "texture(A0, A1 / vec2(textureSize(A0, 0)))",
+    "IMG_THIS_NORM_PIXEL": "texture(A0, isf_FragNormCoord)",
+    "IMG_THIS_PIXEL": "texture(A0, isf_FragNormCoord)",
+    "IMG_SIZE": "vec2(textureSize(A0, 0))",
+}
+PIXEL = {"gl_FragColor": "isf_FragColor", "isf_FragNormCoord": "isf_FragNormCoord",
+         "gl_FragCoord": "isf_FragCoord", "texture2D": "texture"}
+ENTRY = """// ISF's main(), called as an ISF host calls it: isf_FragNormCoord runs 0..1 from the
+// bottom-left and gl_FragCoord stands at the pixel's centre (the plate's uv runs
+// y-down; uv is a pixel centre on every path, so floor() + 0.5 is the host's to the bit).
+vec3 plate(vec2 uv){
+    vec2 fc = floor(vec2(uv.x, 1.0 - uv.y) * u_res) + 0.5;
+    return isf_main(fc / u_res, vec4(fc, 0.0, 1.0)).rgb;
+}
+"""
+REFUSED_TYPES = {"event": "an event input (a trigger: a plate is a still)",
+                 "audio": "an audio input", "audioFFT": "an audio input"}
+
+
+def split(text: str, file: str) -> tuple[dict, str, Pos]:
+    """The ISF JSON header, the GLSL after it, and where the GLSL starts."""
+    from ..metadata import parse_json
+    start = text.find("/*")
+    end = text.find("*/", start + 2)
+    if start < 0 or end < 0 or not text[start + 2:].lstrip().startswith("{"):
+        raise FormaError("not an ISF shader: no /*{ ... }*/ JSON header", file, Pos(1, 1), text)
+    head = parse_json(text[start + 2:end] , file)
+    if not isinstance(head, dict):
+        raise FormaError("the ISF header is not a JSON object", file, Pos(1, 1), text)
+    return head, text[end + 2:], Pos(text[:end + 2].count("\n") + 1, 0)
+
+
+def refuse_header(head: dict, file: str) -> None:
+    passes = head.get("PASSES") or []
+    if len(passes) > 1 or any(isinstance(p, dict) and (p.get("TARGET") or p.get("PERSISTENT"))
+                              for p in passes):
+        raise FormaError(f"this ISF shader has {len(passes)} PASSES: forma imports one pass "
+                         "(multipass is not carried)", file, Pos(1, 1))
+    if head.get("IMPORTED"):
+        raise FormaError("this ISF shader IMPORTs images from files: give them as image inputs "
+                         "instead (not carried)", file, Pos(1, 1))
+    for i in head.get("INPUTS", []):
+        if i.get("TYPE") in REFUSED_TYPES:
+            raise FormaError(f"INPUT '{i.get('NAME')}' is {REFUSED_TYPES[i['TYPE']]}: not carried",
+                             file, Pos(1, 1))
+
+
+def declarations(inputs: list) -> str:
+    """Each INPUT as ISF's host declares it, so the shader type-checks as it compiles."""
+    kinds = {"float": "float", "long": "int", "bool": "bool", "color": "vec4",
+             "point2D": "vec2", "image": "sampler2D"}
+    return "".join(f"uniform {kinds[i['TYPE']]} {i['NAME']};\n" for i in inputs)
+
+
+def number_list(value, n: int, fallback: list) -> list:
+    if isinstance(value, list) and len(value) >= n:
+        return [float(v) for v in value[:n]]
+    return list(fallback)
+
+
+def params_of(inputs: list) -> tuple[list, list, dict]:
+    """(params, images, {input: (expression, why)}) for the INPUTS."""
+    params, images, table = [], [], {}
+    for i in inputs:
+        name, kind, label = i["NAME"], i["TYPE"], i.get("LABEL") or i["NAME"]
+        if kind == "image":
+            images.append(ImportedImage(name, {"LABEL": label}, f"ISF image input '{name}'"))
+        elif kind == "float":
+            d = float(i.get("DEFAULT", 0.0))
+            lo, hi = float(i.get("MIN", min(0.0, d))), float(i.get("MAX", max(1.0, d)))
+            params.append(ImportedParam(name, "float", meta(label, d, lo, hi), f"ISF float '{name}'"))
+        elif kind in ("long", "bool"):
+            values = [int(v) for v in i.get("VALUES", [])] or ([0, 1] if kind == "bool" else [])
+            d = int(bool(i.get("DEFAULT", 0))) if kind == "bool" else int(i.get("DEFAULT", values[0] if values else 0))
+            lo = min(values) if values else int(i.get("MIN", 0))
+            hi = max(values) if values else int(i.get("MAX", max(1, d)))
+            params.append(ImportedParam(name, "int", meta(label, d, lo, hi),
+                                        f"ISF {kind} '{name}'" + (", 0 or 1" if kind == "bool" else "")))
+            if kind == "bool":
+                table[name] = (f"{name} != 0", f"{name} is the int param {name}, 0 or 1")
+        else:  # color, point2D: a param per component
+            parts = "rgba" if kind == "color" else "xy"
+            d = number_list(i.get("DEFAULT"), len(parts), [0.0] * len(parts))
+            unit = kind == "color" or all(0.0 <= v <= 1.0 for v in d)
+            lo = number_list(i.get("MIN"), len(parts), [0.0] * len(parts))
+            hi = number_list(i.get("MAX"), len(parts), [1.0 if unit else 4096.0] * len(parts))
+            names = [f"{name}_{c}" for c in parts]
+            for n, c, dv, l, h in zip(names, parts, d, lo, hi):
+                params.append(ImportedParam(n, "float", meta(f"{label} {c}", dv, min(l, dv), max(h, dv)),
+                                            f"ISF {kind} '{name}', its {c}"))
+            ctor = "vec4" if kind == "color" else "vec2"
+            table[name] = (f"{ctor}({', '.join(names)})",
+                           f"{name} is the params {', '.join(names)}")
+    return params, images, table
+
+
+def meta(label: str, default, lo, hi) -> dict:
+    return {"LABEL": label, "DEFAULT": default, "MIN": lo, "MAX": hi}
+
+
+PIXEL_PARAMS = (("isf_FragNormCoord", "vec2"), ("isf_FragCoord", "vec4"))
+
+
+def pixel_names(unit: A.Unit, file: str, code: str) -> None:
+    """gl_FragColor, gl_FragCoord, isf_FragNormCoord and texture2D by the names ISF's
+    GLSL gives them (none can be a variable of the shader's own: gl_ is reserved), and
+    the IMG_ functions as GLSL ES reads images. gl_FragColor is main()'s alone."""
+    main = next((d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main"
+                 and d.body is not None), None)
+    if main is None:
+        raise FormaError("no main(): not an ISF fragment shader", file, Pos(1, 1), code)
+    for d in unit.decls:
+        for n in d.walk():
+            if isinstance(n, A.Ident) and n.name in PIXEL and n.name != "texture2D":
+                if d is not main and n.name == "gl_FragColor":
+                    raise FormaError("gl_FragColor written outside main() is not carried: "
+                                     "return the colour to main()", file, n.pos, code)
+                n.name = PIXEL[n.name]
+            if isinstance(n, A.Call) and n.name == "texture2D":
+                n.name = "texture"
+    thread_pixel(unit, main)
+
+
+def thread_pixel(unit: A.Unit, main: A.FunctionDef) -> None:
+    """A function that reads the pixel (isf_FragNormCoord, gl_FragCoord), or calls one
+    that does, takes it as parameters, and every call passes it on: a plate has no
+    varyings, and a kernel's members are not written per pixel."""
+    fns = [d for d in unit.decls if isinstance(d, A.FunctionDef)]
+    names = {n for n, _ in PIXEL_PARAMS}
+    need = {f.name: {n.name for n in f.walk() if isinstance(n, A.Ident) and n.name in names}
+            for f in fns if f is not main}
+    calls = {f.name: {n.name for n in f.walk() if isinstance(n, A.Call)} for f in fns}
+    changed = True
+    while changed:  # what a function needs, it needs for every function it calls
+        changed = False
+        for f in need:
+            more = set().union(*(need.get(g, set()) for g in calls[f])) - need[f]
+            if more:
+                need[f] |= more
+                changed = True
+    order = [n for n, _ in PIXEL_PARAMS]
+    for f in fns:
+        wanted = [n for n in order if n in need.get(f.name, set())]
+        if f is not main and wanted:
+            shape = parse("void f(" + ", ".join(f"{t} {n}" for n, t in PIXEL_PARAMS if n in wanted)
+                          + ") {}").decls[0]
+            f.params = list(f.params) + shape.params
+        for n in f.walk():
+            if isinstance(n, A.Call) and need.get(n.name):
+                n.args = list(n.args) + [A.Ident(x, pos=n.pos) for x in order if x in need[n.name]]
+
+
+class ImageCalls(Mapper):
+    """IMG_PIXEL(img, p) and its kin as texture() and textureSize() (IMAGE_CALLS): the
+    template's A0, A1 stand for the call's own argument trees."""
+
+    def __init__(self):
+        super().__init__({}, {})
+
+    def before(self, e):
+        if not (isinstance(e, A.Call) and e.name in IMAGE_CALLS):
+            return e
+        out = substitute(expression(IMAGE_CALLS[e.name]), e.args)
+        out.pos = e.pos
+        return out
+
+
+def substitute(template: A.Expr, args: list) -> A.Expr:
+    """The template with each identifier A<i> replaced by a copy of argument i."""
+    import copy
+    from dataclasses import fields
+
+    def sub(node):
+        if isinstance(node, A.Ident) and node.name[:1] == "A" and node.name[1:].isdigit():
+            return copy.deepcopy(args[int(node.name[1:])])
+        for f in fields(node):
+            v = getattr(node, f.name)
+            if isinstance(v, A.Expr):
+                setattr(node, f.name, sub(v))
+            elif isinstance(v, list):
+                setattr(node, f.name, [sub(x) if isinstance(x, A.Expr) else x for x in v])
+        return node
+    return sub(template)
+
+
+def entry_function(unit: A.Unit) -> None:
+    """main() as vec4 isf_main(vec2 isf_FragNormCoord, vec4 isf_FragCoord), returning
+    what it wrote to gl_FragColor (isf_FragColor, 0 until written)."""
+    main = next(d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main")
+    shape = parse("vec4 isf_main(vec2 isf_FragNormCoord, vec4 isf_FragCoord) {\n"
+                  "    vec4 isf_FragColor = vec4(0.0);\n    return isf_FragColor;\n}\n").decls[0]
+    for n in main.body.walk():
+        if isinstance(n, A.Return):
+            n.value = A.Ident("isf_FragColor", pos=n.pos)
+    main.ret, main.name, main.params = shape.ret, shape.name, shape.params
+    main.body.stmts = [shape.body.stmts[0], *main.body.stmts, shape.body.stmts[1]]
+    main.comments = list(main.comments) + [Comment(
+        "// forma import: ISF's main() of the pixel; gl_FragColor is isf_FragColor, which it "
+        "returns", Pos(0, 1), True, False)]
+
+
+def import_shader(path: Path, name: str, given: dict) -> Imported:
+    from ..plate import read_source
+    file = str(path)
+    text = read_source(path)
+    head, code, _ = split(text, file)
+    refuse_header(head, file)
+    inputs = head.get("INPUTS", [])
+    params, images, table = params_of(inputs)
+    try:
+        unit = parse(text)
+        for d in unit.decls:  # the ISF header is the plate's now
+            d.comments = [c for c in d.comments if not c.text.startswith("/*{")]
+        pixel_names(unit, file, text)
+        ImageCalls().map(unit.decls)
+        entry_function(unit)
+        prelude = parse(BUILTINS + declarations(inputs)).decls
+        check(A.Unit(prelude + unit.decls))
+    except FormaError as e:
+        raise e.located(file, text)
+    table = dict(INPUTS, **table)
+    reserved = KIT_NAMES | {p.name for p in params if p.name not in {i["NAME"] for i in inputs}}
+    renamed = rename.run(unit.decls, reserved, Namer(prelude + unit.decls))
+    annotate(unit.decls, Mapper(table, {"RENDERSIZE": {"x": "u_res.x", "y": "u_res.y"}}).map(unit.decls),
+             renamed)
+    return Imported(name=name, header=header(head, given, name, path), params=params,
+                    images=images, decls=unit.decls, entry=ENTRY,
+                    intro=[f"The shader as imported from ISF (forma import isf {path.name}); its "
+                           "inputs and ISF's built-ins mapped to the plate's own, as the comment at "
+                           "each declaration says."],
+                    notes=missing(head, given), precisions=["precision highp int;"])
+
+
+def header(head: dict, given: dict, name: str, path: Path) -> dict:
+    desc = head.get("DESCRIPTION") or ""
+    return {"FORMA": 1, "PLATE": given["number"], "TITLE": given.get("title") or name,
+            "ORDER": "IMPORTED / ISF",
+            "CREDIT": given.get("author") or head.get("CREDIT") or "not given at import",
+            "SOURCE": given.get("source") or f"{path.name}, as given to forma import",
+            "LICENCE": given.get("licence") or "not given at import",
+            "STANDING": "Imported from ISF by forma import: the shader as written, its inputs "
+                        "and ISF's built-ins mapped to the plate's own.",
+            "FORMULA": [line for line in desc.split("\n")[:1] if line.strip()] or ["ISF shader"],
+            "PALETTE": "GEOMETRY", "PHASE": 0.5,
+            "CHECK": {"DRAWS": 3, "SEED": given["number"], "TIMES": [0, 1.5]}}
+
+
+def missing(head: dict, given: dict) -> list:
+    out = []
+    if not (given.get("author") or head.get("CREDIT")):
+        out.append(("CREDIT", "no author given (--author), and the ISF header has no CREDIT"))
+    if not given.get("licence"):
+        out.append(("LICENCE", "no licence given (--licence): a shader without one may not be "
+                    "redistributed; ask its author"))
+    if not given.get("source"):
+        out.append(("SOURCE", "no source address given (--source)"))
+    return out

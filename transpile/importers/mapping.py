@@ -1,0 +1,83 @@
+"""A host's inputs replaced, on the checked tree, by the plate's own expressions.
+
+An importer declares its host's uniforms (Shadertoy's iTime, ISF's TIME, …) so the
+foreign shader type-checks, then gives a table: input name -> (the plate's expression,
+why), and for some inputs the swizzles that read as plain names (iResolution.xy ->
+u_res). An identifier is replaced only where the checker resolved it to that uniform,
+so a local of the same name is left alone. Each declaration remembers why it changed,
+for the comment the importer writes above it.
+"""
+from __future__ import annotations
+
+from typing import Callable, Optional
+
+from .. import ast as A
+from ..passes.base import Rewriter
+from .plate_text import expression
+
+
+class Mapper(Rewriter):
+    def __init__(self, table: dict, swizzles: dict, special: Optional[Callable] = None):
+        super().__init__()
+        self.table = table            # name -> (expression text, why)
+        self.swizzles = swizzles      # name -> {swizzle: expression text}
+        self.special = special        # node -> (name, text, why) or None, before the rest
+        self.changed: dict = {}       # id(declaration) -> [why, ...]
+        self.decl = None
+
+    def input_of(self, e) -> Optional[str]:
+        sym = getattr(e, "sym", None) if isinstance(e, A.Ident) else None
+        if sym is not None and sym.name in self.table and sym.kind == "uniform":
+            return sym.name
+        return None
+
+    def before(self, e):
+        if self.special is not None:
+            hit = self.special(e)
+            if hit is not None:
+                return self.replace(e, hit[1], hit[2])
+        name = self.input_of(e.base) if isinstance(e, A.Member) else None
+        if name in self.swizzles and e.name in self.swizzles[name]:
+            return self.replace(e, self.swizzles[name][e.name], self.table[name][1])
+        return e
+
+    def rewrite(self, e):
+        name = self.input_of(e)
+        return self.replace(e, *self.table[name]) if name else e
+
+    def replace(self, e, text: str, why: str):
+        whys = self.changed.setdefault(id(self.decl), [])
+        if why not in whys:
+            whys.append(why)
+        out = expression(text)
+        out.pos = e.pos
+        return out
+
+    def map(self, decls: list) -> dict:
+        for d in decls:
+            self.decl = d
+            self.run([d])
+        return self.changed
+
+
+def used_inputs(decls: list, table: dict) -> set:
+    """The host inputs the shader reads, as the checker resolved them."""
+    return {n.sym.name for d in decls for n in d.walk()
+            if isinstance(n, A.Ident) and getattr(n, "sym", None) is not None
+            and n.sym.name in table and n.sym.kind == "uniform"}
+
+
+def declares(d: A.Node, name: str) -> bool:
+    return any(getattr(n, "name", None) == name and isinstance(n, (A.Declarator, A.FunctionDef, A.Param))
+               for n in d.walk())
+
+
+def annotate(decls: list, changed: dict, renamed: dict, prefix: str = "forma import: ") -> None:
+    """A comment above each declaration the import changed, saying what and why."""
+    from ..passes.base import note
+    for d in decls:
+        whys = list(changed.get(id(d), []))
+        whys += [f"{old} is {new} here: the plate's kit has its own {old}"
+                 for old, new in renamed.items() if declares(d, new)]
+        if whys:
+            d.comments = list(d.comments) + [note(prefix + "; ".join(whys))]
