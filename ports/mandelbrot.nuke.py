@@ -89,7 +89,8 @@ local:
         T t = forma_clamp((x - a) / (b - a), 0.0f, 1.0f);
         return t * t * (3.0f - 2.0f * t);
     }
-    template <class T> T forma_exp2(T x){ return exp(x * 0.6931471805599453f); }
+    template <class T> T forma_exp2(T x){ return pow(x * 0.0f + 2.0f, x); }
+    float forma_exp2(float x){ return pow(2.0f, x); }
 
     /* The order's ramp — the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */

@@ -283,3 +283,37 @@ def test_isnan_and_isinf_of_a_scalar_agree_with_gl(tmp_path):
     td_img, _ = TARGETS["td"].render(plate, plate.defaults())
     assert images.compare(canon, kernel).max == 0.0 and images.compare(canon, td_img).max == 0.0
     assert canon[..., 0].max() == 1.0 and canon[..., 0].min() == 0.0  # inf and not were met
+
+
+def test_the_bit_cast_helpers_are_exact_against_the_bits_themselves(tmp_path):
+    """forma_f2bits and forma_bits2f (Blink's bit casts, in arithmetic) against memcpy of
+    the float, for ±0, subnormals, normals from the least to the greatest, infinities, a
+    NaN, and 20,000 seeded bit patterns there and back."""
+    import subprocess
+    from harness.blink import compiler
+    from transpile.backends.blink import table
+    src = ("#include <cmath>\n#include <cstdio>\n#include <cstring>\n#include <random>\n"
+           "using std::fabs;\n" + table.F2BITS + "\n" + table.BITS2F + r'''
+int bits(float v) { int b; std::memcpy(&b, &v, 4); return b; }
+int main() {
+    float vals[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 3.0f, 1e-45f, -1.4e-45f, 1e-40f, 6e-39f,
+                    1.1754942e-38f, 1.17549435e-38f, 3.4028235e38f, -3.4028235e38f, 1e30f,
+                    -2.5e-30f, 0.1f, 123456.789f, INFINITY, -INFINITY};
+    int bad = 0;
+    for (float v : vals) bad += forma_f2bits(v) != bits(v);
+    bad += forma_f2bits(NAN) != 0x7fc00000;
+    std::mt19937 rng(931);
+    for (int i = 0; i < 20000; i++) {
+        int b = (int)rng();
+        float f; std::memcpy(&f, &b, 4);
+        if (f != f) continue;  // a NaN's payload is the hardware's
+        bad += bits(forma_bits2f(b)) != b;
+        bad += forma_f2bits(f) != b;
+    }
+    std::printf("%d\n", bad);
+    return 0;
+}''')
+    (tmp_path / "t.cpp").write_text(src)
+    subprocess.run(compiler() + ["-O2", "-o", str(tmp_path / "t"), str(tmp_path / "t.cpp")], check=True)
+    out = subprocess.run([str(tmp_path / "t")], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "0"

@@ -76,7 +76,8 @@ local:
     template <class T> T forma_radians(T d){ return d * 0.017453292519943295f; }
     /* exp of -2|x| never overflows, so tanh saturates to +-1 rather than inf/inf. */
     template <class T> T forma_tanh(T x){ T e = exp(fabs(x) * -2.0f); return sign(x) * (1.0f - e) / (1.0f + e); }
-    template <class T> T forma_exp2(T x){ return exp(x * 0.6931471805599453f); }
+    template <class T> T forma_exp2(T x){ return pow(x * 0.0f + 2.0f, x); }
+    float forma_exp2(float x){ return pow(2.0f, x); }
 
     // Writes through out and inout, from swizzled arguments.
     void split(float2 v, float2& a, float3& b) {

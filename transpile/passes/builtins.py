@@ -8,7 +8,8 @@ carries only the helpers it calls; anything else is refused by name and line.
 from __future__ import annotations
 
 from .. import ast as A
-from .base import Rewriter, refuse, with_dependencies
+from ..types import Type
+from .base import Rewriter, is_simple, refuse, with_dependencies
 
 
 class Builtins(Rewriter):
@@ -31,9 +32,18 @@ class Builtins(Rewriter):
             e.name = t.RENAMED_FOR_FLOAT[name]
         elif name in t.RENAMED:
             e.name = t.RENAMED[name]
+        elif name in getattr(t, "BITCASTS", ()):
+            e.name = f"forma_{name}"  # one helper a cast, whatever the argument's type
+            self.used.add(e.name)
+            if not e.args[0].ty.is_scalar:
+                return self.componentwise(e)
         elif name in t.HELPED:
             if name in getattr(t, "SCALAR_ONLY", ()) and not all(a.ty.is_scalar for a in e.args):
-                raise refuse(e, f"{name}() of a vector", self.target)
+                if e.ty.scalar == "bool":
+                    raise refuse(e, f"{name}() of a vector", self.target)
+                e.name = f"forma_{name}"
+                self.used.add(e.name)
+                return self.componentwise(e)
             e.name = f"forma_{name}"
             key = e.name + (":int" if ints and all(a.ty.is_scalar for a in e.args) else "")
             if ints and key == e.name:
@@ -42,6 +52,23 @@ class Builtins(Rewriter):
         elif name not in t.SAME:
             raise refuse(e, f"the GLSL builtin {name}()", self.target)
         return e
+
+
+    def componentwise(self, e: A.Call) -> A.Expr:
+        """f(v) of a vector as vecN(f(v.x), f(v.y), ...), where the helper is scalar:
+        v is written once a component, so it must be a variable or a component of one."""
+        from .swizzle import component
+
+        def spelled(a):  # vecN(x, y, z) of scalars: component i is its argument i, used once
+            return (isinstance(a, A.Call) and a.fn == "ctor" and len(a.args) == a.ty.size
+                    and all(x.ty.is_scalar for x in a.args))
+        if not all(is_simple(a) or spelled(a) for a in e.args):
+            raise refuse(e, f"{e.name[len('forma_'):]}() of a vector expression (give it a "
+                         "variable first)", self.target)
+        scalar = Type(e.ty.scalar)
+        parts = [A.Call(e.name, [a.args[i] if spelled(a) else component(a, i) for a in e.args],
+                        ty=scalar, fn="helper", pos=e.pos) for i in range(e.ty.size)]
+        return A.Call(e.ty.name, parts, ty=e.ty, fn="ctor", pos=e.pos)
 
 
 def run(decls: list, table) -> set:

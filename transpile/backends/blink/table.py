@@ -78,7 +78,13 @@ RENAMED_FOR_FLOAT = {"abs": "fabs"}         # abs of a float can be ambiguous (G
 HELPED = {"fract", "mod", "mix", "step", "smoothstep", "distance", "radians", "degrees",
           "tanh", "sinh", "cosh", "exp2", "trunc", "reflect", "faceforward", "min", "max",
           "clamp", "modf", "roundEven", "isnan", "isinf"}
-SCALAR_ONLY = {"roundEven", "isnan", "isinf"}  # its halfway test is per value; a vector's is not written yet
+# written for a scalar: a vector's is written component by component (passes/builtins),
+# but for a boolean vector, which Blink has not
+SCALAR_ONLY = {"roundEven", "isnan", "isinf"}
+# GLSL's bit casts (ES 3.00 8.3). Blink documents none (F 15.1 lists no as_int, no
+# union, and memory cannot be reinterpreted in a kernel): they are written in exact
+# arithmetic, scaling by powers of two to find the exponent and the mantissa.
+BITCASTS = {"floatBitsToInt", "floatBitsToUint", "intBitsToFloat", "uintBitsToFloat"}
 
 # The forma_ helpers, written as templates so an expression argument deduces its own
 # type. Each: (text, helpers it calls). Emitted only when the port uses them.
@@ -97,6 +103,36 @@ BOUNDS = """/* Blink's own min/max/clamp take no scalar bound against a vector, 
 UINT = """/* Blink has no unsigned type: a uint travels as an int with the same 32 bits
    (signed arithmetic wraps), and these give the operations whose meaning
    differs for an unsigned value. */"""
+BITS = """/* GLSL's float bit casts in arithmetic: Blink documents no way to reinterpret a
+   float's bits, and scaling by a power of two is exact, so the exponent is found by
+   halving or doubling into [1, 2) and the mantissa read off as a whole number. A NaN
+   gives 0x7fc00000, the quiet NaN; GLSL leaves a NaN's own bits to the hardware. */"""
+_STEPS = ((64, "18446744073709551616.0f", "5.421010862427522e-20f"), (32, "4294967296.0f", "2.3283064365386963e-10f"),
+          (16, "65536.0f", "1.52587890625e-05f"), (8, "256.0f", "0.00390625f"), (4, "16.0f", "0.0625f"),
+          (2, "4.0f", "0.25f"), (1, "2.0f", "0.5f"))
+F2BITS = ("int forma_f2bits(float x){\n"
+          "    if (x != x) return 2143289344;  // NaN: 0x7fc00000\n"
+          "    int sign = (x < 0.0f || (x == 0.0f && 1.0f / x < 0.0f)) ? (-2147483647 - 1) : 0;\n"
+          "    float a = fabs(x);\n"
+          "    if (a == 0.0f) return sign;\n"
+          "    if (a - a != a - a) return sign | 2139095040;  // infinity: 0x7f800000\n"
+          "    if (a < 1.1754943508222875e-38f) return sign | int(a * 8.507059173023462e+37f * 8388608.0f);  // subnormal\n"
+          "    int e = 0;\n"
+          + "".join(f"    if (a >= {up}) {{ a *= {down}; e += {k}; }}\n" for k, up, down in _STEPS)
+          + "".join(f"    if (a * {up} < 2.0f) {{ a *= {up}; e -= {k}; }}\n" for k, up, down in _STEPS)
+          + "    return sign | ((e + 127) << 23) | int((a - 1.0f) * 8388608.0f);\n}")
+BITS2F = ("float forma_bits2f(int b){\n"
+          "    int e = (b >> 23) & 255;\n"
+          "    int f = b & 8388607;\n"
+          "    float s = b < 0 ? -1.0f : 1.0f;\n"
+          "    float zero = 0.0f;\n"
+          "    if (e == 255) return f != 0 ? zero / zero : s / zero;  // NaN, infinity\n"
+          "    if (e == 0) return s * (float(f) * 1.1920928955078125e-07f) * 1.1754943508222875e-38f;  // subnormal\n"
+          "    float m = 1.0f + float(f) * 1.1920928955078125e-07f;\n"
+          "    int k = e - 127;\n"
+          + "".join(f"    if (k >= {k}) {{ m *= {up}; k -= {k}; }}\n" for k, up, down in _STEPS)
+          + "".join(f"    if (k <= -{k}) {{ m *= {down}; k += {k}; }}\n" for k, up, down in _STEPS)
+          + "    return s * m;\n}")
 HELPERS: dict[str, tuple[str, tuple]] = {
     "forma_fract": ("template <class T> T forma_fract(T v){ return v - floor(v); }", ()),
     "forma_mod": ("template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }", ()),
@@ -128,7 +164,11 @@ HELPERS: dict[str, tuple[str, tuple]] = {
                    "return sign(x) * (1.0f - e) / (1.0f + e); }", ()),
     "forma_sinh": ("template <class T> T forma_sinh(T x){ return (exp(x) - exp(-x)) * 0.5f; }", ()),
     "forma_cosh": ("template <class T> T forma_cosh(T x){ return (exp(x) + exp(-x)) * 0.5f; }", ()),
-    "forma_exp2": ("template <class T> T forma_exp2(T x){ return exp(x * 0.6931471805599453f); }", ()),
+    # pow of 2, not exp(x ln 2): 2 to a whole number is then exact, as GLSL's exp2 is on
+    # llvmpipe (tests/plates/bit_casts builds its values so); x * 0.0f + 2.0f is 2 at a
+    # vector's width, and the float overload keeps exp2(inf) = inf
+    "forma_exp2": ("template <class T> T forma_exp2(T x){ return pow(x * 0.0f + 2.0f, x); }\n"
+                   "float forma_exp2(float x){ return pow(2.0f, x); }", ()),
     "forma_trunc": ("template <class T> T forma_trunc(T x){ return sign(x) * floor(fabs(x)); }", ()),
     "forma_reflect": ("template <class T, class U> T forma_reflect(T i, U n){ return i - n * (2.0f * dot(n, i)); }", ()),
     "forma_faceforward": ("template <class T> T forma_faceforward(T n, T i, T r){ "
@@ -162,6 +202,12 @@ HELPERS: dict[str, tuple[str, tuple]] = {
     # itself is NaN while it equals itself (no constant, so the float64 build agrees)
     "forma_isnan": ("bool forma_isnan(float x){ return x != x; }", ()),
     "forma_isinf": ("bool forma_isinf(float x){ return x - x != x - x && x == x; }", ()),
+    "forma_f2bits": (F2BITS, ()),
+    "forma_bits2f": (BITS2F, ()),
+    "forma_floatBitsToInt": ("int forma_floatBitsToInt(float x){ return forma_f2bits(x); }", ("forma_f2bits",)),
+    "forma_floatBitsToUint": ("int forma_floatBitsToUint(float x){ return forma_f2bits(x); }", ("forma_f2bits",)),
+    "forma_intBitsToFloat": ("float forma_intBitsToFloat(int b){ return forma_bits2f(b); }", ("forma_bits2f",)),
+    "forma_uintBitsToFloat": ("float forma_uintBitsToFloat(int b){ return forma_bits2f(b); }", ("forma_bits2f",)),
     "forma_roundEven": ("/* round half to even: floor(x + 0.5), one less where x was halfway to an odd\n"
                         "   whole number (GLSL's roundEven; its round may pick either) */\n"
                         "float forma_roundEven(float x){ float r = floor(x + 0.5f); "
@@ -179,4 +225,6 @@ GROUPS = [  # the order helpers are emitted in, each group under its comment: ev
                  "forma_reflect", "forma_faceforward"]),
     (UINT, ["forma_shr", "forma_ult", "forma_udiv", "forma_umod", "forma_u2f", "forma_f2u",
             "forma_umin", "forma_umax", "forma_uclamp"]),
+    (BITS, ["forma_f2bits", "forma_bits2f", "forma_floatBitsToInt", "forma_floatBitsToUint",
+            "forma_intBitsToFloat", "forma_uintBitsToFloat"]),
 ]

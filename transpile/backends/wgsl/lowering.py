@@ -165,9 +165,21 @@ class Conversions(Rewriter):
         if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and e.ty.basic:
             return self.construct(e)
         if isinstance(e, A.Binary) and e.op in ("<<", ">>"):
-            e.right = self.amount(e.right)
+            e.right = self.amount(e.right, e.left.ty)
         if isinstance(e, A.Assign) and e.op in ("<<=", ">>="):
-            e.value = self.amount(e.value)
+            e.value = self.amount(e.value, e.target.ty)
+        if isinstance(e, (A.Binary, A.Assign)) and e.op.rstrip("=") in ("&", "|", "^") \
+                and e.op not in ("==",):
+            left = e.left if isinstance(e, A.Binary) else e.target
+            right = e.right if isinstance(e, A.Binary) else e.value
+            if left.ty.is_vector and right.ty.is_scalar:  # W 8.9: bitwise operands match
+                splat = A.Call(left.ty.name, [right], ty=left.ty, fn="ctor", pos=right.pos)
+                if isinstance(e, A.Binary):
+                    e.right = splat
+                else:
+                    e.value = splat
+            elif isinstance(e, A.Binary) and left.ty.is_scalar and right.ty.is_vector:
+                e.left = A.Call(right.ty.name, [left], ty=right.ty, fn="ctor", pos=left.pos)
         return e
 
     def diagonal(self, e: A.Call) -> A.Call:
@@ -178,8 +190,12 @@ class Conversions(Rewriter):
         e.args = [copy_expr(s) if c == r else copy_expr(zero) for c in range(cols) for r in range(rows)]
         return e
 
-    def amount(self, e: A.Expr) -> A.Expr:
-        """A shift amount is u32 (or vecN<u32>) in WGSL (W 8.9)."""
+    def amount(self, e: A.Expr, shifted: Type) -> A.Expr:
+        """A shift amount is u32, or vecN<u32> of the shifted vector's width (W 8.9)."""
+        if shifted.is_vector and e.ty.is_scalar:  # GLSL shifts a vector by a scalar
+            e = A.Call(vec("uint", shifted.size).name, [e], ty=vec("uint", shifted.size),
+                       fn="ctor", pos=e.pos)
+            return e
         if e.ty.scalar == "uint" or (isinstance(e, A.Literal) and e.kind == "int"):
             return e  # an abstract int literal converts itself
         ty = vec("uint", e.ty.size) if e.ty.is_vector else Type("uint")

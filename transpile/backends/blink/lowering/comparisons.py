@@ -5,7 +5,9 @@ of its own; but libraries use it only to be consumed at once, and those uses car
 - `vec4(lessThan(p, vec4(0.0)))` -> `float4(float(p.x < 0.0f), ...)` (webgl-noise's
   noise4D does exactly this);
 - `any(lessThan(a, b))` / `all(...)` -> `(a.x < b.x) || ...` / `&& ...`;
-- `not(...)` of one inside those, by negating the comparison.
+- `not(...)` of one inside those, by negating the comparison;
+- `a == b` and `a != b` of whole vectors, one bool in GLSL: `(a.x == b.x) && ...` and
+  `(a.x != b.x) || ...`.
 The operands are evaluated once (a temporary where they are not simple). Any other
 boolean vector is still refused by name (table.REFUSED_TYPES).
 """
@@ -37,6 +39,9 @@ class Comparisons(Rewriter):
     target = "Blink"
 
     def rewrite(self, e):
+        if isinstance(e, A.Binary) and e.op in ("==", "!=") and e.left.ty is not None \
+                and e.left.ty.is_vector:
+            return self.reduce("&&" if e.op == "==" else "||", e.op, e.left, e.right)
         if isinstance(e, A.Call) and len(e.args) == 1:
             c = comparison(e.args[0])
             if c is not None and e.fn == "ctor" and e.ty.is_vector:
