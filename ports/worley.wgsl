@@ -32,7 +32,7 @@ const u_pal_b = vec3<f32>(0.38, 0.36, 0.3);
 const u_pal_c = vec3<f32>(1.0, 1.0, 1.0);
 const u_pal_d = vec3<f32>(0.55, 0.6, 0.68);
 
-// GLSL's mod floors; WGSL's % truncates (WGSL 8.7)
+// GLSL builtins WGSL lacks or has otherwise: GLSL's mod floors where WGSL's % truncates (W 8.7); isnan and isinf read the bits
 fn forma_mod_vec2f(x: vec2<f32>, y: vec2<f32>) -> vec2<f32> { return x - y * floor(x / y); }
 
 /* The order's ramp — the same cosine formulation the JS kit uses, so a

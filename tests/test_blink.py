@@ -317,3 +317,40 @@ int main() {
     subprocess.run(compiler() + ["-O2", "-o", str(tmp_path / "t"), str(tmp_path / "t.cpp")], check=True)
     out = subprocess.run([str(tmp_path / "t")], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "0"
+
+
+def test_the_half_float_helpers_round_as_ieee(tmp_path):
+    """forma_f2h (packHalf2x16's) against numpy's float16, round to nearest even, over
+    seeded floats across the half range, its subnormals and past its largest; forma_h2f
+    back for every one of the 65,536 halves but NaNs."""
+    import subprocess
+    from harness.blink import compiler
+    from transpile.backends.blink import table
+    shr = table.HELPERS["forma_shr"][0]
+    src = ("#include <cmath>\n#include <cstdio>\n#include <cstring>\nusing std::fabs;\n" + shr + "\n"
+           + table.F2BITS + "\n" + table.BITS2F + "\n" + table.F2H + "\n" + table.H2F + r'''
+int main(int argc, char** argv) {
+    FILE* in = std::fopen(argv[1], "rb");
+    float x;
+    while (std::fread(&x, 4, 1, in) == 1) std::printf("%d\n", forma_f2h(x));
+    for (int h = 0; h < 65536; h++) { float f = forma_h2f(h); int b; std::memcpy(&b, &f, 4); std::printf("%d\n", b); }
+    return 0;
+}''')
+    (tmp_path / "t.cpp").write_text(src)
+    subprocess.run(compiler() + ["-O2", "-o", str(tmp_path / "t"), str(tmp_path / "t.cpp")], check=True)
+    rng = np.random.default_rng(932)
+    xs = np.concatenate([rng.uniform(-70000, 70000, 4000), rng.uniform(-1e-4, 1e-4, 4000),
+                         rng.uniform(-1e-7, 1e-7, 2000), [0.0, -0.0, 65504, 65519.99, 65520, 1e9, -1e9,
+                                                          np.inf, -np.inf, 5.96e-8, 2.98e-8]]).astype(np.float32)
+    xs.tofile(tmp_path / "in.raw")
+    out = subprocess.run([str(tmp_path / "t"), str(tmp_path / "in.raw")], capture_output=True,
+                         text=True, check=True).stdout.split()
+    got = np.array([int(v) for v in out[:len(xs)]], dtype=np.int64) & 0xffff
+    with np.errstate(over="ignore"):
+        want = xs.astype(np.float16).view(np.uint16).astype(np.int64)
+    assert np.array_equal(got, want)
+    halves = np.arange(65536, dtype=np.uint16).view(np.float16)
+    back = np.array([int(v) for v in out[len(xs):]], dtype=np.int64).astype(np.uint32).view(np.float32)
+    ok = ~np.isnan(halves)
+    assert np.array_equal(back[ok], halves[ok].astype(np.float32))
+    assert np.isnan(back[~ok]).all()

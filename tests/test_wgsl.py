@@ -118,7 +118,6 @@ def test_do_while_switch_and_vector_equality(tmp_path):
     ("", "vec2 d = vec2(dFdx(uv.x)); return vec3(d, 0.0);", "a derivative"),
     ("float f(int i) { switch (i) { case 0: i += 1; case 1: return 1.0; } return 0.0; }",
      "return vec3(f(0));", "a switch case that falls through"),
-    ("", "return vec3(isnan(uv.x) ? 1.0 : 0.0);", "isnan"),
     ("", "mat2 m = mat2(1.0); return vec3(m == mat2(2.0) ? 1.0 : 0.0);", "'==' of whole mat2"),
     ("", "float big = 1e39; return vec3(big);", "past f32's range"),
     ("", "float _ = 1.0; return vec3(_);", "the name '_'"),
@@ -193,3 +192,23 @@ def test_both_ways_of_reading_back_render_the_same():
         assert np.array_equal(img[..., :3], canon[..., :3]), ctx.name
         ran.append(ctx.float_target)
     assert ran  # at least one adapter; on a machine with lavapipe, both ways
+
+
+def test_isnan_and_isinf_read_the_bits_and_render_as_gl(tmp_path):
+    """WGSL has no isnan or isinf and may assume no NaN: the helpers read the bits, so a
+    NaN and an infinity made at run time are told apart as on the GL device."""
+    from harness import render
+    text = plate_with(tmp_path, "", """
+    float z = (uv.x - 0.5) * p_a * 0.0;
+    vec3 v = vec3(z / z, 1.0 / z, uv.y);
+    bvec3 a = isnan(v);
+    bvec3 b = isinf(v);
+    return vec3(isnan(v.x) ? 1.0 : 0.0, isinf(v.y) ? 1.0 : 0.0,
+                (a.x && b.y && !a.z && !b.z) ? 1.0 : 0.0);
+    """, name="nan")
+    assert "fn forma_isnan_vec3f(x: vec3<f32>) -> vec3<bool>" in text
+    assert "(bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u" in text
+    plate = load_plate(tmp_path / "nan.glsl")
+    ref = render.render_canonical(plate, plate.defaults(), (8, 4))[0]
+    got = TARGETS["wgsl"].render(plate, plate.defaults(), (8, 4))[0]
+    assert (ref[..., :3] == 1.0).all() and np.array_equal(got, ref)

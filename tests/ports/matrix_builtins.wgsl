@@ -20,7 +20,7 @@ struct Params {
 }
 @group(0) @binding(0) var<uniform> params: Params;
 
-// GLSL's mod floors; WGSL's % truncates (WGSL 8.7)
+// GLSL builtins WGSL lacks or has otherwise: GLSL's mod floors where WGSL's % truncates (W 8.7); isnan and isinf read the bits
 fn forma_inverse_mat2x2f(m: mat2x2<f32>) -> mat2x2<f32> { let d = determinant(m); return mat2x2<f32>(vec2<f32>(m[1][1], -m[0][1]) / d, vec2<f32>(-m[1][0], m[0][0]) / d); }
 fn forma_inverse_mat3x3f(m: mat3x3<f32>) -> mat3x3<f32> { let d = determinant(m); return transpose(mat3x3<f32>(cross(m[1], m[2]) / d, cross(m[2], m[0]) / d, cross(m[0], m[1]) / d)); }
 fn forma_matrixCompMult_mat3x3f(a: mat3x3<f32>, b: mat3x3<f32>) -> mat3x3<f32> { return mat3x3<f32>(a[0] * b[0], a[1] * b[1], a[2] * b[2]); }

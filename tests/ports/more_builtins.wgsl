@@ -20,7 +20,7 @@ struct Params {
 }
 @group(0) @binding(0) var<uniform> params: Params;
 
-// GLSL's mod floors; WGSL's % truncates (WGSL 8.7)
+// GLSL builtins WGSL lacks or has otherwise: GLSL's mod floors where WGSL's % truncates (W 8.7); isnan and isinf read the bits
 fn forma_modf_f32(x: f32, i: ptr<function, f32>) -> f32 { let r = modf(x); *i = r.whole; return r.fract; }
 
 // Builtins Blink lacks under GLSL's name, and their uint forms: sign, modf, roundEven,

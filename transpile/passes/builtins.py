@@ -32,6 +32,9 @@ class Builtins(Rewriter):
             e.name = t.RENAMED_FOR_FLOAT[name]
         elif name in t.RENAMED:
             e.name = t.RENAMED[name]
+        elif name in getattr(t, "PACKING", ()):
+            e.name = f"forma_{name}"
+            self.used.add(e.name)
         elif name in getattr(t, "BITCASTS", ()):
             e.name = f"forma_{name}"  # one helper a cast, whatever the argument's type
             self.used.add(e.name)

@@ -29,7 +29,7 @@ struct Params {
 @group(0) @binding(1) var inputImage: texture_2d<f32>;  // input 0: inputImage
 @group(0) @binding(2) var inputImage_sampler: sampler;  // linear, clamped to the edge, as the page samples it
 
-// GLSL's mod floors; WGSL's % truncates (WGSL 8.7)
+// GLSL builtins WGSL lacks or has otherwise: GLSL's mod floors where WGSL's % truncates (W 8.7); isnan and isinf read the bits
 fn forma_mod_f32(x: f32, y: f32) -> f32 { return x - y * floor(x / y); }
 
 // The shader as imported from ISF (forma import isf kaleidoscope.fs); its inputs and ISF's built-ins mapped to the plate's own, as the comment at each declaration says.

@@ -31,7 +31,7 @@ struct Params {
 }
 @group(0) @binding(0) var<uniform> params: Params;
 
-// GLSL's mod floors; WGSL's % truncates (WGSL 8.7)
+// GLSL builtins WGSL lacks or has otherwise: GLSL's mod floors where WGSL's % truncates (W 8.7); isnan and isinf read the bits
 fn forma_mod_f32(x: f32, y: f32) -> f32 { return x - y * floor(x / y); }
 
 // The shader as imported from ISF (forma import isf spiral.fs); its inputs and ISF's built-ins mapped to the plate's own, as the comment at each declaration says.

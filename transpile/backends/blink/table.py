@@ -85,6 +85,9 @@ SCALAR_ONLY = {"roundEven", "isnan", "isinf"}
 # union, and memory cannot be reinterpreted in a kernel): they are written in exact
 # arithmetic, scaling by powers of two to find the exponent and the mantissa.
 BITCASTS = {"floatBitsToInt", "floatBitsToUint", "intBitsToFloat", "uintBitsToFloat"}
+# GLSL's packing (ES 3.00 8.4), in int arithmetic on the 32 bits (a uint travels as int)
+PACKING = {"packUnorm2x16", "packSnorm2x16", "packHalf2x16", "unpackUnorm2x16",
+           "unpackSnorm2x16", "unpackHalf2x16"}
 
 # The forma_ helpers, written as templates so an expression argument deduces its own
 # type. Each: (text, helpers it calls). Emitted only when the port uses them.
@@ -133,6 +136,57 @@ BITS2F = ("float forma_bits2f(int b){\n"
           + "".join(f"    if (k >= {k}) {{ m *= {up}; k -= {k}; }}\n" for k, up, down in _STEPS)
           + "".join(f"    if (k <= -{k}) {{ m *= {down}; k += {k}; }}\n" for k, up, down in _STEPS)
           + "    return s * m;\n}")
+PACK = """/* GLSL's packing (ES 3.00 8.4): the first component in the low 16 bits, each
+   rounded to nearest (ES leaves a half-way case to the implementation); half
+   floats rounded to nearest even, as IEEE 754 converts, through the bit casts. */"""
+F2H = """int forma_f2h(float x){
+    int b = forma_f2bits(x);
+    int s = forma_shr(b, 16) & 32768;
+    int e = (forma_shr(b, 23) & 255) - 112;
+    int m = b & 8388607;
+    if ((b & 2147483647) > 2139095040) return s | 32256;  // NaN: 0x7e00
+    if (e >= 31) return s | 31744;  // too large, or infinite: 0x7c00
+    if (e <= 0) {  // a subnormal half, or zero
+        if (e < -10) return s;
+        m = m | 8388608;
+        int shift = 14 - e;
+        int h = forma_shr(m, shift);
+        int rem = m - h * (1 << shift);
+        int half = 1 << (shift - 1);
+        return s | (rem > half || (rem == half && (h & 1) != 0) ? h + 1 : h);
+    }
+    int h = e * 1024 + forma_shr(m, 13);
+    int rem = m & 8191;
+    return s | (rem > 4096 || (rem == 4096 && (h & 1) != 0) ? h + 1 : h);  // a carry rounds up the exponent
+}"""
+H2F = """float forma_h2f(int h){
+    int s = (h & 32768) != 0 ? (-2147483647 - 1) : 0;
+    int e = forma_shr(h, 10) & 31;
+    int m = h & 1023;
+    if (e == 0) return (s != 0 ? -1.0f : 1.0f) * float(m) * 5.9604644775390625e-08f;  // m * 2^-24
+    if (e == 31) return forma_bits2f(s | 2139095040 | m * 8192);  // infinity, NaN
+    return forma_bits2f(s | (e + 112) * 8388608 | m * 8192);
+}"""
+PACKERS = {
+    "forma_packUnorm2x16": ("int forma_packUnorm2x16(float2 v){ "
+                            "return int(floor(clamp(v.x, 0.0f, 1.0f) * 65535.0f + 0.5f)) + "
+                            "int(floor(clamp(v.y, 0.0f, 1.0f) * 65535.0f + 0.5f)) * 65536; }", ()),
+    "forma_packSnorm2x16": ("int forma_packSnorm2x16(float2 v){ "
+                            "return (int(floor(clamp(v.x, -1.0f, 1.0f) * 32767.0f + 0.5f)) & 65535) + "
+                            "(int(floor(clamp(v.y, -1.0f, 1.0f) * 32767.0f + 0.5f)) & 65535) * 65536; }", ()),
+    "forma_packHalf2x16": ("int forma_packHalf2x16(float2 v){ return forma_f2h(v.x) + forma_f2h(v.y) * 65536; }",
+                           ("forma_f2h",)),
+    "forma_unpackUnorm2x16": ("float2 forma_unpackUnorm2x16(int p){ "
+                              "return float2(float(p & 65535), float(forma_shr(p, 16))) / 65535.0f; }", ("forma_shr",)),
+    "forma_snorm16": ("float forma_snorm16(int b){ return clamp(float(b >= 32768 ? b - 65536 : b) / 32767.0f, "
+                      "-1.0f, 1.0f); }", ()),
+    "forma_unpackSnorm2x16": ("float2 forma_unpackSnorm2x16(int p){ "
+                              "return float2(forma_snorm16(p & 65535), forma_snorm16(forma_shr(p, 16))); }",
+                              ("forma_snorm16", "forma_shr")),
+    "forma_unpackHalf2x16": ("float2 forma_unpackHalf2x16(int p){ "
+                             "return float2(forma_h2f(p & 65535), forma_h2f(forma_shr(p, 16))); }",
+                             ("forma_h2f", "forma_shr")),
+}
 HELPERS: dict[str, tuple[str, tuple]] = {
     "forma_fract": ("template <class T> T forma_fract(T v){ return v - floor(v); }", ()),
     "forma_mod": ("template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }", ()),
@@ -202,6 +256,9 @@ HELPERS: dict[str, tuple[str, tuple]] = {
     # itself is NaN while it equals itself (no constant, so the float64 build agrees)
     "forma_isnan": ("bool forma_isnan(float x){ return x != x; }", ()),
     "forma_isinf": ("bool forma_isinf(float x){ return x - x != x - x && x == x; }", ()),
+    **PACKERS,
+    "forma_f2h": (F2H, ("forma_f2bits", "forma_shr")),
+    "forma_h2f": (H2F, ("forma_bits2f", "forma_shr")),
     "forma_f2bits": (F2BITS, ()),
     "forma_bits2f": (BITS2F, ()),
     "forma_floatBitsToInt": ("int forma_floatBitsToInt(float x){ return forma_f2bits(x); }", ("forma_f2bits",)),
@@ -227,4 +284,5 @@ GROUPS = [  # the order helpers are emitted in, each group under its comment: ev
             "forma_umin", "forma_umax", "forma_uclamp"]),
     (BITS, ["forma_f2bits", "forma_bits2f", "forma_floatBitsToInt", "forma_floatBitsToUint",
             "forma_intBitsToFloat", "forma_uintBitsToFloat"]),
+    (PACK, ["forma_f2h", "forma_h2f", *PACKERS]),
 ]

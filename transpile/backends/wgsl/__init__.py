@@ -156,7 +156,8 @@ def emit(plate: Plate, options: Options | None = None) -> str:
                          line_comment(f"{f.label} · false switches it off"))
     if helpers:
         w.blank()
-        w.emit(line_comment("GLSL's mod floors; WGSL's % truncates (WGSL 8.7)"))
+        w.emit(line_comment("GLSL builtins WGSL lacks or has otherwise: GLSL's mod floors where "
+                            "WGSL's % truncates (W 8.7); isnan and isinf read the bits"))
         for name in sorted(helpers):
             w.emit(helpers[name])
     for d in decls:

@@ -89,7 +89,8 @@ class Builtins(Rewriter):
             if i < len(args) and e.ty.is_vector and args[i].ty.is_scalar:
                 args[i] = A.Call(e.ty.name, [args[i]], ty=e.ty, fn="ctor", pos=args[i].pos)
         if name in table.HELPED:
-            ty = wgsl_type(e.ty)
+            # a helper is named for its argument's type; isnan's result is a bool
+            ty = wgsl_type(e.args[0].ty if name in table.CLASSIFY else e.ty)
             if name in ("inverse", "matrixCompMult", "outerProduct") and (
                     e.ty.basic[1] != e.ty.basic[2] or (name == "inverse" and e.ty.basic[1] == 4)):
                 raise refuse(e, f"{name}() of a {e.ty} (written out for square 2x2 and 3x3"

@@ -70,7 +70,10 @@ SPLAT = {"min": (1,), "max": (1,), "clamp": (1, 2), "step": (0,), "smoothstep": 
 # GLSL's mod floors (x - y * floor(x / y), ES 3.00 8.3); WGSL's % truncates (W 8.7):
 # a helper, one per type the port uses (WGSL has no overloads of user functions).
 # GLSL's modf writes the whole part through an out argument; WGSL's returns a struct.
-HELPED = {"mod", "modf", "inverse", "matrixCompMult", "outerProduct"}
+HELPED = {"mod", "modf", "inverse", "matrixCompMult", "outerProduct", "isnan", "isinf"}
+# WGSL has no isnan or isinf, and its floats may assume neither (W 15.7): the helpers
+# read the bits, which no such assumption can change (bitcast, W 17.2.1)
+CLASSIFY = {"isnan": "> 0x7f800000u", "isinf": "== 0x7f800000u"}
 # An image input is a texture_2d<f32> and a sampler (W 6.5, 17.7): texture() is
 # textureSampleLevel at level 0 (textureSample needs uniform control flow, W 17.7.12, and
 # an input has one level), textureLod the same at its level, texelFetch textureLoad,
@@ -85,8 +88,6 @@ REFUSED = {
     "dFdx": "a derivative (a WGSL port could use dpdx, but it is not checked here)",
     "dFdy": "a derivative (a WGSL port could use dpdy, but it is not checked here)",
     "fwidth": "a derivative (a WGSL port could use fwidth, but it is not checked here)",
-    "isnan": "isnan (WGSL has none: its floats may assume no NaN, W 15.7)",
-    "isinf": "isinf (WGSL has none: its floats may assume no infinity, W 15.7)",
 }
 
 # Where a multi-component swizzle is written or passed to an out parameter it is
@@ -118,6 +119,14 @@ def helper(name: str, ty: str) -> str:
     if name == "modf":  # WGSL's modf returns both parts in a struct (W 17.5.x)
         return (f"fn forma_modf_{mangle(ty)}(x: {ty}, i: ptr<function, {ty}>) -> {ty} {{ "
                 "let r = modf(x); *i = r.whole; return r.fract; }")
+    if name in CLASSIFY:  # ty is the argument's: f32 or vecN<f32>
+        if ty == "f32":
+            return (f"fn forma_{name}_{mangle(ty)}(x: f32) -> bool {{ "
+                    f"return (bitcast<u32>(x) & 0x7fffffffu) {CLASSIFY[name]}; }}")
+        k = ty[3]
+        op, bits = CLASSIFY[name].split()
+        return (f"fn forma_{name}_{mangle(ty)}(x: {ty}) -> vec{k}<bool> {{ "
+                f"return (bitcast<vec{k}<u32>>(x) & vec{k}<u32>(0x7fffffffu)) {op} vec{k}<u32>({bits}); }}")
     n = int(ty[3]) if ty.startswith("mat") else 0
     cols = range(n)
     v = f"vec{n}<f32>"

@@ -67,7 +67,8 @@ class Uint(Rewriter):
             if e.ty == Type("uint") and a.ty == FLOAT:
                 return helper("forma_f2u", [a], e.ty, e.pos)
         if isinstance(e, A.Call) and e.fn == "builtin" and any(is_uint(a.ty) for a in e.args):
-            if e.name == "uintBitsToFloat":  # it reads the 32 bits, which the int carries
+            if e.name in ("uintBitsToFloat", "unpackUnorm2x16", "unpackSnorm2x16",
+                          "unpackHalf2x16"):  # they read the 32 bits, which the int carries
                 return e
             if e.name in UNSIGNED and all(a.ty.is_scalar for a in e.args):
                 return helper(UNSIGNED[e.name], e.args, e.ty, e.pos)
