@@ -138,3 +138,41 @@ def test_a_trailing_comment_before_a_conditional_keeps_its_metadata():
         p = Path(tmp) / "cond.glsl"
         p.write_text(src, encoding="utf-8")
         assert load_plate(p).param("p_r").label == "r"
+
+
+MULTI_LINE = """
+const vec3 WEIGHTS = vec3(
+    0.2126,  // red, Rec. 709
+    0.7152,  // green
+    0.0722   // blue
+);
+const float K[3] = float[3](
+    1.0,   // first
+    2.0,   // second
+    3.0    // third
+);
+"""
+
+
+def test_per_value_comments_of_a_multi_line_constant_stay_beside_their_values(tmp_path):
+    """Issue 10, item 8: each comment beside its value in the canonical print and in
+    every port, not stacked above the declaration."""
+    from harness.targets import TARGETS
+    from transpile.plate import kit_text, load_plate
+    printed = Writer().unit(unit(MULTI_LINE))
+    assert "    0.7152,  // green\n" in printed and "    0.0722   // blue\n);" in printed
+    assert Writer().unit(parse(printed)) == printed  # and it reads back the same
+    src = "\n".join(["#version 300 es", "precision highp float;",
+                     '/*{"FORMA": 1, "PLATE": 996, "TITLE": "mlc", "CREDIT": "test", "FORMULA": [],'
+                     ' "PALETTE": "FRACTALS", "PHASE": 0.5}*/', kit_text("head").rstrip("\n"),
+                     MULTI_LINE, "vec3 plate(vec2 uv){ return WEIGHTS * K[1] * uv.x; }",
+                     kit_text("main").rstrip("\n"), ""])
+    (tmp_path / "mlc.glsl").write_text(src, encoding="utf-8")
+    plate = load_plate(tmp_path / "mlc.glsl")
+    ports = {t: TARGETS[t].emit(plate) for t in ("td", "blink", "wgsl")}
+    assert "    0.7152,  // green\n" in ports["td"] and "    2.0,  // second\n" in ports["td"]
+    assert "0.7152f,  // green\n" in ports["blink"] and "K[1] = 2.0f;  // second\n" in ports["blink"]
+    assert "    0.7152,  // green\n" in ports["wgsl"] and "    2.0,  // second\n" in ports["wgsl"]
+    for text in ports.values():
+        assert "// red, Rec. 709\n// green" not in text  # never stacked
+    assert main(["port", str(tmp_path / "mlc.glsl"), "--out", str(tmp_path / "ports")]) == 0

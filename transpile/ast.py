@@ -86,6 +86,9 @@ class StructSpec(Node):
 class Expr(Node):
     ty: Any = _meta()                    # set by the type checker
     const: bool = _meta(False)           # a constant expression (glslang folds these)
+    # the comment the plate wrote after it on its line, as an argument of a call
+    # (`0.2126,  // red`): printed beside it, the call's arguments a line each
+    after: list = field(default_factory=list, compare=False, repr=False, kw_only=True)
 
 
 @dataclass

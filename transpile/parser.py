@@ -549,8 +549,18 @@ class Parser:
             args.append(self._assignment())
             if not self.accept(","):
                 break
+            args[-1].after = self._same_line()  # `0.2126,  // red`: the argument's
+        if args and self.at(")"):
+            args[-1].after = self._same_line()  # the last one's stands before the `)`
         self.expect(")", "to close the argument list")
         return args
+
+    def _same_line(self) -> list:
+        """The comments before the next token that are on the line before it."""
+        tok = self.peek()
+        mine = [c for c in tok.comments if not c.own_line]
+        tok.comments = [c for c in tok.comments if c.own_line]
+        return mine
 
 
 def parse(src: str, keep_constants: bool = True) -> A.Unit:

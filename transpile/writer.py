@@ -12,6 +12,7 @@ from .lexer import Comment
 
 INDENT = "    "
 TRAIL = "\x00"  # separates code from its trailing comment until lines are aligned
+CLOSE = "\x01"  # begins a wrapped line that stands at its statement's own indent
 # binding strength, for parenthesising nodes a pass made (the plate's own parens are
 # Paren nodes and print as written)
 PREC = {"||": 1, "^^": 2, "&&": 3, "|": 4, "^": 5, "&": 6, "==": 7, "!=": 7, "<": 8,
@@ -199,7 +200,7 @@ class Writer:
         first, *rest = text.split("\n")
         self.emit(first)
         for line in rest:
-            self.emit(INDENT + line)
+            self.emit(line[1:] if line.startswith(CLOSE) else INDENT + line)
 
     def simple(self, s: A.Stmt) -> str:
         """A statement that fits on one line, without its layout."""
@@ -352,10 +353,21 @@ class Writer:
         return f"{self.sub(e.cond, 1)} ? {self.sub(e.then, 0)} : {self.sub(e.other, 0)}"
 
     def expr_Call(self, e: A.Call) -> str:
-        args = ", ".join(self.sub(a, 0) for a in e.args)
-        if e.array_ctor is not None:
-            return f"{self.type_spec(e.array_ctor)}({args})"
-        return f"{self.call_name(e)}({args})"
+        name = self.type_spec(e.array_ctor) if e.array_ctor is not None else self.call_name(e)
+        return self.call_text(name, [self.sub(a, 0) for a in e.args], e.args)
+
+    def call_text(self, name: str, texts: list, args: list) -> str:
+        """name(a, b, c); with the plate's comment after an argument, an argument a line,
+        each comment beside its value, the `)` on a line of its own."""
+        if not any(a.after for a in args):
+            return f"{name}({', '.join(texts)})"
+        lines = []
+        for i, (text, a) in enumerate(zip(texts, args)):
+            line = text + ("," if i < len(texts) - 1 else "")
+            if a.after:
+                line += TRAIL + " ".join(plate_comment(c.text) for c in a.after)
+            lines.append(line)
+        return f"{name}(\n" + "\n".join(lines) + "\n" + CLOSE + ")"
 
     def expr_Member(self, e: A.Member) -> str:
         return f"{self.sub(e.base, POSTFIX_PREC)}.{e.name}"

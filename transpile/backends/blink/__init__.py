@@ -11,7 +11,7 @@ init(), the helpers the port uses, the plate's functions, process().
 from __future__ import annotations
 
 from ... import ast as A
-from ...encode import cpp_string, line_comment
+from ...encode import cpp_string, line_comment, plate_comment
 from ...errors import FormaError
 from ...passes import base, builtins, prototypes, rename, split_decls, steps, swizzle
 from ...plate import Plate
@@ -209,7 +209,11 @@ def locals_(w, plate, prep, decls):
                                  line_comment("GLSL leaves it undefined; here it starts at 0"))
             elif isinstance(x.init, A.Call) and x.init.array_ctor is not None:
                 for i, a in enumerate(x.init.args):  # C++ has no array constructor
-                    w.emit(f"{x.name}[{i}] = {w.expr(a)};")
+                    line = f"{x.name}[{i}] = {w.expr(a)};"
+                    if a.after:  # the plate's comment beside its value
+                        w.emit_commented(line, " ".join(plate_comment(c.text) for c in a.after))
+                    else:
+                        w.emit(line)
             else:
                 w.emit_wrapped(w.with_trailing(f"{x.name} = {w.expr(x.init)};", d))
     for f in prep.features:

@@ -192,8 +192,7 @@ class WGSLWriter(PortWriter):
 
     def expr_Call(self, e: A.Call) -> str:
         if e.array_ctor is not None:
-            args = ", ".join(self.sub(a, 0) for a in e.args)
-            return f"{wgsl_type(e.ty)}({args})"
+            return self.call_text(wgsl_type(e.ty), [self.sub(a, 0) for a in e.args], e.args)
         args = []
         quals = e.fn.param_quals if isinstance(e.fn, FunctionInfo) else ["in"] * len(e.args)
         for a, q in zip(e.args, quals):
@@ -204,7 +203,7 @@ class WGSLWriter(PortWriter):
             else:
                 args.append("&" + self.sub(a, UNARY_PREC))
         name = wgsl_type(e.ty) if e.fn == "ctor" and e.ty.basic else e.name
-        return f"{name}({', '.join(args)})"
+        return self.call_text(name, args, e.args)
 
     def expr_Member(self, e: A.Member) -> str:
         name = e.name
