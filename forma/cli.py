@@ -151,9 +151,10 @@ def cmd_port(args) -> int:
             if args.explain:
                 from transpile.explain import explain
                 print("\n".join(explain(plate, t.name, options)))
-    for path in write_set(out):  # all or nothing: every port to a temporary, then renamed
+    written = write_set(out)  # all or nothing: every port to a temporary, then renamed
+    for path in written:
         print(f"wrote {path}")
-    print(f"{len(out)} ports up to date")
+    print(f"{len(out)} ports: {len(written)} written, {len(out) - len(written)} already as emitted")
     return 0
 
 
@@ -473,7 +474,8 @@ def cmd_import(args) -> int:
     out = Path(args.out) if args.out else SHADERS / f"{name}.glsl"
     check_file_name(out)
     if out.exists() and not args.force:
-        raise FormaError(f"{out} exists: give --name ANOTHER, or --force to replace it")
+        other = "another -o" if args.out else "--name ANOTHER"
+        raise FormaError(f"{out} exists: give {other}, or --force to replace it")
     given = {"author": args.author, "licence": args.licence, "source": args.source,
              "title": args.title, "number": args.plate or next_plate_number(out.parent, out)}
     imported = {"shadertoy": shadertoy, "isf": isf}[args.kind].import_shader(src, name, given)
@@ -542,8 +544,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--bench", default="bench-out", metavar="DIR",
                    help="--report: where forma bench left PLATE.png (default bench-out)")
     p.add_argument("--json", action="store_true", help="rows as JSON on stdout")
-    p.add_argument("--out", default="check-out", help="where failing renders leave images")
-    p.add_argument("--ports", type=Path, default=ports, help=argparse.SUPPRESS)
+    p.add_argument("--out", default="check-out", help="where failing renders leave their "
+                   "images (the ports checked are --ports)")
+    p.add_argument("--ports", type=Path, default=ports, metavar="DIR",
+                   help="the ports to check (default: the committed ports/; where forma port "
+                        "--out DIR wrote them)")
     add_port_options(p)
     p.set_defaults(fn=cmd_check)
 

@@ -112,9 +112,12 @@ class Checker:
             return False
         diff = None if self.options.specialised else golden_diff(target, plate, emitted, self.ports)
         if diff is not None:
+            path = target.path(plate, self.ports)
+            fix = f"forma port {plate.path}" + (
+                "" if self.ports.resolve() == PORTS.resolve() else f" --out {self.ports}")
+            what = "is not what forma emits now" if path.exists() else "is missing"
             self.add(Row(plate.name, target.name, "golden", {}, {}, "FAIL",
-                         f"{target.path(plate, self.ports)} is not what forma emits now "
-                         f"(run 'forma port'):\n{diff}"))
+                         f"{path} {what} (run '{fix}')" + (f":\n{diff}" if path.exists() else "")))
             return False
         try:
             target.validate(emitted, str(target.path(plate, self.ports)), plate)

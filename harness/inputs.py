@@ -85,6 +85,11 @@ def parse(pairs: list[str]) -> dict:
         index, sep, what = pair.partition("=")
         if not sep or not index.strip().isdigit() or not what:
             raise FormaError(f"--input takes INDEX=FILE (or INDEX={'|'.join(GENERATED)}), not {pair!r}")
+        if int(index) in out:
+            raise FormaError(f"--input gives image input {int(index)} twice")
+        if what not in GENERATED and not Path(what).exists():
+            raise FormaError(f"--input {pair}: no such image file (the generated ones are "
+                             f"{', '.join(GENERATED)})")
         out[int(index)] = GENERATED[what]() if what in GENERATED else from_file(Path(what))
     return out
 

@@ -167,3 +167,24 @@ def test_a_kernel_given_the_wrong_number_of_inputs_says_so(tmp_path):
     with pytest.raises(FormaError) as e:
         blink._run(binary, (8, 8), {}, [inputs.ramp((4, 4))])
     assert "reads 2 inputs, given 1" in e.value.headline()
+
+
+@pytest.mark.parametrize("pairs, message", [
+    (["0=ramp", "0=noise"], "--input gives image input 0 twice"),
+    (["0=/nonexistent.png"], "no such image file (the generated ones are ramp, checker"),
+    (["zero=ramp"], "--input takes INDEX=FILE"),
+])
+def test_input_arguments_are_checked(pairs, message):
+    with pytest.raises(FormaError) as e:
+        inputs.parse(pairs)
+    assert message in e.value.headline()
+
+
+def test_a_missing_port_is_said_missing_with_the_command_that_makes_it(tmp_path):
+    from harness.check import Checker
+    plate = load_plate(ROOT / "tests" / "plates" / "image_warp.glsl")
+    checker = Checker(tmp_path, ports=tmp_path / "none", quiet=True)
+    checker.plate(plate, [TARGETS["td"]])
+    note = checker.report.rows[0].note
+    assert note == (f"{tmp_path / 'none' / 'image_warp.td.glsl'} is missing (run 'forma port "
+                    f"{plate.path} --out {tmp_path / 'none'}')")

@@ -280,3 +280,13 @@ def test_an_isf_file_without_its_header_or_main_is_refused(tmp_path, capsys):
         src.write_text(text)
         status, _, err = run(["import", "isf", str(src), "-o", str(tmp_path / "x.glsl")], capsys)
         assert status == 2 and message in err, err
+
+
+def test_a_licence_in_the_shaders_own_comments_is_pointed_at_not_assumed(tmp_path, capsys):
+    src = ROOT / "tests" / "imported" / "originals" / "iq_palettes.glsl"
+    out = tmp_path / "pal.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 0
+    note = next(line for line in err.splitlines() if "no licence given" in line)
+    assert f"{src}:1" in note and "The MIT License" in note
+    assert load_plate(out).header["LICENCE"] == "not given at import"

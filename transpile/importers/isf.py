@@ -24,7 +24,7 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
-from .mapping import Mapper, annotate
+from .mapping import Mapper, annotate, licence_hint
 from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, expression
 
 BUILTINS = """uniform vec2 RENDERSIZE;
@@ -276,7 +276,8 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
                     intro=[f"The shader as imported from ISF (forma import isf {path.name}); its "
                            "inputs and ISF's built-ins mapped to the plate's own, as the comment at "
                            "each declaration says."],
-                    notes=missing(head, given), precisions=["precision highp int;"])
+                    notes=missing(head, given, licence_hint(unit, file)),
+                    precisions=["precision highp int;"])
 
 
 def header(head: dict, given: dict, name: str, path: Path) -> dict:
@@ -293,13 +294,13 @@ def header(head: dict, given: dict, name: str, path: Path) -> dict:
             "CHECK": {"DRAWS": 3, "SEED": given["number"], "TIMES": [0, 1.5]}}
 
 
-def missing(head: dict, given: dict) -> list:
+def missing(head: dict, given: dict, hint: str | None = None) -> list:
     out = []
     if not (given.get("author") or head.get("CREDIT")):
         out.append(("CREDIT", "no author given (--author), and the ISF header has no CREDIT"))
     if not given.get("licence"):
-        out.append(("LICENCE", "no licence given (--licence): a shader without one may not be "
-                    "redistributed; ask its author"))
+        out.append(("LICENCE", "no licence given (--licence): " + (hint or "a shader without one "
+                    "may not be redistributed; ask its author")))
     if not given.get("source"):
         out.append(("SOURCE", "no source address given (--source)"))
     return out

@@ -60,6 +60,22 @@ class Mapper(Rewriter):
         return self.changed
 
 
+LICENCE_WORDS = ("license", "licence", "public domain", "cc0", "creative commons", "unlicense")
+
+
+def licence_hint(unit: A.Unit, file: str) -> str | None:
+    """Where the shader's own comments name a licence, for the note when none was
+    given: it is read, never taken as given (it may cover a borrowed snippet only)."""
+    comments = [c for d in unit.decls for n in d.walk() for c in getattr(n, "comments", [])]
+    for c in comments + list(unit.end_comments):
+        for i, line in enumerate(c.text.split("\n")):
+            if any(w in line.lower() for w in LICENCE_WORDS):
+                from ..encode import comment_text
+                return (f"its own comments name one at {file}:{c.pos.line + i} "
+                        f"({comment_text(line.strip()[:60])!r}): if it covers the shader, give it")
+    return None
+
+
 def used_inputs(decls: list, table: dict) -> set:
     """The host inputs the shader reads, as the checker resolved them."""
     return {n.sym.name for d in decls for n in d.walk()

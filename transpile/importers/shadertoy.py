@@ -21,7 +21,7 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
-from .mapping import Mapper, annotate, used_inputs
+from .mapping import Mapper, annotate, licence_hint, used_inputs
 from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam
 
 # Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
@@ -179,7 +179,7 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
                     intro=[f"The shader as imported from Shadertoy (forma import shadertoy "
                            f"{path.name}); Shadertoy's inputs mapped to the plate's own, as the "
                            "comment at each declaration says."],
-                    entry=ENTRY, notes=missing(given, info),
+                    entry=ENTRY, notes=missing(given, info, licence_hint(unit, file)),
                     # Shadertoy's own prefix to every shader declares highp ints
                     precisions=["precision highp int;"])
 
@@ -230,13 +230,13 @@ def header(info: dict, given: dict, name: str, path: Path) -> dict:
     return h
 
 
-def missing(given: dict, info: dict) -> list:
+def missing(given: dict, info: dict, hint: str | None = None) -> list:
     out = []
     if not (given.get("author") or info.get("username")):
         out.append(("CREDIT", "no author given (--author): the plate says 'not given at import'"))
     if not given.get("licence"):
-        out.append(("LICENCE", "no licence given (--licence): a shader without one may not be "
-                    "redistributed; ask its author"))
+        out.append(("LICENCE", "no licence given (--licence): " + (hint or "a shader without one "
+                    "may not be redistributed; ask its author")))
     if not (given.get("source") or info.get("id")):
         out.append(("SOURCE", "no source address given (--source)"))
     return out
