@@ -77,7 +77,6 @@ class Page:
             raise FormaError(f"unknown --angle '{angle}' ({', '.join(ANGLES)})")
         from playwright.sync_api import Error
         self.angle = angle
-        self.errors: list[str] = []
         try:
             # --no-sandbox: chromium's sandbox refuses to start as root, as CI runs;
             # /dev/shm is small in containers, so shared memory goes to /tmp
@@ -86,8 +85,6 @@ class Page:
         except Error as e:
             raise FormaError(f"chromium did not start: {' '.join(str(e).split())[:200]}")
         self.page = self.browser.new_page()
-        self.page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
-        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
         self.page.set_content("<!doctype html><title>forma page</title><body></body>")
         self.page.add_script_tag(content=SCRIPT.read_text(encoding="utf-8"))
         got = self.page.evaluate("formaInfo()")

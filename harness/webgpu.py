@@ -91,12 +91,12 @@ class WebGPU:
             data = np.ascontiguousarray(img[::-1], dtype=np.float16)
             self.device.queue.write_texture({"texture": tex}, data.tobytes(),
                                             {"bytes_per_row": w * 8, "rows_per_image": h}, (w, h, 1))
-            mode = "repeat" if wrap == "repeat" else "clamp-to-edge"
-            smp = self.device.create_sampler(mag_filter="linear", min_filter="linear",
-                                             mipmap_filter="nearest", address_mode_u=mode,
-                                             address_mode_v=mode)
             out.append({"binding": tb, "resource": tex.create_view()})
             if sb is not None:  # a texture only fetched from has no sampler
+                mode = "repeat" if wrap == "repeat" else "clamp-to-edge"
+                smp = self.device.create_sampler(mag_filter="linear", min_filter="linear",
+                                                 mipmap_filter="nearest", address_mode_u=mode,
+                                                 address_mode_v=mode)
                 out.append({"binding": sb, "resource": smp})
         return out
 

@@ -25,7 +25,8 @@ from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
 from .mapping import Mapper, annotate, licence_hint
-from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, expression
+from .plate_text import (KIT_NAMES, Imported, ImportedImage, ImportedParam, expression, header,
+                         missing)
 
 BUILTINS = """uniform vec2 RENDERSIZE;
 uniform float TIME;
@@ -65,17 +66,17 @@ REFUSED_TYPES = {"event": "an event input (a trigger: a plate is a still)",
                  "audio": "an audio input", "audioFFT": "an audio input"}
 
 
-def split(text: str, file: str) -> tuple[dict, str, Pos]:
-    """The ISF JSON header, the GLSL after it, and where the GLSL starts."""
+def split(text: str, file: str) -> dict:
+    """The ISF JSON header (the file is parsed whole; its header comment is dropped)."""
     from ..metadata import parse_json
     start = text.find("/*")
     end = text.find("*/", start + 2)
     if start < 0 or end < 0 or not text[start + 2:].lstrip().startswith("{"):
         raise FormaError("not an ISF shader: no /*{ ... }*/ JSON header", file, Pos(1, 1), text)
-    head = parse_json(text[start + 2:end] , file)
+    head = parse_json(text[start + 2:end], file)
     if not isinstance(head, dict):
         raise FormaError("the ISF header is not a JSON object", file, Pos(1, 1), text)
-    return head, text[end + 2:], Pos(text[:end + 2].count("\n") + 1, 0)
+    return head
 
 
 def refuse_header(head: dict, file: str) -> None:
@@ -251,7 +252,7 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
     from ..plate import read_source
     file = str(path)
     text = read_source(path)
-    head, code, _ = split(text, file)
+    head = split(text, file)
     refuse_header(head, file)
     inputs = head.get("INPUTS", [])
     params, images, table = params_of(inputs)
@@ -271,36 +272,11 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
     renamed = rename.run(unit.decls, reserved, Namer(prelude + unit.decls))
     annotate(unit.decls, Mapper(table, {"RENDERSIZE": {"x": "u_res.x", "y": "u_res.y"}}).map(unit.decls),
              renamed)
-    return Imported(name=name, header=header(head, given, name, path), params=params,
+    said = {"title": name, "credit": head.get("CREDIT"), "description": head.get("DESCRIPTION")}
+    return Imported(name=name, header=header("ISF", given, said, path, draws=3), params=params,
                     images=images, decls=unit.decls, entry=ENTRY,
                     intro=[f"The shader as imported from ISF (forma import isf {path.name}); its "
                            "inputs and ISF's built-ins mapped to the plate's own, as the comment at "
                            "each declaration says."],
-                    notes=missing(head, given, licence_hint(unit, file)),
+                    notes=missing(given, said, licence_hint(unit, file)),
                     precisions=["precision highp int;"])
-
-
-def header(head: dict, given: dict, name: str, path: Path) -> dict:
-    desc = head.get("DESCRIPTION") or ""
-    return {"FORMA": 1, "PLATE": given["number"], "TITLE": given.get("title") or name,
-            "ORDER": "IMPORTED / ISF",
-            "CREDIT": given.get("author") or head.get("CREDIT") or "not given at import",
-            "SOURCE": given.get("source") or f"{path.name}, as given to forma import",
-            "LICENCE": given.get("licence") or "not given at import",
-            "STANDING": "Imported from ISF by forma import: the shader as written, its inputs "
-                        "and ISF's built-ins mapped to the plate's own.",
-            "FORMULA": [line for line in desc.split("\n")[:1] if line.strip()] or ["ISF shader"],
-            "PALETTE": "GEOMETRY", "PHASE": 0.5,
-            "CHECK": {"DRAWS": 3, "SEED": given["number"], "TIMES": [0, 1.5]}}
-
-
-def missing(head: dict, given: dict, hint: str | None = None) -> list:
-    out = []
-    if not (given.get("author") or head.get("CREDIT")):
-        out.append(("CREDIT", "no author given (--author), and the ISF header has no CREDIT"))
-    if not given.get("licence"):
-        out.append(("LICENCE", "no licence given (--licence): " + (hint or "a shader without one "
-                    "may not be redistributed; ask its author")))
-    if not given.get("source"):
-        out.append(("SOURCE", "no source address given (--source)"))
-    return out

@@ -5,7 +5,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import ast as A
-from ..encode import comment_text, fmt_num, header_json
+from ..encode import comment_text, header_json
 from ..errors import FormaError, Pos
 from ..parser import parse
 from ..writer import write
@@ -45,16 +45,11 @@ class Imported:
     precisions: list = field(default_factory=list)  # the host's own precision statements
 
 
-def param_line(p: ImportedParam) -> str:
+def uniform_line(kind: str, name: str, meta: dict) -> str:
+    """A param's or image's uniform with its metadata as its trailing comment."""
     import json
-    meta = json.dumps(p.meta, ensure_ascii=False, separators=(", ", ": "))
-    return f"uniform {p.type} {p.name};  // {comment_text(meta)}"
-
-
-def image_line(im: ImportedImage) -> str:
-    import json
-    meta = json.dumps(im.meta, ensure_ascii=False, separators=(", ", ": "))
-    return f"uniform sampler2D {im.name};  // {comment_text(meta)}"
+    text = json.dumps(meta, ensure_ascii=False, separators=(", ", ": "))
+    return f"uniform {kind} {name};  // {comment_text(text)}"
 
 
 def plate_text(imp: Imported) -> str:
@@ -67,12 +62,12 @@ def plate_text(imp: Imported) -> str:
     if imp.images:
         lines.append("// The plate's image inputs (forma import), the host's inputs in this order.")
         for im in imp.images:
-            lines += [f"// {comment_text(im.why)}", image_line(im)]
+            lines += [f"// {comment_text(im.why)}", uniform_line("sampler2D", im.name, im.meta)]
         lines.append("")
     if imp.params:
         lines.append("// The plate's params (forma import): each is one of the host's inputs.")
         for p in imp.params:
-            lines += [f"// {comment_text(p.why)}", param_line(p)]
+            lines += [f"// {comment_text(p.why)}", uniform_line(p.type, p.name, p.meta)]
         lines.append("")
     lines += [f"// {comment_text(line)}" if line else "//" for line in imp.intro]
     lines.append(write(A.Unit(imp.decls)).rstrip("\n"))
@@ -110,5 +105,35 @@ def expression(text: str) -> A.Expr:
     return fn.body.stmts[0].value
 
 
-def number(v: float) -> str:
-    return fmt_num(v)
+NOT_GIVEN = "not given at import"
+
+
+def header(host: str, given: dict, found: dict, path: Path, draws: int) -> dict:
+    """The plate's header: what the user gave, else what the host's file says (`found`:
+    title, credit, source, description), else a value that says it was not given."""
+    desc = found.get("description") or ""
+    return {"FORMA": 1, "PLATE": given["number"],
+            "TITLE": given.get("title") or found.get("title"),
+            "ORDER": f"IMPORTED / {host.upper()}",
+            "CREDIT": given.get("author") or found.get("credit") or NOT_GIVEN,
+            "SOURCE": given.get("source") or found.get("source") or f"{path.name}, as given to forma import",
+            "LICENCE": given.get("licence") or NOT_GIVEN,
+            "STANDING": f"Imported from {host} by forma import: the shader as written, its "
+                        "inputs mapped to the plate's own.",
+            "FORMULA": [line for line in desc.split("\n")[:1] if line.strip()] or [f"{host} shader"],
+            "PALETTE": "GEOMETRY", "PHASE": 0.5,
+            # a tuple at each time; a shader with params also draws them about
+            "CHECK": {"DRAWS": draws, "SEED": given["number"], "TIMES": [0, 1.5]}}
+
+
+def missing(given: dict, found: dict, hint: str | None = None) -> list:
+    """(header key, note) for each of credit, licence and source that nobody gave."""
+    out = []
+    if not (given.get("author") or found.get("credit")):
+        out.append(("CREDIT", f"no author given (--author): the plate says '{NOT_GIVEN}'"))
+    if not given.get("licence"):
+        out.append(("LICENCE", "no licence given (--licence): " + (hint or "a shader without one "
+                    "may not be redistributed; ask its author")))
+    if not (given.get("source") or found.get("source")):
+        out.append(("SOURCE", "no source address given (--source)"))
+    return out

@@ -22,7 +22,7 @@ from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
 from .mapping import Mapper, annotate, licence_hint, used_inputs
-from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam
+from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, header, missing
 
 # Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
 # type-checks as Shadertoy compiles it; each maps to the plate's own.
@@ -172,14 +172,15 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
         reserved.add("fragColor")  # the kit's main() declares its output so, after all else
     renamed = rename.run(unit.decls, reserved, Namer(prelude + unit.decls))
     annotate(unit.decls, mapped(unit.decls), renamed)
-    given = dict(given, used=used)
-    return Imported(name=name, header=header(info, given, name, path),
+    said = found(info, name)
+    return Imported(name=name, header=header("Shadertoy", given, said, path,
+                                             draws=3 if "iMouse" in used else 1),
                     params=MOUSE if "iMouse" in used else [], decls=unit.decls,
                     images=channels(unit, info.get("channels", {})),
                     intro=[f"The shader as imported from Shadertoy (forma import shadertoy "
                            f"{path.name}); Shadertoy's inputs mapped to the plate's own, as the "
                            "comment at each declaration says."],
-                    entry=ENTRY, notes=missing(given, info, licence_hint(unit, file)),
+                    entry=ENTRY, notes=missing(given, said, licence_hint(unit, file)),
                     # Shadertoy's own prefix to every shader declares highp ints
                     precisions=["precision highp int;"])
 
@@ -209,34 +210,8 @@ def channels(unit: A.Unit, bound: dict) -> list:
     return out
 
 
-def header(info: dict, given: dict, name: str, path: Path) -> dict:
-    """The plate's header: what the user gave, else what the export says."""
-    author = given.get("author") or info.get("username")
-    source = given.get("source") or (f"https://www.shadertoy.com/view/{info['id']}"
-                                     if info.get("id") else None)
-    h = {"FORMA": 1, "PLATE": given["number"], "TITLE": given.get("title") or info.get("name") or name,
-         "ORDER": "IMPORTED / SHADERTOY",
-         "CREDIT": author or "not given at import",
-         "SOURCE": source or f"{path.name}, as given to forma import",
-         "LICENCE": given.get("licence") or "not given at import",
-         "STANDING": "Imported from Shadertoy by forma import: the image pass as written, its "
-                     "inputs mapped to the plate's own.",
-         "FORMULA": [line for line in (info.get("description") or "").split("\n")[:1] if line.strip()]
-         or ["Shadertoy image shader"],
-         "PALETTE": "GEOMETRY", "PHASE": 0.5,
-         # a tuple at each time; a shader with the pointer also draws it about
-         "CHECK": {"DRAWS": 3 if "iMouse" in given.get("used", ()) else 1,
-                   "SEED": given["number"], "TIMES": [0, 1.5]}}
-    return h
-
-
-def missing(given: dict, info: dict, hint: str | None = None) -> list:
-    out = []
-    if not (given.get("author") or info.get("username")):
-        out.append(("CREDIT", "no author given (--author): the plate says 'not given at import'"))
-    if not given.get("licence"):
-        out.append(("LICENCE", "no licence given (--licence): " + (hint or "a shader without one "
-                    "may not be redistributed; ask its author")))
-    if not (given.get("source") or info.get("id")):
-        out.append(("SOURCE", "no source address given (--source)"))
-    return out
+def found(info: dict, name: str) -> dict:
+    """What the export says of the shader, in the header's terms."""
+    return {"title": info.get("name") or name, "credit": info.get("username"),
+            "source": f"https://www.shadertoy.com/view/{info['id']}" if info.get("id") else None,
+            "description": info.get("description")}

@@ -9,9 +9,9 @@ precision highp int;
   "CREDIT": "Martijn Steinrucken (The Art of Code / BigWings)",
   "SOURCE": "https://www.shadertoy.com/view/WtGXDD",
   "LICENCE": "MIT (as the source says)",
-  "STANDING": "Imported from Shadertoy by forma import: the image pass as written, its inputs mapped to the plate's own.",
+  "STANDING": "Imported from Shadertoy by forma import: the shader as written, its inputs mapped to the plate's own.",
   "FORMULA": [
-    "Shadertoy image shader"
+    "Shadertoy shader"
   ],
   "PALETTE": "GEOMETRY",
   "PHASE": 0.5,

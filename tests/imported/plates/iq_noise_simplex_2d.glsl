@@ -9,9 +9,9 @@ precision highp int;
   "CREDIT": "Inigo Quilez",
   "SOURCE": "https://www.shadertoy.com/view/Msf3WH",
   "LICENCE": "MIT (The MIT License, Copyright © 2013 Inigo Quilez, kept in the source)",
-  "STANDING": "Imported from Shadertoy by forma import: the image pass as written, its inputs mapped to the plate's own.",
+  "STANDING": "Imported from Shadertoy by forma import: the shader as written, its inputs mapped to the plate's own.",
   "FORMULA": [
-    "Shadertoy image shader"
+    "Shadertoy shader"
   ],
   "PALETTE": "GEOMETRY",
   "PHASE": 0.5,

@@ -9,7 +9,7 @@ precision highp int;
   "CREDIT": "VIDVOX",
   "SOURCE": "https://github.com/Vidvox/ISF-Files (ISF/Spiral.fs, commit 3d3999629d98283f0fc1cd0ea5d6bafb51ef3d1f)",
   "LICENCE": "MIT (the ISF-Files repository's LICENSE, kept beside the originals as LICENSE-ISF-Files)",
-  "STANDING": "Imported from ISF by forma import: the shader as written, its inputs and ISF's built-ins mapped to the plate's own.",
+  "STANDING": "Imported from ISF by forma import: the shader as written, its inputs mapped to the plate's own.",
   "FORMULA": [
     "ISF shader"
   ],

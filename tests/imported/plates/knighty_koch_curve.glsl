@@ -9,9 +9,9 @@ precision highp int;
   "CREDIT": "knighty",
   "SOURCE": "https://www.shadertoy.com/view/XdcGzH",
   "LICENCE": "public domain (as the source says)",
-  "STANDING": "Imported from Shadertoy by forma import: the image pass as written, its inputs mapped to the plate's own.",
+  "STANDING": "Imported from Shadertoy by forma import: the shader as written, its inputs mapped to the plate's own.",
   "FORMULA": [
-    "Shadertoy image shader"
+    "Shadertoy shader"
   ],
   "PALETTE": "GEOMETRY",
   "PHASE": 0.5,

@@ -10,9 +10,9 @@ precision highp sampler2D;
   "CREDIT": "Reinder Nijhoff",
   "SOURCE": "https://www.shadertoy.com/view/Wd3XDr",
   "LICENCE": "MIT (The MIT License, kept in the source)",
-  "STANDING": "Imported from Shadertoy by forma import: the image pass as written, its inputs mapped to the plate's own.",
+  "STANDING": "Imported from Shadertoy by forma import: the shader as written, its inputs mapped to the plate's own.",
   "FORMULA": [
-    "Shadertoy image shader"
+    "Shadertoy shader"
   ],
   "PALETTE": "GEOMETRY",
   "PHASE": 0.5,
