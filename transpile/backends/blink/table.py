@@ -88,6 +88,8 @@ BITCASTS = {"floatBitsToInt", "floatBitsToUint", "intBitsToFloat", "uintBitsToFl
 # GLSL's packing (ES 3.00 8.4), in int arithmetic on the 32 bits (a uint travels as int)
 PACKING = {"packUnorm2x16", "packSnorm2x16", "packHalf2x16", "unpackUnorm2x16",
            "unpackSnorm2x16", "unpackHalf2x16"}
+# the builtins that take a uint as its 32 bits, which the int carrying it holds as they are
+READS_BITS = {"uintBitsToFloat", "unpackUnorm2x16", "unpackSnorm2x16", "unpackHalf2x16"}
 
 # The forma_ helpers, written as templates so an expression argument deduces its own
 # type. Each: (text, helpers it calls). Emitted only when the port uses them.

@@ -20,6 +20,7 @@ from .... import ast as A
 from ....typecheck import int_literal_value
 from ....types import BOOL, FLOAT, Type
 from ....passes.base import Rewriter, copy_expr, is_simple, refuse
+from ..table import READS_BITS
 
 HELPER = {">>": "forma_shr", "/": "forma_udiv", "%": "forma_umod"}
 ORDER = {"<": (False, False), ">": (True, False), "<=": (True, True), ">=": (False, True)}
@@ -67,8 +68,7 @@ class Uint(Rewriter):
             if e.ty == Type("uint") and a.ty == FLOAT:
                 return helper("forma_f2u", [a], e.ty, e.pos)
         if isinstance(e, A.Call) and e.fn == "builtin" and any(is_uint(a.ty) for a in e.args):
-            if e.name in ("uintBitsToFloat", "unpackUnorm2x16", "unpackSnorm2x16",
-                          "unpackHalf2x16"):  # they read the 32 bits, which the int carries
+            if e.name in READS_BITS:  # they read the 32 bits, which the int carries
                 return e
             if e.name in UNSIGNED and all(a.ty.is_scalar for a in e.args):
                 return helper(UNSIGNED[e.name], e.args, e.ty, e.pos)
