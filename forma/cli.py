@@ -465,6 +465,26 @@ def read_header_json(path: Path) -> dict:
     return value
 
 
+def cmd_cache(args) -> int:
+    """Where the cache is, what it holds per folder, and its bound (FORMA_CACHE_MAX)."""
+    from transpile import files
+    if args.clear:
+        freed = files.cache_trim(0)
+        print(f"cleared {files.cache_dir()}: {freed / 2**20:.1f} MiB freed")
+        return 0
+    per: dict = {}
+    for _, size, path in files.cache_entries():
+        n, b = per.get(path.parent.name, (0, 0))
+        per[path.parent.name] = (n + 1, b + size)
+    total = sum(b for _, b in per.values())
+    print(f"{files.cache_dir()}: {total / 2**20:.1f} MiB of {files.cache_max() / 2**20:.0f} MiB "
+          "(FORMA_CACHE_MAX; least recently used entries go first)")
+    for name in files.CACHE_FOLDERS:
+        n, b = per.get(name, (0, 0))
+        print(f"  {name:8} {n:6} entries {b / 2**20:9.1f} MiB")
+    return 0
+
+
 def cmd_import(args) -> int:
     """A Shadertoy or ISF shader as shaders/NAME.glsl, loaded back as any plate is."""
     from transpile.importers import isf, plate_text, shadertoy
@@ -602,6 +622,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("kit", help="restamp shaders/kit/ into every plate")
     p.add_argument("plates", nargs="*")
     p.set_defaults(fn=cmd_kit)
+
+    p = sub.add_parser("cache", help="the cache's folder, size and bound; --clear empties it")
+    p.add_argument("--clear", action="store_true", help="remove every entry")
+    p.set_defaults(fn=cmd_cache)
     return ap
 
 

@@ -63,7 +63,7 @@ def compile_kernel(kernel_text: str, kernel_name: str, file: str, double: bool =
                                     (HERE / "blink.h").read_text(), (HERE / "runner.h").read_text(),
                                     _compiler_version(cmd[0])]).encode()).hexdigest()
     binary = cache.cache_dir() / "blink" / key[:24]
-    if binary.exists():
+    if cache.cache_hit(binary):
         return binary
     cache.COUNT["compiles"] += 1
     cache.cache_folder("blink")

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from transpile.files import cache_dir, cache_folder, write_atomic
+from transpile.files import cache_dir, cache_folder, cache_hit, write_atomic
 
 HERE = Path(__file__).resolve().parent
 COUNT = {"renders": 0, "compiles": 0}
@@ -42,7 +42,7 @@ def image(parts: list, compute) -> np.ndarray:
         COUNT["renders"] += 1
         return compute()
     path = cache_dir() / "renders" / f"{key(*parts)[:32]}.npy"
-    if path.exists():
+    if cache_hit(path):
         return np.load(path)
     img = compute()
     COUNT["renders"] += 1

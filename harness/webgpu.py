@@ -172,7 +172,7 @@ def validate(text: str, file: str) -> None:
     """naga's front end and validator on the port, as a located error."""
     key = cache.key("naga", text)
     marker = cache.cache_dir() / "naga" / key[:32]
-    if marker.exists():
+    if cache.cache_hit(marker):
         return
     context().module(text, file)
     cache.cache_folder("naga")

@@ -60,3 +60,33 @@ def test_a_transpiler_change_that_keeps_the_text_renders_nothing(tmp_path, monke
     write_ports(plate, ports)
     check([plate], ports, tmp_path)
     assert check([plate], ports, tmp_path)["renders"] == 0
+
+
+def test_the_cache_keeps_to_its_bound_least_recently_used_first(tmp_path, monkeypatch):
+    """Entries past FORMA_CACHE_MAX go, the least recently used first: a hit keeps its
+    entry, and `forma cache` says the size and the bound, and --clear empties it."""
+    import numpy as np
+    from forma.cli import main
+    from transpile import files
+    monkeypatch.setenv("FORMA_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv("FORMA_CACHE_MAX", "200K")
+    img = np.zeros((16, 16, 4), np.float32)            # 4 KiB and a header an entry
+    kept = ["first"]
+    cache.image(kept, lambda: img)
+    for i in range(120):                                # ~500 KiB written in all
+        cache.image([i], lambda: img + i)
+        assert cache.image(kept, lambda: img - 1)[0, 0, 0] == 0  # a hit, never recomputed
+        size = sum(s for _, s, _ in files.cache_entries())
+        assert size <= 200 * 1024 + files.TRIM_EVERY * img.nbytes * 1.1
+    assert cache.image([0], lambda: img - 1)[0, 0, 0] == -1      # the oldest went
+    assert main(["cache"]) == 0
+    assert main(["cache", "--clear"]) == 0 and files.cache_entries() == []
+
+
+def test_a_cache_bound_that_is_not_a_size_is_one_line(monkeypatch):
+    import pytest
+    from transpile import files
+    from transpile.errors import FormaError
+    monkeypatch.setenv("FORMA_CACHE_MAX", "lots")
+    with pytest.raises(FormaError, match="FORMA_CACHE_MAX takes a size"):
+        files.cache_max()

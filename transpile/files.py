@@ -168,7 +168,8 @@ def cache_dir() -> Path:
 
 
 def cache_folder(sub: str) -> Path:
-    """A folder of the cache to write into, or one line saying it cannot be."""
+    """A folder of the cache to write into, or one line saying it cannot be. Each call
+    is one entry about to be written; every TRIM_EVERY of them the cache is trimmed."""
     d = cache_dir() / sub
     try:
         d.mkdir(parents=True, exist_ok=True)
@@ -176,4 +177,71 @@ def cache_folder(sub: str) -> Path:
     except OSError as e:
         raise FormaError(f"the cache {cache_dir()} cannot be written ({e.strerror}): set "
                          "FORMA_CACHE to a writable folder, or FORMA_NO_CACHE=1")
+    _WRITES[0] += 1
+    if _WRITES[0] % TRIM_EVERY == 0:
+        cache_trim()
     return d
+
+
+# ---- the cache's bound: least recently used entries go first -----------------------
+# Entries are the files of these folders (renders, kernel binaries, validation markers);
+# a hit touches its file, so a file's mtime is when it was last used. shadertoy-env (the
+# cross-check's own virtual environment) is not an entry: it is never evicted.
+CACHE_FOLDERS = ("renders", "blink", "naga", "glslang")
+DEFAULT_CACHE_MAX = 1 << 30   # 1 GiB: a full test run writes about twice that unbounded
+TRIM_EVERY = 32               # writes between trims; each write is at most a few MB
+_WRITES = [0]
+_UNITS = {"": 1, "K": 1 << 10, "M": 1 << 20, "G": 1 << 30}
+
+
+def cache_max() -> int:
+    """The bound in bytes: FORMA_CACHE_MAX (a number of bytes, or with K, M or G)."""
+    text = os.environ.get("FORMA_CACHE_MAX", "").strip().upper().removesuffix("B")
+    if not text:
+        return DEFAULT_CACHE_MAX
+    unit = text[-1] if text[-1] in _UNITS else ""
+    try:
+        return int(float(text[:len(text) - len(unit)]) * _UNITS[unit])
+    except ValueError:
+        raise FormaError(f"FORMA_CACHE_MAX takes a size such as 500M or 2G, not {text!r}")
+
+
+def cache_hit(path: Path) -> bool:
+    """Whether a cache entry exists; a hit marks it as just used."""
+    try:
+        os.utime(path)
+        return True
+    except OSError:
+        return False
+
+
+def cache_entries() -> list:
+    """(last used, bytes, path) of every entry, oldest first."""
+    out = []
+    for sub in CACHE_FOLDERS:
+        try:
+            with os.scandir(cache_dir() / sub) as it:
+                for e in it:
+                    if e.is_file() and not e.name.startswith(PREFIX):
+                        st = e.stat()
+                        out.append((st.st_mtime, st.st_size, Path(e.path)))
+        except OSError:
+            continue
+    return sorted(out)
+
+
+def cache_trim(limit: int | None = None) -> int:
+    """Evict the least recently used entries until the cache holds at most 90 % of its
+    bound (so a trim is not due again at the next write); the bytes freed."""
+    limit = cache_max() if limit is None else limit
+    entries = cache_entries()
+    total = sum(size for _, size, _ in entries)
+    freed = 0
+    if total <= limit:
+        return 0
+    for _, size, path in entries:
+        if total - freed <= limit * 0.9:
+            break
+        _remove(str(path))
+        freed += size
+    return freed

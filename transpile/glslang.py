@@ -14,7 +14,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from .errors import FormaError, Pos
-from .files import cache_dir, cache_folder
+from .files import cache_dir, cache_folder, cache_hit
 
 # ERROR: 0:12: 'foo' : undeclared identifier
 DIAG = re.compile(r"^(ERROR|WARNING): (?:\d+|\w+):(\d+): (.*)$")
@@ -75,7 +75,7 @@ def check(source: str, file: str, args: list[str], what: str, prelude: str = "")
     """Run glslang; raise the first error located in `file` (and count the rest)."""
     offset = prelude.count("\n")
     marker = _passed_marker(args, prelude + source)
-    if marker.exists() and not os.environ.get("FORMA_NO_CACHE"):
+    if not os.environ.get("FORMA_NO_CACHE") and cache_hit(marker):
         return
     proc = run(["-C", *args], prelude + source)
     if proc.returncode == 0:
