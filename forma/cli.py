@@ -9,7 +9,7 @@ import signal
 import sys
 from pathlib import Path
 
-from transpile.errors import FormaError
+from transpile.errors import FormaError, did_you_mean
 from transpile.files import write_set, write_text
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -25,6 +25,10 @@ def plate_paths(names: list[str]) -> list[Path]:
         p = Path(n)
         if not p.suffix and not p.exists():
             p = SHADERS / f"{n}.glsl"
+            if not p.exists():
+                known = [q.stem for q in SHADERS.glob("*.glsl")]
+                raise FormaError(f"no plate '{n}' in {SHADERS}{did_you_mean(n, known)} "
+                                 "(a plate is a name there or a path to a .glsl file)")
         out.append(p)
     return out
 
@@ -125,7 +129,8 @@ def targets(names: str):
         if n == "all":
             raise FormaError("--target all stands alone (it is every target)")
         if n not in TARGETS:
-            raise FormaError(f"unknown target '{n}' (known: {', '.join(TARGETS)}, all)")
+            raise FormaError(f"unknown target '{n}'{did_you_mean(n, TARGETS)} "
+                             f"(known: {', '.join(TARGETS)}, all)")
     return [TARGETS[n] for n in chosen]
 
 
@@ -169,7 +174,9 @@ def cmd_render(args) -> int:
     values = dict(plate.defaults(), **parse_values(args.set))
     unknown = set(values) - set(plate.defaults())
     if unknown:
-        raise FormaError(f"{plate.name} has no param {', '.join(sorted(unknown))}")
+        first = sorted(unknown)[0]
+        raise FormaError(f"{plate.name} has no param {', '.join(sorted(unknown))}"
+                         f"{did_you_mean(first, plate.defaults())} (forma params {plate.name})")
     check_ranges(plate, parse_values(args.set), "--set")
     size = parse_size(args.size)
     from harness.inputs import for_plate, parse as parse_inputs
@@ -465,6 +472,23 @@ def read_header_json(path: Path) -> dict:
     return value
 
 
+def cmd_params(args) -> int:
+    """Each param with its label, default, range and what each target makes of it."""
+    from harness.targets import TARGETS
+    from transpile.backends.common import Options, param_modes
+    plate = load(plate_paths([args.plate])[0])
+    options = port_options(args)
+    modes = {t.name: param_modes(plate, options, t.backend.default_mode) for t in TARGETS.values()
+             if t.render is not None}  # the files beside a port (.nk, scripts) share its modes
+    print(f"{plate.name}: {len(plate.params)} params"
+          + "".join(f"; {f.key} ({f.name}) a feature, on" for f in plate.features))
+    for p in plate.params:
+        where = ", ".join(f"{t} {m[p.name]}" for t, m in modes.items())
+        print(f"  {p.name}  {p.type.name} {p.default:g} in {p.min:g}..{p.max:g}  ({where})"
+              f"  {p.label}")
+    return 0
+
+
 def cmd_cache(args) -> int:
     """Where the cache is, what it holds per folder, and its bound (FORMA_CACHE_MAX)."""
     from transpile import files
@@ -622,6 +646,11 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("kit", help="restamp shaders/kit/ into every plate")
     p.add_argument("plates", nargs="*")
     p.set_defaults(fn=cmd_kit)
+
+    p = sub.add_parser("params", help="a plate's params: label, default, range, mode per target")
+    p.add_argument("plate")
+    add_port_options(p)
+    p.set_defaults(fn=cmd_params)
 
     p = sub.add_parser("cache", help="the cache's folder, size and bound; --clear empties it")
     p.add_argument("--clear", action="store_true", help="remove every entry")

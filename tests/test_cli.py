@@ -106,3 +106,28 @@ def test_check_json(tmp_path):
     import json
     rows = json.loads(r.stdout)
     assert all(row["verdict"] == "ok" for row in rows) and len(rows) >= 21
+
+
+@pytest.mark.parametrize("args, hint", [
+    (["port", "mandelbul", "--out", "x"], "did you mean 'mandelbulb'?"),
+    (["render", "mandelbulb", "--set", "p_powr=3"], "did you mean 'p_power'?"),
+    (["port", "mandelbulb", "--off", "shadw", "--out", "x"], "did you mean 'shadow'?"),
+    (["port", "mandelbulb", "--target", "tdd", "--out", "x"], "did you mean 'td'?"),
+    (["port", "mandelbulb", "--live", "p_azz", "--out", "x"], "did you mean 'p_az'?"),
+])
+def test_a_name_that_is_nearly_right_gets_a_did_you_mean(args, hint, tmp_path):
+    r = forma(*args, cwd=tmp_path)
+    assert r.returncode == 2 and hint in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "x").exists()
+
+
+def test_params_lists_each_param_with_its_label_range_and_mode_per_target():
+    r = forma("params", "mandelbulb", "--live", "p_az")
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert lines[0].startswith("mandelbulb: 7 params") and "shadow (BULB_SHADOW)" in lines[0]
+    az = next(l for l in lines if l.split()[0] == "p_az")
+    assert "-180..180" in az and "td live" in az and "view azimuth" in az
+    power = next(l for l in lines if l.split()[0] == "p_power")
+    assert "2..12" in power and "td baked" in power and "blink baked" in power
+    assert "td const" in forma("params", "mandelbulb").stdout

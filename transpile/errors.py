@@ -10,6 +10,13 @@ class Pos:
     col: int  # 1-based; 0 when unknown
 
 
+def did_you_mean(name: str, known) -> str:
+    """ (did you mean 'x'?) for a name close to one of `known`, else nothing."""
+    import difflib
+    close = difflib.get_close_matches(name, sorted(known), n=1, cutoff=0.6)
+    return f" (did you mean '{close[0]}'?)" if close else ""
+
+
 class FormaError(Exception):
     """A user-facing error: one line, with the place it points at."""
 

@@ -9,7 +9,7 @@ from typing import Optional
 
 from .. import ast as A
 from ..encode import fmt_float, fmt_num, line_comment  # noqa: F401 (back ends take them from here)
-from ..errors import FormaError
+from ..errors import FormaError, did_you_mean
 from ..passes import specialise
 from ..passes.base import lowered_copy
 from ..passes.reach import Reach, reachable
@@ -52,7 +52,8 @@ def param_modes(plate: Plate, options: Options, default: str) -> dict:
     names = {p.name for p in plate.params}
     for n in list(options.bake) + list(options.live or ()):
         if n not in names:
-            raise FormaError(f"{plate.name} has no param '{n}' (params: {', '.join(sorted(names))})")
+            raise FormaError(f"{plate.name} has no param '{n}'{did_you_mean(n, names)} "
+                             f"(params: {', '.join(sorted(names))})")
     if options.live is not None:
         return {n: "live" if n in options.live else "baked" for n in names}
     return {n: "baked" if n in options.bake else default for n in names}
@@ -64,7 +65,7 @@ def prepare(plate: Plate, options: Options, default_mode: str) -> Prepared:
     keys = {f.key: f for f in plate.features}
     for k in options.off:
         if k not in keys:
-            raise FormaError(f"{plate.name} has no feature '{k}' (features: "
+            raise FormaError(f"{plate.name} has no feature '{k}'{did_you_mean(k, keys)} (features: "
                              f"{', '.join(sorted(keys)) or 'none'})")
     modes = param_modes(plate, options, default_mode)
     baked = {p.name: options.bake.get(p.name, options.values.get(p.name, p.default))
