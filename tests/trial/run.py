@@ -84,6 +84,14 @@ def trial_one(entry: dict, out: Path) -> dict:
     return result
 
 
+def short(result: dict, out: Path) -> dict:
+    """Messages name OUT/ and tests/trial/, not this machine's folders."""
+    def cut(v):
+        return v.replace(str(out), "OUT").replace(str(HERE), "tests/trial") \
+            if isinstance(v, str) else v
+    return {k: cut(v) for k, v in result.items()}
+
+
 def cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
@@ -105,7 +113,7 @@ def main(argv: list[str]) -> int:
     for entry in TRIAL:
         if only and entry["name"] not in only:
             continue
-        results.append(trial_one(entry, out))
+        results.append(short(trial_one(entry, out), out))
         print(f"{entry['name']}: {results[-1].get('check', results[-1]['imported'])}",
               file=sys.stderr, flush=True)
     (out / "results.json").write_text(json.dumps(results, indent=1), encoding="utf-8")
