@@ -126,6 +126,12 @@ BUILTINS: dict[str, list[str]] = {
     "texture": ["vec4(sampler2D,vec2)"], "textureLod": ["vec4(sampler2D,vec2,f)"],
     "texelFetch": ["vec4(sampler2D,ivec2,i)"], "textureSize": ["ivec2(sampler2D,i)"],
 }
+# Builtins that write through an argument, by the argument's index: a call to one is a
+# write of that argument (ES 3.00 has modf; the rest are ES 3.10 and GLSL 4, listed so
+# that a pass that learns them later still counts their writes).
+OUT_PARAMS: dict[str, tuple] = {"modf": (1,), "frexp": (1,), "uaddCarry": (2,),
+                                "usubBorrow": (2,), "umulExtended": (2, 3),
+                                "imulExtended": (2, 3)}
 SAMPLER = "sampler2D"
 TEXTURE_FUNCTIONS = {"texture", "textureLod", "texelFetch", "textureSize"}
 VECTOR_ONLY = {"lessThan", "lessThanEqual", "greaterThan", "greaterThanEqual", "equal",

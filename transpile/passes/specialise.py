@@ -20,76 +20,22 @@ from __future__ import annotations
 import math
 from dataclasses import fields
 
-import numpy as np
-
 from .. import ast as A
 from ..encode import fmt_float
-from ..typecheck import int_literal_value
 from ..types import BOOL, FLOAT, INT, Type
 from .base import note, root_symbol
+from .constant import EXACT_INT, is_float, is_int, value_of, writes  # noqa: F401 (tests take value_of here)
 
 
 def literal(value, ty: Type, pos=None) -> A.Expr:
     if ty == BOOL:
         return A.Literal("bool", "true" if value else "false", ty=BOOL, const=True, pos=pos)
     if ty == INT:
-        return A.Literal("int", str(int(value)), ty=INT, const=True, pos=pos)
-    text = fmt_float(abs(float(value)))
-    lit = A.Literal("float", text, ty=FLOAT, const=True, pos=pos)
-    return A.Paren(A.Unary("-", lit, ty=FLOAT, const=True), ty=FLOAT, const=True, pos=pos) \
+        lit = A.Literal("int", str(abs(int(value))), ty=INT, const=True, pos=pos)
+    else:
+        lit = A.Literal("float", fmt_float(abs(float(value))), ty=FLOAT, const=True, pos=pos)
+    return A.Paren(A.Unary("-", lit, ty=ty, const=True), ty=ty, const=True, pos=pos) \
         if value < 0 else lit
-
-
-# ---- evaluation of constant expressions, in float32 as the GPU computes them -------
-F32 = np.float32
-UNARY = {"floor": np.floor, "ceil": np.ceil, "abs": np.abs, "sqrt": np.sqrt, "fract": lambda x: x - np.floor(x)}
-
-
-def value_of(e: A.Expr, known: dict):
-    """The value of `e` if it is constant given `known` (symbol id -> value), else None."""
-    if isinstance(e, A.Literal):
-        if e.kind == "bool":
-            return e.text == "true"
-        if e.kind == "float":
-            return F32(float(e.text.rstrip("fF")))
-        return None if e.kind == "uint" else int_literal_value(e.text)
-    if isinstance(e, A.Paren):
-        return value_of(e.inner, known)
-    if isinstance(e, A.Ident):
-        return known.get(id(e.sym))
-    if isinstance(e, A.Unary) and e.op in ("-", "!"):
-        v = value_of(e.operand, known)
-        return None if v is None else (not v if e.op == "!" else -v)
-    if isinstance(e, A.Binary):
-        a, b = value_of(e.left, known), value_of(e.right, known)
-        if e.op == "&&" and (a is False or b is False) or e.op == "||" and (a is True or b is True):
-            return e.op == "||"
-        if a is None or b is None:
-            return None
-        return _binary(e.op, a, b)
-    if isinstance(e, A.Call) and e.fn == "builtin" and e.name in UNARY and len(e.args) == 1:
-        v = value_of(e.args[0], known)
-        return None if v is None else F32(UNARY[e.name](F32(v)))
-    if isinstance(e, A.Call) and e.fn == "ctor" and e.ty in (FLOAT, INT) and len(e.args) == 1:
-        v = value_of(e.args[0], known)
-        return None if v is None or isinstance(v, bool) else (F32(v) if e.ty == FLOAT else int(v))
-    return None
-
-
-def _binary(op, a, b):
-    if op in ("&&", "||", "^^"):
-        return {"&&": a and b, "||": a or b, "^^": a != b}[op]
-    if op in ("<", ">", "<=", ">=", "==", "!="):
-        return {"<": a < b, ">": a > b, "<=": a <= b, ">=": a >= b, "==": a == b, "!=": a != b}[op]
-    if op in ("+", "-", "*", "/"):
-        if isinstance(a, (int, np.integer)) and isinstance(b, (int, np.integer)):
-            if op == "/":
-                return None if b == 0 else int(a / b)
-            return {"+": a + b, "-": a - b, "*": a * b}[op]
-        with np.errstate(all="ignore"):
-            return {"+": F32(a) + F32(b), "-": F32(a) - F32(b), "*": F32(a) * F32(b),
-                    "/": F32(a) / F32(b)}[op]
-    return None
 
 
 # ---- the pass ------------------------------------------------------------------------
@@ -100,6 +46,9 @@ class Specialise:
         self.known: dict = {}
 
     def run(self, decls: list) -> list:
+        # only the file-scope declarations are baked: a local or a parameter may be
+        # named like a param or a feature and is another variable
+        self.globals = {id(x) for d in decls if isinstance(d, A.VarDecl) for x in d.declarators}
         for d in decls:
             if isinstance(d, A.FunctionDef) and d.body is not None:
                 self.known = {}
@@ -126,20 +75,12 @@ class Specialise:
                         self.substitute(x)
 
     def _baked(self, e: A.Ident) -> bool:
-        return e.name in self.values and e.sym is not None and e.sym.kind in ("uniform", "const")
+        return (e.name in self.values and e.sym is not None and
+                e.sym.kind in ("uniform", "const") and id(e.sym.decl) in self.globals)
 
     def propagate(self, fn):
         """Locals initialised from constants and never written again are constants."""
-        written = set()
-        for n in fn.walk():
-            if isinstance(n, (A.Assign,)):
-                written.add(id(root_symbol(n.target)))
-            elif isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--"):
-                written.add(id(root_symbol(n.operand)))
-            elif isinstance(n, A.Call) and not isinstance(n.fn, str) and n.fn is not None:
-                for a, q in zip(n.args, n.fn.param_quals):
-                    if q != "in":
-                        written.add(id(root_symbol(a)))
+        written = {id(root_symbol(t)) for t in writes(fn)}
         for n in fn.walk():
             if isinstance(n, A.Declarator) and n.init is not None and n.sym is not None:
                 if id(n.sym) in written:
@@ -199,34 +140,50 @@ class Specialise:
                         setattr(n, f.name, v.then if c else v.other)
 
     def bound(self, loop: A.For):
-        """for (int i = 0; i < N; i++) { if (float(i) >= K) break; ... } with K known."""
-        body = loop.body
-        if not (isinstance(body, A.Block) and body.stmts and isinstance(body.stmts[0], A.If)):
+        """for (...; i < N; ...) { if (float(i) >= K) break; ... } with K known.
+
+        Each pass tests `i < N` and then, with nothing between, `float(i) >= K`, and
+        leaves on either: that is `i < min(N, stop)` for the first int `stop` with
+        float(i) >= K, whatever i starts at, steps by or the body does to it. float(i)
+        is exact up to 2**24 and rounds monotonically past it, so stop is ceil(K) (for
+        >, floor(K) + 1) while |K| and N stay inside that."""
+        found = self.bound_test(loop)
+        if found is None:
             return
-        first = body.stmts[0]
-        c = first.cond
-        if not (isinstance(first.then, A.Break) and first.other is None and
-                isinstance(c, A.Binary) and c.op in (">=", ">") and
-                isinstance(c.left, A.Call) and c.left.name == "float" and
-                isinstance(c.left.args[0], A.Ident) and isinstance(loop.cond, A.Binary) and
-                loop.cond.op == "<" and isinstance(loop.cond.left, A.Ident) and
-                loop.cond.left.name == c.left.args[0].name and
-                isinstance(loop.cond.right, A.Literal) and loop.cond.right.kind == "int"):
-            return
-        k = value_of(c.right, self.known)
-        if k is None or isinstance(k, bool) or not np.isfinite(k):
-            return
-        # float(i) >= K from i = ceil(K); float(i) > K from i = floor(K) + 1
-        stop = math.ceil(float(k)) if c.op == ">=" else math.floor(float(k)) + 1
-        ceiling = int(loop.cond.right.text)
-        n = max(0, stop if self.lift else min(ceiling, stop))
-        loop.cond.right = A.Literal("int", str(n), ty=INT, const=True)
+        first, op, k = found
+        stop = math.ceil(float(k)) if op == ">=" else math.floor(float(k)) + 1
+        ceiling = value_of(loop.cond.right, {})
+        n = stop if self.lift else min(ceiling, stop)
+        loop.cond.right = literal(n, INT)
         loop.comments = loop.comments + [note(
-            f"specialised: the bound is baked at {n} (the loop left at float(i) {c.op} {float(k):g})")]
+            f"specialised: the bound is baked at {n} (the loop left at float(i) {op} {float(k):g})")]
+        body = loop.body
         rest = body.stmts[1:]
         if rest:
             rest[0].comments = first.comments + rest[0].comments
         body.stmts = rest
+
+    def bound_test(self, loop: A.For):
+        """(the if, its operator, K) where `bound` may rewrite the loop, else None."""
+        body, cond = loop.body, loop.cond
+        if not (isinstance(body, A.Block) and body.stmts and isinstance(body.stmts[0], A.If)
+                and isinstance(cond, A.Binary) and cond.op == "<"
+                and isinstance(cond.left, A.Ident) and cond.left.ty == INT
+                and isinstance(cond.right, A.Literal) and cond.right.kind == "int"):
+            return None
+        first = body.stmts[0]
+        c = first.cond
+        if not (isinstance(first.then, A.Break) and first.other is None and
+                isinstance(c, A.Binary) and c.op in (">=", ">") and
+                isinstance(c.left, A.Call) and c.left.fn == "ctor" and c.left.ty == FLOAT and
+                len(c.left.args) == 1 and isinstance(c.left.args[0], A.Ident) and
+                c.left.args[0].sym is cond.left.sym and cond.left.sym is not None):
+            return None
+        k, ceiling = value_of(c.right, self.known), value_of(cond.right, {})
+        if not (is_float(k) and abs(float(k)) < EXACT_INT // 2 and is_int(ceiling)
+                and abs(ceiling) <= EXACT_INT):
+            return None
+        return first, c.op, k
 
 
 def run(decls: list, values: dict, lift: bool = False) -> list:
