@@ -62,12 +62,21 @@ def canonical_textures(plate: Plate, inputs: list | None) -> list:
 
 
 def canonical_without(plate: Plate, off) -> str:
+    """The canonical source with each feature in `off` switched off by its own
+    declaration: its `const bool` initialiser becomes `false` and nothing else changes
+    (no folding: the specialiser a port goes through is what this checks)."""
     from transpile import ast as A
-    from transpile.passes import specialise
     from transpile.passes.base import lowered_copy
+    from transpile.types import BOOL
     from transpile.writer import Writer
-    names = {f.name: False for f in plate.features if f.key in off}
-    return Writer().unit(A.Unit(specialise.run(lowered_copy(plate.unit.decls), names)))
+    names = {f.name for f in plate.features if f.key in off}
+    decls = lowered_copy(plate.unit.decls)
+    for d in decls:
+        if isinstance(d, A.VarDecl) and "const" in d.quals:
+            for x in d.declarators:
+                if x.name in names:
+                    x.init = A.Literal("bool", "false", ty=BOOL, const=True, pos=x.init.pos)
+    return Writer().unit(A.Unit(decls, end_comments=plate.unit.end_comments))
 
 
 def td_version() -> tuple[str, str]:
