@@ -300,3 +300,10 @@ def test_a_local_modf_writes_keeps_no_stale_value(tmp_path):
     bad = [(r.target, r.tuple, r.note) for r in checker.report.rows if r.verdict != "ok"]
     assert not bad
     assert "int(whole) == 2" in td.emit(plate, Options(live=frozenset(), off=frozenset({"glow"})))
+
+
+def test_a_folded_block_that_declares_keeps_its_scope():
+    decls, main = _main("float x = 1.0;\nif (p_k > 0.5) { float x = 2.0; g = x; }\ng += x;")
+    specialise.run(decls, {"p_k": 1.0})
+    text = Writer().unit(A.Unit([main]))
+    assert "if (" not in text and "{ float x = 2.0; g = x; }" in " ".join(text.split())

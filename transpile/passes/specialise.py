@@ -4,12 +4,14 @@
 - A feature (a `const bool` the plate declares as one) switched off becomes `false`,
   and every branch it guards is removed from the code — not multiplied by zero.
 - Conditions that are now constant are folded: `if (false) S` goes, `if (true) S`
-  becomes S, `c ? a : b` picks its side.
+  becomes S, `c ? a : b` picks its side. Constant means what constant.py proves: the
+  same on every GPU and free of side effects (`f() && false` stays).
 - A loop bounded by a baked value gets that as its bound: the plate's idiom
       for (int i = 0; i < 192; i++) { if (float(i) >= p_steps) break; ... }
   becomes `for (int i = 0; i < 160; i++) { ... }`, since float(i) >= K holds exactly
-  from i = ceil(K) on. A local read from a baked value (`float n = floor(p_power +
-  0.5);`, never assigned again) counts as baked too.
+  from i = ceil(K) on, whatever i starts at (the bound may be below zero). A local
+  read from a baked value (`float n = floor(p_power + 0.5);`, never written again)
+  counts as baked too.
 - With `lift` (the harness's reference renders, never a port), a value past the
   loop's constant bound raises the bound to it: that constant only stands in for the
   param's declared range, because GLSL ES needs one.
@@ -24,7 +26,7 @@ from .. import ast as A
 from ..encode import fmt_float
 from ..types import BOOL, FLOAT, INT, Type
 from .base import note, root_symbol
-from .constant import EXACT_INT, is_float, is_int, value_of, writes  # noqa: F401 (tests take value_of here)
+from .constant import EXACT_INT, is_float, is_int, value_of, writes
 
 
 def literal(value, ty: Type, pos=None) -> A.Expr:
@@ -104,8 +106,11 @@ class Specialise:
                 if branch is None:
                     return []
                 kept = self.stmt(branch)
-                if isinstance(branch, A.Block) and len(kept) == 1:
-                    kept = kept[0].stmts  # the block's statements take the if's place
+                if isinstance(branch, A.Block) and len(kept) == 1 and not any(
+                        isinstance(x, A.DeclStmt) for x in kept[0].stmts):
+                    # the block's statements take the if's place; a declaration keeps
+                    # its block, whose scope may shadow a name read after it
+                    kept = kept[0].stmts
                 if kept:
                     kept[0].comments = s.comments + kept[0].comments
                     kept[0].blank = s.blank
@@ -156,7 +161,8 @@ class Specialise:
         n = stop if self.lift else min(ceiling, stop)
         loop.cond.right = literal(n, INT)
         loop.comments = loop.comments + [note(
-            f"specialised: the bound is baked at {n} (the loop left at float(i) {op} {float(k):g})")]
+            f"specialised: the bound is baked at {n} "
+            f"(the loop left at float(i) {op} {float(k):g})")]
         body = loop.body
         rest = body.stmts[1:]
         if rest:
