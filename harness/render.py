@@ -99,7 +99,7 @@ def render_td(port_text: str, size=CARD, t: float = 0.0, repeat: int = 1, what="
     fragment = version + "\n" + td.declared(len(inputs)) + port_text
     vertex = TD_VERTEX.format(version=version.split()[1])
     values = {"uTDOutputInfo.res": (1.0 / size[0], 1.0 / size[1], float(size[0]), float(size[1])),
-              "u_t": float(t), **{k: float(v) for k, v in (uniforms or {}).items()}}
+              "u_t": float(t), **(uniforms or {})}  # an int param's uniform is an int
     return context().render(vertex, fragment, size, values, what=what, repeat=repeat,
                             textures=[("sTD2DInputs", img, w) for img, w in
                                       zip(inputs, wraps or ["clamp"] * len(inputs))])

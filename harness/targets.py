@@ -55,8 +55,8 @@ def _render_td(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, rep
     options = options or Options()
     opts = Options(values=values, live=options.live, bake=options.bake, off=options.off)
     text = td.emit(plate, opts)
-    live = {p.name: values.get(p.name, p.default) for p in plate.params
-            if options.live is not None and p.name in options.live}
+    live = {p.name: (int if p.type.name == "int" else float)(values.get(p.name, p.default))
+            for p in plate.params if options.live is not None and p.name in options.live}
     return render.render_td(text, size, t, repeat, what=f"TD port of {plate.name}", uniforms=live,
                             inputs=inputs if inputs is not None else for_plate(plate),
                             wraps=[im.wrap for im in plate.images])

@@ -229,9 +229,8 @@ def test_a_local_named_like_a_param_is_not_baked():
 # ---- the check's reference does not go through the specialiser ---------------------
 def _fold_options(plate) -> list:
     off = frozenset(f.key for f in plate.features)
-    # a float param live: TD's live int uniform is set as a float today (see the report)
-    live = next(p.name for p in plate.params if p.type.name == "float")
-    return [Options(live=frozenset(), off=off), Options(live=frozenset({live}), off=off),
+    # the first param live (fold_int_wrap's is an int: TD's uniform takes an int)
+    return [Options(live=frozenset(), off=off), Options(live=frozenset({plate.params[0].name}), off=off),
             Options(bake={plate.params[-1].name: plate.params[-1].default})]
 
 
