@@ -306,3 +306,12 @@ def test_a_folded_block_that_declares_keeps_its_scope():
     specialise.run(decls, {"p_k": 1.0})
     text = Writer().unit(A.Unit([main]))
     assert "if (" not in text and "{ float x = 2.0; g = x; }" in " ".join(text.split())
+
+
+def test_the_reference_never_calls_the_specialiser(bulb, monkeypatch):
+    def refused(*args, **kwargs):
+        raise AssertionError("the check's reference went through the specialiser")
+    monkeypatch.setattr(specialise, "run", refused)
+    monkeypatch.setattr(specialise.Specialise, "run", refused)
+    assert "const bool BULB_OBSCURANCE = false;" in render.canonical_without(
+        bulb, frozenset({"obscurance"}))
