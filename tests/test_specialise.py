@@ -1,4 +1,5 @@
-"""Skip what a scene doesn't need: reachability, baking, scene switches, --explain."""
+"""Skip what a scene doesn't need: reachability, baking, scene switches, --explain; the
+folder folds only what is sound, and the check of a specialised port never trusts it."""
 from __future__ import annotations
 
 import subprocess
@@ -10,10 +11,15 @@ from conftest import ROOT
 from harness.check import Checker
 from harness import images, render
 from harness.targets import TARGETS
+from transpile import ast as A
 from transpile.backends import blink, td
 from transpile.backends.common import Options
 from transpile.errors import FormaError
 from transpile.explain import explain
+from transpile.parser import parse
+from transpile.passes import constant, specialise
+from transpile.typecheck import check
+from transpile.writer import Writer
 
 LIVE = Options(live=frozenset({"p_az", "p_elev"}))
 
@@ -117,12 +123,6 @@ def test_every_plate_specialises_and_still_passes(path, tmp_path):
 
 
 # ---- the folder folds only what is sound ------------------------------------------
-from transpile import ast as A  # noqa: E402
-from transpile.parser import parse  # noqa: E402
-from transpile.passes import constant, specialise  # noqa: E402
-from transpile.typecheck import check  # noqa: E402
-from transpile.writer import Writer  # noqa: E402
-
 FOLD_PLATES = sorted((ROOT / "tests" / "plates").glob("fold_*.glsl"))
 
 
@@ -192,7 +192,7 @@ def test_locals_written_by_modf_or_a_swizzle_or_a_call_are_not_constants():
     assert "if (m < 2.0)" not in text and "g = 3.0;" in text  # m is constant: folded
 
 
-def _loop_bound(loop: str, k: float) -> int:
+def _loop_bound(loop: str, k: float) -> tuple:
     decls, main = _main(f"float acc = 0.0;\n{loop}")
     specialise.run(decls, {"p_k": k})
     fors = [n for n in main.walk() if isinstance(n, A.For)]
