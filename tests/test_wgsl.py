@@ -75,7 +75,7 @@ def test_out_parameters_are_pointers_and_in_parameters_written_are_copied(tmp_pa
     assert "var by = by_in;" in text and "(*c) = (*c) * by;" in text
     assert "grow(&c, params.p_a);" in text
     # WGSL cannot point at a vector component: through temporaries, written back
-    assert "both(&forma_t0, &forma_t1);" in text and "q.x = forma_t0;" in text
+    assert "both(&forma_p0, &forma_p1);" in text and "q.x = forma_p0;" in text
 
 
 def test_glsl_mod_floors_and_scalar_bounds_splat(tmp_path):
@@ -114,7 +114,12 @@ def test_do_while_switch_and_vector_equality(tmp_path):
 
 
 @pytest.mark.parametrize("functions, body, why", [
-    ("", "float x = 0.0; float y = (x += 1.0); return vec3(y);", "'+=' inside an expression"),
+    ("", "float x = 0.0; do { x += 0.5; } while ((x += 1.0) < 3.0); return vec3(x);",
+     "used as a value here (no statement can stand before it: a do-while's test"),
+    ("", "float x = 0.0; for (int i = 0; i < 3; x += float(i++)) {} return vec3(x);",
+     "a side effect inside a for loop's step"),
+    ("", "int k = 1 << 32; return vec3(float(k));", "a shift by a constant outside 0..31"),
+    ("", "int k = -2147483648 / -1; return vec3(float(k));", "an integer division that overflows"),
     ("float f(int i) { switch (i) { case 0: i += 1; case 1: return 1.0; } return 0.0; }",
      "return vec3(f(0));", "a switch case that falls through"),
     ("", "float big = 1e39; return vec3(big);", "past f32's range"),

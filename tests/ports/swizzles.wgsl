@@ -45,10 +45,10 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     p.y *= 1.5;
     p.z *= 1.5;
     var q: vec3<f32> = vec3<f32>(0.0);
-    var forma_t1: vec2<f32>;
-    split(p.zy, &forma_t1, &p);
-    q.x = forma_t1.x;
-    q.z = forma_t1.y;
+    var forma_p0: vec2<f32>;
+    split(p.zy, &forma_p0, &p);
+    q.x = forma_p0.x;
+    q.z = forma_p0.y;
     let local: f32 = fract(uv.x * 7.3) + forma_mod_f32(-uv.y * 3.1, 0.7);
     let param: f32 = step(0.5, uv.y) * 0.2 + smoothstep(0.2, 0.8, uv.x) * 0.3;
     let w: vec2<f32> = normalize(p.xy + 0.3).yx;
@@ -56,9 +56,9 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let k: i32 = min(i32(uv.x * 10.0), 7) + max(2, i32(uv.y * 3.0)) + abs(-3);
     var c: vec3<f32> = lerp(p, q.zyx, clamp(local, 0.0, 1.0));
     c = clamp(c, vec3<f32>(0.0), vec3<f32>(1.0)) * 0.6 + vec3<f32>(param, new_ * 0.1, f32(k) * 0.02) + abs(vec3<f32>(uv - 0.5, -0.2)) * 0.2;
-    let forma_t2: vec2<f32> = max(c.xz, vec2<f32>(0.05));
-    c.x = forma_t2.x;
-    c.z = forma_t2.y;
+    let forma_t1: vec2<f32> = max(c.xz, vec2<f32>(0.05));
+    c.x = forma_t1.x;
+    c.z = forma_t1.y;
     return mix(c, vec3<f32>(fract(new_)), params.p_mix);
 }
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 from ... import ast as A
 from ...encode import line_comment
 from ...errors import FormaError, Pos
-from ...passes import base, prototypes, rename, split_decls, swizzle
+from ...passes import base, prototypes, rename, sequence, split_decls, swizzle
 from ...plate import Plate
 from ..target import Backend
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
@@ -103,6 +103,8 @@ def lower(prep: Prepared, images: dict | None = None) -> tuple[list, dict, dict,
     for tex, smp in (images or {}).values():
         namer.taken |= {tex, smp}
     decls = split_decls.run(decls, namer)
+    if table.SEQUENCE:
+        decls = sequence.run(decls, namer, table)
     decls = swizzle.run(decls, namer, table)
     helpers = lowering.run(decls, namer, images)
     rename.run(decls, table.RESERVED, namer)

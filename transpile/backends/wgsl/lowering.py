@@ -25,7 +25,7 @@ from ...passes.base import (Rewriter, all_of, copy_expr, decl_stmt, ident, is_si
                             refuse, root_symbol)
 from ...typecheck import FunctionInfo, int_literal_value
 from ...types import BOOL, INT, Type, vec
-from . import table
+from . import consts, table
 
 T = table.NAME
 
@@ -168,9 +168,15 @@ def pure(e: A.Expr) -> bool:
     for n in e.walk():
         if isinstance(n, A.Call) and not isinstance(n.fn, str):
             return False
-        if isinstance(n, (A.Assign, A.Postfix)) or (isinstance(n, A.Unary) and n.op in ("++", "--")):
-            return False
+        if isinstance(n, (A.Assign, A.Postfix)) or (isinstance(n, A.Unary) and n.op in ("++", "--", "&")):
+            return False  # & is an out argument of a builtin's helper (modf)
     return True
+
+
+def reads_variables(*es) -> bool:
+    """Reads a variable something could write: anything but a literal, const or uniform."""
+    return any(isinstance(n, A.Ident) and getattr(n.sym, "kind", None) not in ("const", "uniform")
+               for e in es for n in e.walk())
 
 
 def cheap(e: A.Expr) -> bool:
@@ -189,6 +195,14 @@ class Ternaries(Rewriter):
     def rewrite(self, e):
         if not isinstance(e, A.Ternary):
             return e
+        if selectable(e.ty) and pure(e.then) and pure(e.other) and not pure(e.cond) \
+                and reads_variables(e.then, e.other):
+            # select() evaluates its operands in order, the sides before the condition:
+            # a condition that calls a function (which may write what a side reads) first
+            if not self.can_hoist():
+                raise refuse(e, "a ?: whose condition calls a function and whose sides read "
+                             "variables, inside a loop condition, another ?: or && / ||", T)
+            e.cond = self.temp(e.cond, "c")
         if selectable(e.ty) and cheap(e.then) and cheap(e.other):
             e.select = True
             return e
@@ -503,6 +517,7 @@ def run(decls: list, namer, images: dict | None = None) -> dict:
     """Lower in place; the helpers the port needs, {name: text}. `images`: each image
     input's texture and sampler names."""
     overloads(decls, namer)
+    consts.run(decls)
     b = Builtins(namer, images)
     b.run(decls)
     Conversions(namer).run(decls)

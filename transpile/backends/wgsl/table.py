@@ -5,6 +5,8 @@ specification with a reference validator, so nothing here is UNVERIFIED: naga ch
 every port in the tests."""
 from __future__ import annotations
 
+from ... import ast as A
+
 NAME = "WGSL"
 
 # GLSL type -> WGSL type (W 6.2 plain types). Matrices are column-major as in GLSL
@@ -105,6 +107,19 @@ RESERVED |= SAME | set(RENAMED.values()) | set(RENAMED_BY_ARITY.values()) | {
 # what has no ++: WGSL increments integer scalars only (WGSL spec, increment and
 # decrement statements); passes/steps writes `x += 1.0` instead
 STEPLESS = frozenset({"vector", "float"})
+
+# WGSL has assignment, ++ and -- as statements only and no comma operator (W 9.3, 9.4):
+# one used as a value becomes statements before its statement (passes/sequence.py).
+SEQUENCE = True
+
+
+def copy_arg(arg) -> bool:
+    """An out/inout argument WGSL cannot point at goes through a variable copied in and
+    back around the call (GLSL's own convention, ES 3.00 6.1.1): a global (ptr<private>
+    parameters need naga's unrestricted_pointer_parameters), a member, element or
+    component (W 6.4: a pointer parameter points at a whole function variable)."""
+    return not (isinstance(arg, A.Ident) and getattr(arg.sym, "kind", None) in ("local", "param"))
+
 
 SWIZZLE_READS = True
 # WGSL cannot take the address of a vector component (W 6.4.6: a vector component is

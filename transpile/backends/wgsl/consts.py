@@ -1,0 +1,136 @@
+"""Integer constant expressions WGSL's const evaluation refuses and GLSL defines.
+
+WGSL evaluates an expression of literals when it compiles and refuses one whose value
+leaves i32 or u32 (W 8.1: `1 << 31`, `2147483647 + 1`, `uint(-1)`), where GLSL ES
+3.00 keeps the low 32 bits (4.1.3; 5.4.1 for the conversions). Such an expression is
+written as its 32-bit value (the writer spells an int past 2^31 - 1 as bitcast<i32>);
+one GLSL leaves undefined (a shift by 32 or more, a negative `%`, INT_MIN / -1, which
+trapped the machine here) is refused by name. Expressions in range are left as written.
+"""
+from __future__ import annotations
+
+from ... import ast as A
+from ...passes.base import Rewriter, refuse
+from ...typecheck import int_literal_value
+from ...types import Type
+from . import table
+
+T = table.NAME
+BITS = {"int": (-2 ** 31, 2 ** 31 - 1), "uint": (0, 2 ** 32 - 1)}
+
+
+class Undefined(Exception):
+    """GLSL leaves the value undefined: the reason, for a refusal."""
+
+
+def wrap(v: int, scalar: str) -> int:
+    v &= 0xFFFFFFFF
+    return v - 2 ** 32 if scalar == "int" and v >= 2 ** 31 else v
+
+
+def scalar_of(e) -> str | None:
+    t = e.ty
+    return t.scalar if t is not None and t.is_scalar and t.scalar in BITS else None
+
+
+def value(e, out: list):
+    """(exact, wrapped) value of an integer expression of literals, or None; `out`
+    collects whether any step left its type's range."""
+    s = scalar_of(e)
+    if s is None:
+        return None
+    if isinstance(e, A.Literal):
+        v = int_literal_value(e.text.rstrip("uU"))
+        return v, wrap(v, s)
+    if isinstance(e, A.Paren):
+        return value(e.inner, out)
+    if isinstance(e, A.Ident):
+        sym = e.sym
+        decl = getattr(sym, "decl", None)
+        if getattr(sym, "kind", None) == "const" and isinstance(decl, A.Declarator) \
+                and decl.init is not None:
+            got = value(decl.init, [])
+            return None if got is None else (got[1], got[1])
+        return None
+    if isinstance(e, A.Unary) and e.op in ("-", "~", "+"):
+        got = value(e.operand, out)
+        if got is None:
+            return None
+        x, w = got
+        f = (lambda v: -v) if e.op == "-" else (lambda v: ~v) if e.op == "~" else (lambda v: v)
+        return checked(f(x), f(w), s, out)
+    if isinstance(e, A.Call) and e.fn == "ctor" and len(e.args) == 1:
+        got = value(e.args[0], out)
+        return None if got is None else checked(got[0], got[1], s, out)
+    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^"):
+        a, b = value(e.left, out), value(e.right, out)
+        if a is None or b is None:
+            return None
+        wrapped = binary(e.op, a[1], b[1], s)  # refuses what GLSL leaves undefined first
+        amount = b[1] if e.op in ("<<", ">>") else b[0]
+        return checked(binary(e.op, a[0], amount, s, exact=True), wrapped, s, out)
+    return None
+
+
+def binary(op: str, a: int, b: int, s: str, exact: bool = False) -> int:
+    if op in ("<<", ">>") and not 0 <= b < 32 and not exact:
+        raise Undefined("a shift by a constant outside 0..31 (GLSL leaves it undefined)")
+    if op in ("/", "%"):
+        if b == 0:
+            raise Undefined("an integer division by a constant zero (naga rejects it)")
+        if op == "%" and (a < 0 or b < 0):
+            return None_()
+        q = abs(a) // abs(b) * (1 if (a < 0) == (b < 0) else -1)  # C's truncation
+        if not exact and s == "int" and not BITS["int"][0] <= q <= BITS["int"][1]:
+            raise Undefined("an integer division that overflows (GLSL leaves it undefined)")
+        return q if op == "/" else a - q * b
+    if op == "<<":
+        return a << b
+    if op == ">>":
+        return a >> b  # arithmetic for int, as GLSL's (the sign bit copied), logical for uint
+    return {"+": a + b, "-": a - b, "*": a * b, "&": a & b, "|": a | b, "^": a ^ b}[op]
+
+
+class _Skip(Exception):
+    pass
+
+
+def None_():
+    raise _Skip
+
+
+def checked(exact: int, wrapped: int, s: str, out: list):
+    lo, hi = BITS[s]
+    if not lo <= exact <= hi:
+        out.append(True)
+    return exact, wrap(wrapped, s)
+
+
+def literal(v: int, s: str, pos) -> A.Expr:
+    """The 32-bit value as a literal (an int past 2^31 - 1 is written by its bits)."""
+    if s == "uint":
+        return A.Literal("uint", f"{v}u", ty=Type("uint"), const=True, pos=pos)
+    return A.Literal("int", str(v & 0xFFFFFFFF), ty=Type("int"), const=True, pos=pos)
+
+
+class Fold(Rewriter):
+    target = T
+
+    def before(self, e):
+        s = scalar_of(e)
+        if s is None or isinstance(e, (A.Literal, A.Ident)):
+            return e
+        out: list = []
+        try:
+            got = value(e, out)
+        except Undefined as why:
+            raise refuse(e, str(why), T)
+        except _Skip:
+            return e
+        if got is None or not out:
+            return e
+        return literal(got[1], s, e.pos)
+
+
+def run(decls: list) -> None:
+    Fold().run(decls)

@@ -1,0 +1,307 @@
+"""Side effects inside expressions as statements of their own, in GLSL's order.
+
+For a target that has assignment and ++ as statements only (WGSL; its table's SEQUENCE):
+`a = b = c`, `float a = pa = 0.0;`, `x += 1.0` or `--i` as a value, the comma operator,
+and a call whose out/inout argument goes through a copy (its table's `copy_arg`) become
+statements before the statement they were in, their values in temporaries:
+- operands are evaluated left to right, each exactly once (ES 3.00 6.1.1 says so of a
+  call's arguments): an operand evaluated before a side effect is kept in a temporary
+  first, so `x + (x = 2.0)` adds the old x;
+- && and || keep their short circuit, and ?: evaluates one side, as nested ifs;
+- an out/inout argument that is not a variable the target can point at is copied in
+  (inout) and back after the call, which is GLSL's calling convention exactly
+  (ES 3.00 6.1.1), its index evaluated once (`f(a[i++])`);
+- ++/-- on a float or vector is `+= 1`, so a swizzle's `v.xy++` is a swizzle write.
+Where no statement can stand before the expression (a for's step, a do-while's test, a
+file-scope initialiser) it is refused by name. The result is still GLSL.
+"""
+from __future__ import annotations
+
+from .. import ast as A
+from ..typecheck import FunctionInfo
+from ..types import BOOL, Type
+from .base import Rewriter, copy_expr, decl_stmt, ident, refuse
+
+STEPS = ("++", "--")
+
+
+def is_step(e) -> bool:
+    return isinstance(e, A.Postfix) or (isinstance(e, A.Unary) and e.op in STEPS)
+
+
+class Sequence(Rewriter):
+    def __init__(self, namer, table):
+        super().__init__(namer)
+        self.target = table.NAME
+        self.copy_arg = table.copy_arg  # (arg expr) -> whether an out argument is copied
+
+    # ---- what needs it ---------------------------------------------------------------
+    def copies(self, e) -> bool:
+        return isinstance(e, A.Call) and isinstance(e.fn, FunctionInfo) and any(
+            q != "in" and self.copy_arg(a) for a, q in zip(e.args, e.fn.param_quals))
+
+    def effect(self, n) -> bool:
+        return isinstance(n, (A.Assign, A.Comma)) or is_step(n) or self.copies(n)
+
+    def effectful(self, e) -> bool:
+        return e is not None and any(self.effect(n) for n in e.walk())
+
+    # ---- statements ------------------------------------------------------------------
+    def visit(self, s):
+        if isinstance(s, A.ExprStmt) and self.effectful(s.expr):
+            return self.expr_stmt(s)
+        if isinstance(s, A.For) and s.step is not None:
+            step = s.step
+            if self.effectful(step):
+                if not (isinstance(step, A.Assign) or is_step(step)) or \
+                        any(self.effect(n) for n in self.children(step)):
+                    raise refuse(step, "a side effect inside a for loop's step (write it in "
+                                 "the loop's body)", self.target)
+                step = self.stepped(step) if is_step(step) else step
+            s.step = None  # a statement already: not lowered as a value
+            out = super().visit(s)
+            s.step = step
+            return out
+        return super().visit(s)
+
+    def children(self, top):
+        for c in (top.target, top.value) if isinstance(top, A.Assign) else (top.operand,):
+            yield from c.walk()
+
+    def expr_stmt(self, s: A.ExprStmt) -> list:
+        e = s.expr
+        while isinstance(e, A.Paren):
+            e = e.inner
+        if isinstance(e, A.Assign):
+            if self.effectful(e.value) or self.effectful(e.target):
+                e.target = self.place(e.target, self.effectful(e.value))
+                e.value = self.lin(e.value)
+            s.expr = e
+        elif is_step(e):
+            if self.effectful(e.operand):
+                e.operand = self.place(e.operand)
+            s.expr = self.stepped(e)
+        elif isinstance(e, A.Call):
+            s.expr = self.call(e, top=True)
+        else:  # a value unused: only its side effects stay
+            value = self.lin(e)
+            if self.impure(value):
+                self.freeze(value)
+            return []
+        return [s]
+
+    def stepped(self, e):
+        """x++ as a statement: `x += 1` where the type has no ++ here (WGSL's floats and
+        vectors, a swizzle of several components)."""
+        if not is_step(e) or (e.ty.is_scalar and e.ty.scalar in ("int", "uint")):
+            return e
+        scalar = e.ty.scalar
+        text = {"float": "1.0", "uint": "1u"}.get(scalar, "1")
+        one = A.Literal(scalar, text, ty=Type(scalar), const=True, pos=e.pos)
+        return A.Assign(e.op[0] + "=", e.operand, one, ty=e.ty, pos=e.pos)
+
+    # ---- expressions -----------------------------------------------------------------
+    def expr(self, e):
+        if not self.effectful(e):
+            return e
+        if not self.hoistable:
+            raise refuse(e, "an assignment, ++/-- or copied out argument used as a value "
+                         "here (no statement can stand before it: a do-while's test or a "
+                         "file-scope initialiser)", self.target)
+        return self.lin(e)
+
+    def lin(self, e):
+        """`e` with its side effects moved into statements (self.pre), in order; what
+        remains reads only temporaries, or what nothing later in the statement writes."""
+        if not self.effectful(e):
+            return e
+        if isinstance(e, A.Paren):
+            return A.Paren(self.lin(e.inner), ty=e.ty, pos=e.pos)
+        if isinstance(e, A.Assign):
+            target = self.place(e.target, self.effectful(e.value))
+            value = self.lin(e.value)
+            self.pre.append(A.ExprStmt(A.Assign(e.op, target, value, ty=e.ty, pos=e.pos), pos=e.pos))
+            return self.freeze(copy_expr(target))
+        if is_step(e):
+            target = self.place(e.operand)
+            step = self.stepped(A.Postfix(e.op, target, ty=e.ty, pos=e.pos))
+            if isinstance(step, A.Postfix) and isinstance(e, A.Unary):
+                step = A.Postfix(e.op, target, ty=e.ty, pos=e.pos)
+            if isinstance(e, A.Postfix):  # the value before the step
+                old = self.freeze(copy_expr(target))
+                self.pre.append(A.ExprStmt(step, pos=e.pos))
+                return old
+            self.pre.append(A.ExprStmt(step, pos=e.pos))
+            return self.freeze(copy_expr(target))
+        if isinstance(e, A.Comma):
+            left = self.lin(e.left)
+            if self.impure(left):
+                self.freeze(left)
+            return self.lin(e.right)
+        if isinstance(e, A.Binary) and e.op in ("&&", "||"):
+            return self.short_circuit(e)
+        if isinstance(e, A.Ternary):
+            return self.ternary(e)
+        if isinstance(e, A.Call):
+            return self.call(e)
+        return self.operands(e)
+
+    def operands(self, e):
+        """Each child lowered in turn; one evaluated before a later one's side effect
+        is kept in a temporary first."""
+        names = [f.name for f in _fields(e)]
+        done = []  # (setter, value)
+        for name in names:
+            v = getattr(e, name)
+            if isinstance(v, A.Expr):
+                setattr(e, name, self.after(done, v, lambda x, n=name: setattr(e, n, x)))
+            elif isinstance(v, list):
+                for i, x in enumerate(v):
+                    if isinstance(x, A.Expr):
+                        v[i] = self.after(done, x, lambda y, lst=v, k=i: lst.__setitem__(k, y))
+        return e
+
+    def after(self, done: list, x, setter, lower=None):
+        """Lower `x`; if it made statements, the operands before it go into temporaries
+        ahead of them."""
+        mark = len(self.pre)
+        x = (lower or self.lin)(x)
+        if len(self.pre) > mark:
+            held = self.pre[mark:]
+            del self.pre[mark:]
+            for set_, value in done:
+                if not self.stable(value):
+                    set_(self.freeze(value))
+            done.clear()
+            self.pre.extend(held)
+        done.append((setter, x))
+        return x
+
+    def short_circuit(self, e: A.Binary):
+        left = self.lin(e.left)
+        if not self.effectful(e.right):
+            e.left = left
+            return e
+        name = self.namer.fresh("c")
+        self.pre.append(decl_stmt(name, BOOL, left, e.pos, self.namer))
+        test = ident(name, BOOL, e.pos, self.namer)
+        if e.op == "||":
+            test = A.Unary("!", test, ty=BOOL, pos=e.pos)
+        self.pre.append(A.If(test, self.branch(name, BOOL, e.right, e.pos), pos=e.pos))
+        return ident(name, BOOL, e.pos, self.namer)
+
+    def ternary(self, e: A.Ternary):
+        cond = self.lin(e.cond)
+        if not (self.effectful(e.then) or self.effectful(e.other)):
+            e.cond = cond
+            return e
+        name = self.namer.fresh("t")
+        self.pre.append(decl_stmt(name, e.ty, None, e.pos, self.namer))
+        self.pre.append(A.If(cond, self.branch(name, e.ty, e.then, e.pos),
+                             self.branch(name, e.ty, e.other, e.pos), pos=e.pos))
+        return ident(name, e.ty, e.pos, self.namer)
+
+    def branch(self, name: str, ty: Type, e, pos) -> A.Block:
+        """A block evaluating `e` into the variable `name`: its statements its own."""
+        saved, self.pre = self.pre, []
+        value = self.lin(e)
+        set_ = A.ExprStmt(A.Assign("=", ident(name, ty, pos, self.namer), value, ty=ty, pos=pos),
+                          pos=pos)
+        stmts, self.pre = self.pre + [set_], saved
+        return A.Block(stmts, pos=pos)
+
+    def call(self, e: A.Call, top: bool = False):
+        """The arguments in order, each once; an argument copied in and back around the
+        call, which then stands as a statement of its own."""
+        quals = e.fn.param_quals if isinstance(e.fn, FunctionInfo) else ["in"] * len(e.args)
+        done, backs = [], []
+        for i, (a, q) in enumerate(zip(e.args, quals)):
+            def set_(x, k=i):
+                e.args[k] = x
+            if q == "in":
+                e.args[i] = self.after(done, a, set_)
+                continue
+            strict = any(self.effectful(b) for b in e.args[i + 1:])
+            place = self.after(done, a, set_, lambda x, k=strict: self.place(x, k))
+            if self.copy_arg(a):
+                # the arguments before it are evaluated before it is copied in
+                for s, value in done[:-1]:
+                    if self.impure(value):
+                        s(self.freeze(value))
+                name = self.namer.fresh("p")
+                init = copy_expr(place) if q == "inout" else None
+                self.pre.append(decl_stmt(name, a.ty, init, a.pos, self.namer))
+                backs.append(A.ExprStmt(A.Assign("=", place, ident(name, a.ty, a.pos, self.namer),
+                                                 ty=a.ty, pos=a.pos), pos=a.pos))
+                place = ident(name, a.ty, a.pos, self.namer)
+                done[-1] = (set_, place)
+            e.args[i] = place
+        if top:
+            self.post[:0] = backs
+            return e
+        if not backs:
+            return e
+        if e.ty is None or e.ty.name == "void":
+            raise refuse(e, "a void call used as a value", self.target)
+        result = self.freeze(e)
+        self.pre.extend(backs)
+        return result
+
+    def place(self, e, strict: bool = False):
+        """An lvalue whose indices are evaluated now, once: `a[i++].x` -> `a[t].x`; a
+        local variable's index is kept as it is unless `strict` (something evaluated
+        after it may write it)."""
+        if isinstance(e, A.Paren):
+            return self.place(e.inner, strict)
+        if isinstance(e, A.Member):
+            e.base = self.place(e.base, strict)
+        elif isinstance(e, A.Index):
+            e.base = self.place(e.base, strict)
+            index = self.lin(e.index)
+            kept = self.stable(index) or (not strict and self.local_only(index))
+            e.index = index if kept else self.freeze(index)
+        return e
+
+    # ---- temporaries -----------------------------------------------------------------
+    def stable(self, e) -> bool:
+        """Nothing later in the statement can change its value: a literal, a constant,
+        a uniform, or one of this pass's temporaries."""
+        if isinstance(e, A.Literal):
+            return True
+        if isinstance(e, A.Paren):
+            return self.stable(e.inner)
+        if isinstance(e, A.Unary) and e.op in ("-", "+", "!", "~"):
+            return self.stable(e.operand)
+        if isinstance(e, A.Ident):
+            kind = getattr(e.sym, "kind", None)
+            return kind in ("const", "uniform") or e.sym is self.namer.symbols.get(e.name)
+        return False
+
+    def local_only(self, e) -> bool:
+        """Reads only the function's own variables, calls nothing and writes nothing: no
+        callee can change its value."""
+        for n in e.walk():
+            if isinstance(n, A.Ident) and getattr(n.sym, "kind", None) not in (
+                    "local", "param", "const", "uniform"):
+                return False
+            if (isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo)) or self.effect(n):
+                return False
+        return True
+
+    def impure(self, e) -> bool:
+        return any(isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo) for n in e.walk())
+
+    def freeze(self, e) -> A.Ident:
+        name = self.namer.fresh("v")
+        self.pre.append(decl_stmt(name, e.ty, e, e.pos, self.namer))
+        return ident(name, e.ty, e.pos, self.namer)
+
+
+def _fields(e):
+    from dataclasses import fields
+    return [f for f in fields(e) if f.compare and isinstance(getattr(e, f.name), (A.Expr, list))]
+
+
+def run(decls: list, namer, table) -> list:
+    """`table`: the target's NAME and copy_arg(argument) (an out argument it copies)."""
+    return Sequence(namer, table).run(decls)
