@@ -231,3 +231,146 @@ def test_derivatives_carry_as_dpdx_and_render_as_gl(tmp_path):
     agreement = images.compare(canon, img)
     assert agreement.failures(images.THRESHOLDS) == [], agreement
     assert canon[..., :2].std() > 0.01  # the derivatives vary across the frame
+
+
+def renders_as_gl(tmp_path, name="w"):
+    """The WGSL port of the plate plate_with wrote, rendered against the canonical source."""
+    plate = load_plate(tmp_path / f"{name}.glsl")
+    ref = render.render_canonical(plate, plate.defaults(), (16, 8))[0]
+    got = TARGETS["wgsl"].render(plate, plate.defaults(), (16, 8))[0]
+    return np.array_equal(got[..., :3], ref[..., :3])
+
+
+def test_a_condition_that_calls_runs_before_select_reads_the_sides(tmp_path):
+    text = plate_with(tmp_path, """
+    float g = 0.0;
+    float tick() { g += 0.3; return g; }
+    """, """
+    g = uv.x;
+    float a = tick() > 0.6 ? g : 1.0 - g;
+    float f; f = 0.25;
+    float d = uv.y < 0.5 ? modf(uv.x * 4.0, f) : 0.5;
+    return vec3(a, d, f);
+    """)
+    assert "let forma_c0: bool = tick() > 0.6;" in text
+    assert "select(1.0 - g, g, forma_c0)" in text
+    # modf writes f: its side is an if, never a select() that would write f everywhere
+    assert "select(0.5, forma_modf" not in text
+    assert renders_as_gl(tmp_path)
+
+
+def test_an_out_arguments_index_is_evaluated_once(tmp_path):
+    text = plate_with(tmp_path, """
+    int k = 0;
+    int next() { k++; return k; }
+    void halve(inout float x) { x *= 0.5; }
+    """, """
+    float a[3] = float[3](uv.x, uv.y, 0.8);
+    halve(a[next()]);
+    int i = 0;
+    halve(a[i++]);
+    return vec3(a[0], a[1], a[2] + float(k + i) * 0.1);
+    """)
+    assert text.count("next()") == 1 + 1  # its definition, and one call
+    assert "let forma_v0: i32 = next();" in text and "a[forma_v0] = forma_p0;" in text
+    assert renders_as_gl(tmp_path)
+
+
+@pytest.mark.parametrize("glsl, wgsl", [
+    ("uint(-1)", "4294967295u"),
+    ("1 << 31", "bitcast<i32>(2147483648u)"),
+    ("2147483647 + 1", "bitcast<i32>(2147483648u)"),
+    ("65536 * 65536", "= 0;"),
+    ("3u << 31", "2147483648u"),
+    ("-(-2147483647 - 1)", "bitcast<i32>(2147483648u)"),
+])
+def test_integer_constants_past_32_bits_are_written_as_glsl_values(tmp_path, glsl, wgsl):
+    ty = "uint" if "u" in glsl else "int"
+    text = plate_with(tmp_path, "", f"""
+    {ty} k = {glsl};
+    return vec3(float(k & {ty}(255)) / 255.0, float(k >> 28) / 16.0, uv.x);
+    """)
+    assert wgsl in text
+    assert "1 << 31" not in text and "uint(-1)" not in text
+    assert renders_as_gl(tmp_path)
+
+
+def test_constants_in_range_are_left_as_written(tmp_path):
+    text = plate_with(tmp_path, "", """
+    int k = 1 << 4;
+    uint u = 0u - 0u;
+    int m = -2147483648;
+    return vec3(float(k) / 16.0, float(u), m < 0 ? 1.0 : 0.0);""")
+    assert "let k: i32 = 1 << 4;" in text and "let u: u32 = 0u - 0u;" in text
+    assert "let m: i32 = -2147483648;" in text
+    assert renders_as_gl(tmp_path)
+
+
+def test_steps_on_swizzles_as_values(tmp_path):
+    """++ and -- of several components: the value before or after, each component
+    stepped (WGSL has ++ on integer scalars only)."""
+    text = plate_with(tmp_path, "", """
+    vec3 v = vec3(uv, 0.25) * 0.5;
+    vec2 before = v.yz++;
+    vec2 after = --v.xy;
+    ivec2 k = ivec2(uv * 8.0);
+    ivec2 was = k.yx--;
+    return vec3(before.x + after.x, v.z + after.y, float(was.x + k.y) * 0.05);
+    """)
+    assert "v.y += 1.0;" in text and "v.z += 1.0;" in text and "k.x -= 1;" in text
+    assert "++" not in text.split("fn plate")[1]
+    assert renders_as_gl(tmp_path)
+
+
+def test_assignments_as_values_keep_the_short_circuit_and_the_order(tmp_path):
+    text = plate_with(tmp_path, """
+    float g = 0.0;
+    float pair(float a, float b) { return a * 0.5 + b; }
+    """, """
+    float a, b;
+    a = b = uv.x * 0.5;
+    float h = 0.0;
+    if (uv.y > 0.5 && (h += 0.25) > 0.1) h += 0.5;
+    float x = uv.y;
+    float p = pair(x++, x);
+    int n = 0;
+    while ((n += 1) < 3) h += 0.1;
+    return vec3(a + b, h, p * 0.5 + x * 0.1 + float(n) * 0.1);
+    """)
+    body = text.split("fn plate")[1]
+    # the right of && runs inside an if on the left
+    assert "var forma_c0: bool = uv.y > 0.5;" in body and "if (forma_c0) {" in body
+    assert "pair(forma_v" in body and "while (true) {" in body
+    assert renders_as_gl(tmp_path)
+
+
+def test_call_arguments_are_evaluated_left_to_right(tmp_path):
+    """ES 3.00 6.1.1: "evaluated at call time, exactly once, in order, from left to
+    right". Mesa reads x for pair(x, x++) after the step (so the canonical render
+    differs there): the port keeps the specification's order, the first argument read
+    before the second steps it."""
+    text = plate_with(tmp_path, "float pair(float a, float b) { return a * 0.5 + b; }", """
+    float x = uv.y;
+    float p = pair(x, x++);
+    return vec3(p, x, 0.0);
+    """)
+    body = text.split("fn plate")[1]
+    first = body.index("let forma_v1: f32 = x;")
+    assert first < body.index("let forma_v0: f32 = x;") < body.index("x += 1.0;")
+    assert "pair(forma_v1, forma_v0)" in body
+
+
+def test_a_global_passed_out_goes_through_a_copy(tmp_path):
+    """GLSL copies an inout argument in and out (ES 3.00 6.1.1): a function that reads the
+    global it was handed sees the value before the call, which a pointer would not give."""
+    text = plate_with(tmp_path, """
+    float glow = 0.2;
+    float add(inout float x) { x += 0.3; return glow; }
+    """, """
+    glow = uv.x;
+    float seen = add(glow);
+    return vec3(glow, seen, 0.0);
+    """)
+    assert "var forma_p0: f32 = glow;" in text and "add(&forma_p0)" in text
+    assert "glow = forma_p0;" in text
+    assert renders_as_gl(tmp_path)

@@ -47,6 +47,9 @@ class Sequence(Rewriter):
         return e is not None and any(self.effect(n) for n in e.walk())
 
     # ---- statements ------------------------------------------------------------------
+    def stmt(self, s) -> list:
+        return lead_comments(s, super().stmt(s))
+
     def visit(self, s):
         if isinstance(s, A.ExprStmt) and self.effectful(s.expr):
             return self.expr_stmt(s)
@@ -295,6 +298,15 @@ class Sequence(Rewriter):
         name = self.namer.fresh("v")
         self.pre.append(decl_stmt(name, e.ty, e, e.pos, self.namer))
         return ident(name, e.ty, e.pos, self.namer)
+
+
+def lead_comments(s, out: list) -> list:
+    """The comments above a statement stay above the statements made before it."""
+    if out and out[0] is not s and any(x is s for x in out) and hasattr(out[0], "comments"):
+        out[0].comments, s.comments = s.comments + out[0].comments, []
+        out[0].blank, s.blank = out[0].blank or s.blank, False
+        out[0].gap, s.gap = s.gap, False
+    return out
 
 
 def _fields(e):

@@ -20,7 +20,7 @@ tree the writer prints (transpile/backends/wgsl/writer.py):
 from __future__ import annotations
 
 from ... import ast as A
-from ...passes import steps
+from ...passes import sequence, steps
 from ...passes.base import (Rewriter, all_of, copy_expr, decl_stmt, ident, is_simple,
                             refuse, root_symbol)
 from ...typecheck import FunctionInfo, int_literal_value
@@ -191,6 +191,9 @@ def selectable(ty: Type) -> bool:
 class Ternaries(Rewriter):
     """c ? a : b -> select(b, a, c), or an if/else before the statement."""
     target = T
+
+    def stmt(self, s) -> list:
+        return sequence.lead_comments(s, super().stmt(s))
 
     def rewrite(self, e):
         if not isinstance(e, A.Ternary):
@@ -458,6 +461,8 @@ def written(node) -> set:
             targets = [n.operand]
         elif isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo):
             targets = [a for a, q in zip(n.args, n.fn.param_quals) if q != "in"]
+        elif isinstance(n, A.Unary) and n.op == "&":  # a builtin helper's out argument (modf)
+            targets = [n.operand]
         for t in targets:
             sym = root_symbol(t)
             if sym is not None:

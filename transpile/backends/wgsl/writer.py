@@ -185,6 +185,10 @@ class WGSLWriter(PortWriter):
     def expr_Unary(self, e: A.Unary) -> str:
         if e.op == "+":
             return self.sub(e.operand, UNARY_PREC)
+        x = e.operand
+        if e.op == "-" and isinstance(x, A.Literal) and x.kind == "int" and \
+                int_literal_value(x.text.rstrip("uU")) == 2 ** 31:
+            return "-2147483648"  # an abstract int WGSL converts to i32's least value exactly
         return super().expr_Unary(e)
 
     def expr_Ternary(self, e: A.Ternary) -> str:
