@@ -114,8 +114,9 @@ def test_do_while_switch_and_vector_equality(tmp_path):
 
 
 @pytest.mark.parametrize("functions, body, why", [
-    ("", "float x = 0.0; do { x += 0.5; } while ((x += 1.0) < 3.0); return vec3(x);",
-     "used as a value here (no statement can stand before it: a do-while's test"),
+    ("", "float x = 0.0; do { x += 0.5; if (x > 1.0) continue; } while ((x += 1.0) < 3.0); "
+     "return vec3(x);", "used as a value here (no statement can stand before it: a do-while's "
+     "test that a continue reaches"),
     ("", "float x = 0.0; for (int i = 0; i < 3; x += float(i++)) {} return vec3(x);",
      "a side effect inside a for loop's step"),
     ("", "int k = 1 << 32; return vec3(float(k));", "a shift by a constant outside 0..31"),
@@ -373,4 +374,16 @@ def test_a_global_passed_out_goes_through_a_copy(tmp_path):
     """)
     assert "var forma_p0: f32 = glow;" in text and "add(&forma_p0)" in text
     assert "glow = forma_p0;" in text
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_do_while_whose_test_assigns_tests_last_in_a_while(tmp_path):
+    text = plate_with(tmp_path, "", """
+    float x = 0.0;
+    int n = 0;
+    do { x += 0.1; } while (++n < 3 && (x += 0.05) < 1.0);
+    return vec3(x, float(n) * 0.1, 0.0);
+    """)
+    body = text.split("fn plate")[1]
+    assert "loop {" not in body and "while (true) {" in body and "break;" in body
     assert renders_as_gl(tmp_path)

@@ -12,8 +12,9 @@ statements before the statement they were in, their values in temporaries:
   (inout) and back after the call, which is GLSL's calling convention exactly
   (ES 3.00 6.1.1), its index evaluated once (`f(a[i++])`);
 - ++/-- on a float or vector is `+= 1`, so a swizzle's `v.xy++` is a swizzle write.
-Where no statement can stand before the expression (a for's step, a do-while's test, a
-file-scope initialiser) it is refused by name. The result is still GLSL.
+A do-while whose test has one is a while (true) testing last, where no `continue` jumps
+to the test. Where no statement can stand before the expression (a for's step, such a
+do-while's test, a file-scope initialiser) it is refused by name. The result is still GLSL.
 """
 from __future__ import annotations
 
@@ -65,6 +66,8 @@ class Sequence(Rewriter):
             out = super().visit(s)
             s.step = step
             return out
+        if isinstance(s, A.DoWhile) and self.effectful(s.cond) and not continues(s.body):
+            return self.visit(tested_last(s))
         return super().visit(s)
 
     def children(self, top):
@@ -109,8 +112,8 @@ class Sequence(Rewriter):
             return e
         if not self.hoistable:
             raise refuse(e, "an assignment, ++/-- or copied out argument used as a value "
-                         "here (no statement can stand before it: a do-while's test or a "
-                         "file-scope initialiser)", self.target)
+                         "here (no statement can stand before it: a do-while's test that a "
+                         "continue reaches, or a file-scope initialiser)", self.target)
         return self.lin(e)
 
     def lin(self, e):
@@ -298,6 +301,29 @@ class Sequence(Rewriter):
         name = self.namer.fresh("v")
         self.pre.append(decl_stmt(name, e.ty, e, e.pos, self.namer))
         return ident(name, e.ty, e.pos, self.namer)
+
+
+def continues(s) -> bool:
+    """A `continue` of this loop (not of one inside it) in the statements."""
+    if isinstance(s, A.Continue):
+        return True
+    if isinstance(s, (A.For, A.While, A.DoWhile)):
+        return False
+    kids = s.stmts if isinstance(s, A.Block) else [s.then, s.other] if isinstance(s, A.If) \
+        else s.body.stmts if isinstance(s, A.Switch) else []
+    return any(continues(k) for k in kids if k is not None)
+
+
+def tested_last(s: A.DoWhile) -> A.While:
+    """do { body } while (c);  ->  while (true) { body  if (!(c)) break; }: the same
+    where no `continue` jumps to the test, and the test's statements get a place."""
+    test = A.If(A.Unary("!", A.Paren(s.cond, ty=BOOL), ty=BOOL, pos=s.cond.pos), A.Break(),
+                same_line=True, pos=s.cond.pos)
+    body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
+    loop = A.While(A.Literal("bool", "true", ty=BOOL, const=True), A.Block(body + [test]),
+                   pos=s.pos)
+    loop.comments, loop.blank, loop.trailing = s.comments, s.blank, s.trailing
+    return loop
 
 
 def lead_comments(s, out: list) -> list:
