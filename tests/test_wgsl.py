@@ -121,6 +121,9 @@ def test_do_while_switch_and_vector_equality(tmp_path):
      "a side effect inside a for loop's step"),
     ("", "int k = 1 << 32; return vec3(float(k));", "a shift by a constant outside 0..31"),
     ("", "int k = -2147483648 / -1; return vec3(float(k));", "an integer division that overflows"),
+    ("", "float f = 1.0 / 0.0; return vec3(f);", "a float constant expression past f32's range"),
+    ("", "float f = sqrt(-1.0); return vec3(f);", "outside its builtin's domain"),
+    ("", "float f = 1e38 * 10.0; return vec3(f);", "a float constant expression past f32's range"),
     ("float f(int i) { switch (i) { case 0: i += 1; case 1: return 1.0; } return 0.0; }",
      "return vec3(f(0));", "a switch case that falls through"),
     ("", "float big = 1e39; return vec3(big);", "past f32's range"),
@@ -284,6 +287,7 @@ def test_an_out_arguments_index_is_evaluated_once(tmp_path):
     ("65536 * 65536", "= 0;"),
     ("3u << 31", "2147483648u"),
     ("-(-2147483647 - 1)", "bitcast<i32>(2147483648u)"),
+    ("abs(-2147483647 - 1)", "bitcast<i32>(2147483648u)"),
 ])
 def test_integer_constants_past_32_bits_are_written_as_glsl_values(tmp_path, glsl, wgsl):
     ty = "uint" if "u" in glsl else "int"

@@ -43,7 +43,8 @@ HOW_LOWERED = [
     "Transpiled from the shader this plate runs on the page (GLSL ES 3.00): types",
     "as WGSL names them, out/inout parameters as pointers, GLSL's floored mod as",
     "forma_mod_*, ?: as select() where both sides are cheap and pure (else if/else),",
-    "multi-component swizzle writes expanded.",
+    "multi-component swizzle writes expanded, assignments used as values and out",
+    "arguments WGSL cannot point at (globals, members, elements) as statements, in order.",
 ]
 ENTRY = [
     "",

@@ -4,10 +4,14 @@ WGSL evaluates an expression of literals when it compiles and refuses one whose 
 leaves i32 or u32 (W 8.1: `1 << 31`, `2147483647 + 1`, `uint(-1)`), where GLSL ES
 3.00 keeps the low 32 bits (4.1.3; 5.4.1 for the conversions). Such an expression is
 written as its 32-bit value (the writer spells an int past 2^31 - 1 as bitcast<i32>);
-one GLSL leaves undefined (a shift by 32 or more, a negative `%`, INT_MIN / -1, which
-trapped the machine here) is refused by name. Expressions in range are left as written.
+one GLSL leaves undefined (a shift by 32 or more, INT_MIN / -1, which trapped the
+machine here) is refused by name, as is a float one WGSL evaluates past f32's range or
+outside a builtin's domain (1.0 / 0.0, sqrt(-1.0)). Expressions in range are left as
+written; a negative `%` (GLSL leaves its sign undefined) too.
 """
 from __future__ import annotations
+
+import math
 
 from ... import ast as A
 from ...passes.base import Rewriter, refuse
@@ -59,6 +63,9 @@ def value(e, out: list):
         x, w = got
         f = (lambda v: -v) if e.op == "-" else (lambda v: ~v) if e.op == "~" else (lambda v: v)
         return checked(f(x), f(w), s, out)
+    if isinstance(e, A.Call) and e.fn == "builtin" and e.name == "abs" and len(e.args) == 1:
+        got = value(e.args[0], out)  # abs(INT_MIN) is INT_MIN in 32 bits
+        return None if got is None else checked(abs(got[0]), abs(got[1]), s, out)
     if isinstance(e, A.Call) and e.fn == "ctor" and len(e.args) == 1:
         got = value(e.args[0], out)
         return None if got is None else checked(got[0], got[1], s, out)
@@ -74,15 +81,15 @@ def value(e, out: list):
 
 def binary(op: str, a: int, b: int, s: str, exact: bool = False) -> int:
     if op in ("<<", ">>") and not 0 <= b < 32 and not exact:
-        raise Undefined("a shift by a constant outside 0..31 (GLSL leaves it undefined)")
+        raise Undefined(table.CONST_UNDEFINED["shift"])
     if op in ("/", "%"):
         if b == 0:
-            raise Undefined("an integer division by a constant zero (naga rejects it)")
+            raise Undefined(table.CONST_UNDEFINED["zero"])
         if op == "%" and (a < 0 or b < 0):
             return None_()
         q = abs(a) // abs(b) * (1 if (a < 0) == (b < 0) else -1)  # C's truncation
         if not exact and s == "int" and not BITS["int"][0] <= q <= BITS["int"][1]:
-            raise Undefined("an integer division that overflows (GLSL leaves it undefined)")
+            raise Undefined(table.CONST_UNDEFINED["overflow"])
         return q if op == "/" else a - q * b
     if op == "<<":
         return a << b
@@ -113,10 +120,53 @@ def literal(v: int, s: str, pos) -> A.Expr:
     return A.Literal("int", str(v & 0xFFFFFFFF), ty=Type("int"), const=True, pos=pos)
 
 
+FLT_MAX = 3.4028234663852886e38
+FLOAT_BUILTINS = {"sqrt": math.sqrt, "inversesqrt": lambda x: 1.0 / math.sqrt(x),
+                  "log": math.log, "log2": math.log2, "exp": math.exp, "exp2": lambda x: 2.0 ** x,
+                  "pow": math.pow}
+
+
+def float_value(e):
+    """The value of a float expression of literals (f64), None where it is not one;
+    raises Undefined where WGSL's constant evaluation would refuse it."""
+    if e.ty is None or not (e.ty.is_scalar and e.ty.scalar == "float"):
+        return None
+    if isinstance(e, A.Literal):
+        return float(e.text.rstrip("fF"))
+    if isinstance(e, A.Paren):
+        return float_value(e.inner)
+    if isinstance(e, A.Unary) and e.op in ("-", "+"):
+        v = float_value(e.operand)
+        return None if v is None else (-v if e.op == "-" else v)
+    args = [e.left, e.right] if isinstance(e, A.Binary) and e.op in "+-*/" else \
+        e.args if isinstance(e, A.Call) and e.fn == "builtin" and e.name in FLOAT_BUILTINS else None
+    if args is None:
+        return None
+    vals = [float_value(a) for a in args]
+    if any(v is None for v in vals):
+        return None
+    try:
+        if isinstance(e, A.Binary):
+            a, b = vals
+            v = a + b if e.op == "+" else a - b if e.op == "-" else a * b if e.op == "*" else a / b
+        else:
+            v = FLOAT_BUILTINS[e.name](*vals)
+    except (ZeroDivisionError, ValueError, OverflowError):
+        raise Undefined(table.CONST_UNDEFINED["float"])
+    if not abs(v) <= FLT_MAX:
+        raise Undefined(table.CONST_UNDEFINED["float"])
+    return v
+
+
 class Fold(Rewriter):
     target = T
 
     def before(self, e):
+        if isinstance(e, (A.Binary, A.Call)):
+            try:
+                float_value(e)
+            except Undefined as why:
+                raise refuse(e, str(why), T)
         s = scalar_of(e)
         if s is None or isinstance(e, (A.Literal, A.Ident)):
             return e

@@ -372,7 +372,7 @@ def literals_and_names(decls: list) -> None:
                     raise refuse(n, f"the float literal {n.text}, past f32's range", T)
             if isinstance(n, A.Binary) and n.op in ("/", "%") and n.ty.scalar in ("int", "uint") \
                     and isinstance(n.right, A.Literal) and int_literal_value(n.right.text) == 0:
-                raise refuse(n, "an integer division by a constant zero (naga rejects it)", T)
+                raise refuse(n, table.CONST_UNDEFINED["zero"], T)
             if isinstance(n, (A.Declarator, A.Param, A.FunctionDef)) and n.name == "_":
                 raise refuse(n, "the name '_' (WGSL reserves it)", T)
 

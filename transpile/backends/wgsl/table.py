@@ -93,6 +93,19 @@ RENAMED.update({"dFdx": "dpdx"})
 DERIVATIVE_Y = "dpdy"
 # Refused, with the reason a user reads.
 REFUSED: dict = {}
+# Integer constant expressions: GLSL keeps the low 32 bits of + - * << (ES 3.00 4.1.3)
+# where WGSL's constant evaluation refuses a value past i32/u32 (W 8.1), so the port
+# writes the 32-bit value (consts.py); what GLSL leaves undefined is refused (naga
+# refuses the first two as well, and the machine trapped on INT_MIN / -1):
+CONST_UNDEFINED = {
+    "shift": "a shift by a constant outside 0..31 (GLSL leaves it undefined)",
+    "zero": "an integer division by a constant zero (naga rejects it)",
+    "overflow": "an integer division that overflows (GLSL leaves it undefined)",
+    # a float one past f32's range, dividing by zero or outside a builtin's domain: GLSL
+    # gives an infinity or leaves it undefined, and WGSL's constant evaluation refuses it
+    "float": "a float constant expression past f32's range, dividing by zero or outside "
+             "its builtin's domain (WGSL evaluates it when compiling and refuses it)",
+}
 
 # Where a multi-component swizzle is written or passed to an out parameter it is
 # expanded (W 8.5: a swizzle of several components is not a reference); reads keep it.
