@@ -300,12 +300,24 @@ def test_integer_constants_past_32_bits_are_written_as_glsl_values(tmp_path, gls
     assert renders_as_gl(tmp_path)
 
 
+def test_integer_vector_constants_past_32_bits(tmp_path):
+    text = plate_with(tmp_path, "", """
+    ivec2 k = ivec2(1, 3) << 31;
+    uvec2 u = ~uvec2(0u) + uvec2(2u);
+    return vec3(k.x < 0 ? 1.0 : 0.0, float(k.y == k.x), float(u.y) * 0.5);""")
+    assert "vec2<i32>(bitcast<i32>(2147483648u), bitcast<i32>(2147483648u))" in text
+    assert "vec2<u32>(1u, 1u)" in text
+    assert renders_as_gl(tmp_path)
+
+
 def test_constants_in_range_are_left_as_written(tmp_path):
     text = plate_with(tmp_path, "", """
     int k = 1 << 4;
     uint u = 0u - 0u;
     int m = -2147483648;
-    return vec3(float(k) / 16.0, float(u), m < 0 ? 1.0 : 0.0);""")
+    uint n = ~0u;
+    return vec3(float(k) / 16.0, float(u + n), m < 0 ? 1.0 : 0.0);""")
+    assert "let n: u32 = ~0u;" in text
     assert "let k: i32 = 1 << 4;" in text and "let u: u32 = 0u - 0u;" in text
     assert "let m: i32 = -2147483648;" in text
     assert renders_as_gl(tmp_path)

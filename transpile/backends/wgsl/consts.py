@@ -7,7 +7,8 @@ written as its 32-bit value (the writer spells an int past 2^31 - 1 as bitcast<i
 one GLSL leaves undefined (a shift by 32 or more, INT_MIN / -1, which trapped the
 machine here) is refused by name, as is a float one WGSL evaluates past f32's range or
 outside a builtin's domain (1.0 / 0.0, sqrt(-1.0)). Expressions in range are left as
-written; a negative `%` (GLSL leaves its sign undefined) too.
+written; a negative `%` (GLSL leaves its sign undefined) too. Integer vectors of literals
+likewise, component by component.
 """
 from __future__ import annotations
 
@@ -61,7 +62,9 @@ def value(e, out: list):
         if got is None:
             return None
         x, w = got
-        f = (lambda v: -v) if e.op == "-" else (lambda v: ~v) if e.op == "~" else (lambda v: v)
+        if e.op == "~":  # never past the type: the complement of its 32 bits
+            return checked(wrap(~w, s), ~w, s, out)
+        f = (lambda v: -v) if e.op == "-" else (lambda v: v)
         return checked(f(x), f(w), s, out)
     if isinstance(e, A.Call) and e.fn == "builtin" and e.name == "abs" and len(e.args) == 1:
         got = value(e.args[0], out)  # abs(INT_MIN) is INT_MIN in 32 bits
@@ -76,6 +79,42 @@ def value(e, out: list):
         wrapped = binary(e.op, a[1], b[1], s)  # refuses what GLSL leaves undefined first
         amount = b[1] if e.op in ("<<", ">>") else b[0]
         return checked(binary(e.op, a[0], amount, s, exact=True), wrapped, s, out)
+    return None
+
+
+def components(e, out: list):
+    """[(exact, wrapped)] of each component of an integer vector of literals (a scalar:
+    one, standing for every component), or None."""
+    t = e.ty
+    if t is None or t.scalar not in BITS or not (t.is_scalar or t.is_vector):
+        return None
+    if t.is_scalar:
+        got = value(e, out)
+        return None if got is None else [got]
+    s = t.scalar
+    if isinstance(e, A.Paren):
+        return components(e.inner, out)
+    if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and \
+            all(a.ty is not None and a.ty.is_scalar for a in e.args) and len(e.args) in (1, t.size):
+        parts = [value(a, out) for a in e.args]
+        if any(p is None for p in parts):
+            return None
+        return [checked(x, w, s, out) for x, w in parts] * (t.size if len(parts) == 1 else 1)
+    if isinstance(e, A.Unary) and e.op in ("-", "~"):
+        parts = components(e.operand, out)
+        if parts is None:
+            return None
+        if e.op == "~":
+            return [checked(wrap(~w, s), ~w, s, out) for x, w in parts]
+        return [checked(-x, -w, s, out) for x, w in parts]
+    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "<<", ">>", "&", "|", "^"):
+        a, b = components(e.left, out), components(e.right, out)
+        if a is None or b is None:
+            return None
+        a, b = a * (t.size if len(a) == 1 else 1), b * (t.size if len(b) == 1 else 1)
+        return [checked(binary(e.op, x[0], min(y[1], 63) if e.op in ("<<", ">>") else y[0], s,
+                               exact=True), binary(e.op, x[1], y[1], s), s, out)
+                for x, y in zip(a, b)]
     return None
 
 
@@ -167,6 +206,8 @@ class Fold(Rewriter):
                 float_value(e)
             except Undefined as why:
                 raise refuse(e, str(why), T)
+        if e.ty is not None and e.ty.is_vector and e.ty.scalar in BITS:
+            return self.vector(e)
         s = scalar_of(e)
         if s is None or isinstance(e, (A.Literal, A.Ident)):
             return e
@@ -181,6 +222,22 @@ class Fold(Rewriter):
             return e
         return literal(got[1], s, e.pos)
 
+    def vector(self, e):
+        """An integer vector of literals past 32 bits: a constructor of its 32-bit values."""
+        out: list = []
+        try:
+            parts = components(e, out)
+        except Undefined as why:
+            raise refuse(e, str(why), T)
+        except _Skip:
+            return e
+        if parts is None or not out:
+            return e
+        s = e.ty.scalar
+        return A.Call(e.ty.name, [literal(w, s, e.pos) for _, w in parts], ty=e.ty, fn="ctor",
+                      pos=e.pos)
+
 
 def run(decls: list) -> None:
     Fold().run(decls)
+
