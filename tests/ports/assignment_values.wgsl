@@ -37,7 +37,7 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     var i: i32 = 0;
     i += 2;
     let forma_v2: i32 = i;
-    let j: i32 = (forma_v2) * 3;
+    let j: i32 = forma_v2 * 3;
     i--;
     let forma_v3: i32 = i;
     let m: i32 = forma_v3;
@@ -47,7 +47,7 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     if (!forma_c0) {
         hits += 0.25;
         let forma_v4: f32 = hits;
-        forma_c0 = (forma_v4) > 1.0;
+        forma_c0 = forma_v4 > 1.0;
     }
     if (forma_c0) {
         hits += 0.5;
@@ -56,7 +56,7 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     if (forma_c1) {
         g = uv.x;
         let forma_v5: f32 = g;
-        forma_c1 = (forma_v5) > 0.25;
+        forma_c1 = forma_v5 > 0.25;
     }
     if (forma_c1) {
         hits += 0.125;
@@ -65,11 +65,11 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     if (uv.y > 0.7) {
         q += 0.2;
         let forma_v6: f32 = q;
-        forma_t0 = (forma_v6);
+        forma_t0 = forma_v6;
     } else {
         pa -= 0.1;
         let forma_v7: f32 = pa;
-        forma_t0 = (forma_v7);
+        forma_t0 = forma_v7;
     }
     let t: f32 = forma_t0;
     var n: i32 = 0;
@@ -77,7 +77,7 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     while (true) {
         n += 1;
         let forma_v8: i32 = n;
-        if (!((forma_v8) < 4)) {
+        if (!(forma_v8 < 4)) {
             break;
         }
         w += 0.05; // the test's step before every test

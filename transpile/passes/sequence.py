@@ -97,8 +97,8 @@ class Sequence(Rewriter):
         return [s]
 
     def stepped(self, e):
-        """x++ as a statement: `x += 1` where the type has no ++ here (WGSL's floats and
-        vectors, a swizzle of several components)."""
+        """x++ as a statement: `x += 1` for a float or a vector (WGSL has ++ on integer
+        scalars only; a swizzle's `+=` is then a swizzle write the swizzle pass splits)."""
         if not is_step(e) or (e.ty.is_scalar and e.ty.scalar in ("int", "uint")):
             return e
         scalar = e.ty.scalar
@@ -122,7 +122,8 @@ class Sequence(Rewriter):
         if not self.effectful(e):
             return e
         if isinstance(e, A.Paren):
-            return A.Paren(self.lin(e.inner), ty=e.ty, pos=e.pos)
+            inner = self.lin(e.inner)
+            return inner if isinstance(inner, A.Ident) else A.Paren(inner, ty=e.ty, pos=e.pos)
         if isinstance(e, A.Assign):
             target = self.place(e.target, self.effectful(e.value))
             value = self.lin(e.value)
