@@ -117,8 +117,8 @@ def test_do_while_switch_and_vector_equality(tmp_path):
     ("", "float x = 0.0; do { x += 0.5; if (x > 1.0) continue; } while ((x += 1.0) < 3.0); "
      "return vec3(x);", "used as a value here (no statement can stand before it: a do-while's "
      "test that a continue reaches"),
-    ("", "float x = 0.0; for (int i = 0; i < 3; x += float(i++)) {} return vec3(x);",
-     "a side effect inside a for loop's step"),
+    ("", "float x = 0.0; for (int i = 0; i < 3; x += float(i++)) { if (x > 1.0) continue; } "
+     "return vec3(x);", "a for loop's step that is several statements, in a loop a continue"),
     ("", "int k = 1 << 32; return vec3(float(k));", "a shift by a constant outside 0..31"),
     ("", "int k = -2147483648 / -1; return vec3(float(k));", "an integer division that overflows"),
     ("", "float f = 1.0 / 0.0; return vec3(f);", "a float constant expression past f32's range"),
@@ -402,4 +402,20 @@ def test_a_do_while_whose_test_assigns_tests_last_in_a_while(tmp_path):
     """)
     body = text.split("fn plate")[1]
     assert "loop {" not in body and "while (true) {" in body and "break;" in body
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_for_step_of_several_statements_ends_the_body(tmp_path):
+    """`i++, j--`, a swizzle's `v.xy++` and two declarations in the initialiser, which a
+    WGSL for has one statement for each."""
+    text = plate_with(tmp_path, "", """
+    vec2 v = uv * 0.1;
+    float w = 0.0;
+    for (int i = 0, j = 3; i < 3; i++, j--) { w += float(j) * 0.05; }
+    for (int i = 0; i < 2; v.xy++) { i++; }
+    return vec3(w, v * 0.2);
+    """)
+    body = text.split("fn plate")[1]
+    assert "var j: i32 = 3;" in body and "for (; i < 3; ) {" in body
+    assert "j--;" in body and "v.y += 1.0;" in body and "for (var i: i32 = 0; i < 2; ) {" in body
     assert renders_as_gl(tmp_path)

@@ -12,8 +12,8 @@ statements before the statement they were in, their values in temporaries:
   (inout) and back after the call, which is GLSL's calling convention exactly
   (ES 3.00 6.1.1), its index evaluated once (`f(a[i++])`);
 - ++/-- on a float or vector is `+= 1`, so a swizzle's `v.xy++` is a swizzle write.
-A do-while whose test has one is a while (true) testing last, where no `continue` jumps
-to the test. Where no statement can stand before the expression (a for's step, such a
+A do-while whose test has one is a while (true) testing last, and a for's step of several
+statements (`i++, j++`, `v.xy++`) ends its body, where no `continue` jumps past them. Where no statement can stand before the expression (a for's step, such a
 do-while's test, a file-scope initialiser) it is refused by name. The result is still GLSL.
 """
 from __future__ import annotations
@@ -21,6 +21,7 @@ from __future__ import annotations
 from .. import ast as A
 from ..typecheck import FunctionInfo
 from ..types import BOOL, Type
+from . import split_decls
 from .base import Rewriter, copy_expr, decl_stmt, ident, refuse
 
 STEPS = ("++", "--")
@@ -56,12 +57,13 @@ class Sequence(Rewriter):
             return self.expr_stmt(s)
         if isinstance(s, A.For) and s.step is not None:
             step = s.step
-            if self.effectful(step):
-                if not (isinstance(step, A.Assign) or is_step(step)) or \
-                        any(self.effect(n) for n in self.children(step)):
-                    raise refuse(step, "a side effect inside a for loop's step (write it in "
-                                 "the loop's body)", self.target)
-                step = self.stepped(step) if is_step(step) else step
+            if self.effectful(step) and not self.one_statement(step):
+                if continues(s.body):
+                    raise refuse(step, "a for loop's step that is several statements, in a "
+                                 "loop a continue reaches it from", self.target)
+                stepped_last(s)  # the step's statements end the body, where no continue skips them
+                return self.visit(s)
+            step = self.stepped(step) if is_step(step) else step
             s.step = None  # a statement already: not lowered as a value
             out = super().visit(s)
             s.step = step
@@ -70,9 +72,27 @@ class Sequence(Rewriter):
             return self.visit(tested_last(s))
         return super().visit(s)
 
-    def children(self, top):
-        for c in (top.target, top.value) if isinstance(top, A.Assign) else (top.operand,):
-            yield from c.walk()
+    def for_init(self, s: A.For) -> list:
+        """`for (int i = 0, j = 3; ...)`: each declaration its own statement, before the
+        loop in a block of their own (where the first has a side effect in its
+        initialiser, or the target, like WGSL, declares one variable a for)."""
+        if isinstance(s.init, A.DeclStmt) and len(s.init.decl.declarators) > 1:
+            out = [x for d in split_decls.split(s.init) for x in self.stmt(d)]
+            s.init = None
+            return out
+        return super().for_init(s)
+
+    def one_statement(self, step) -> bool:
+        """A for's step that stays one: an assignment or a step of one place, nothing
+        inside it with a side effect (a multi-component swizzle's becomes several)."""
+        if not (isinstance(step, A.Assign) or is_step(step)):
+            return isinstance(step, A.Call) and not self.copies(step) and not any(
+                self.effectful(a) for a in step.args)
+        target = step.target if isinstance(step, A.Assign) else step.operand
+        parts = (target, step.value) if isinstance(step, A.Assign) else (target,)
+        swizzled = isinstance(target, A.Member) and target.base.ty is not None and \
+            target.base.ty.is_vector and len(target.name) > 1
+        return not swizzled and not any(self.effectful(p) for p in parts)
 
     def expr_stmt(self, s: A.ExprStmt) -> list:
         e = s.expr
@@ -313,6 +333,20 @@ def continues(s) -> bool:
     kids = s.stmts if isinstance(s, A.Block) else [s.then, s.other] if isinstance(s, A.If) \
         else s.body.stmts if isinstance(s, A.Switch) else []
     return any(continues(k) for k in kids if k is not None)
+
+
+def stepped_last(s: A.For) -> None:
+    """for (i; c; a, b) body  ->  for (i; c;) { body  a; b; }: the same where no
+    `continue` skips the step, and its statements get a place."""
+    parts, todo = [], [s.step]
+    while todo:  # the comma's operands left to right
+        e = todo.pop()
+        if isinstance(e, A.Comma):
+            todo += [e.right, e.left]
+        else:
+            parts.append(A.ExprStmt(e, pos=e.pos))
+    body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
+    s.body, s.step = A.Block(body + parts, pos=s.body.pos), None
 
 
 def tested_last(s: A.DoWhile) -> A.While:
