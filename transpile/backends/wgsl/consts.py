@@ -28,6 +28,10 @@ class Undefined(Exception):
     """GLSL leaves the value undefined: the reason, for a refusal."""
 
 
+class _Skip(Exception):
+    """Not folded: left as written."""
+
+
 def wrap(v: int, scalar: str) -> int:
     v &= 0xFFFFFFFF
     return v - 2 ** 32 if scalar == "int" and v >= 2 ** 31 else v
@@ -125,7 +129,7 @@ def binary(op: str, a: int, b: int, s: str, exact: bool = False) -> int:
         if b == 0:
             raise Undefined(table.CONST_UNDEFINED["zero"])
         if op == "%" and (a < 0 or b < 0):
-            return None_()
+            raise _Skip  # GLSL leaves the sign undefined: left as written
         q = abs(a) // abs(b) * (1 if (a < 0) == (b < 0) else -1)  # C's truncation
         if not exact and s == "int" and not BITS["int"][0] <= q <= BITS["int"][1]:
             raise Undefined(table.CONST_UNDEFINED["overflow"])
@@ -135,14 +139,6 @@ def binary(op: str, a: int, b: int, s: str, exact: bool = False) -> int:
     if op == ">>":
         return a >> b  # arithmetic for int, as GLSL's (the sign bit copied), logical for uint
     return {"+": a + b, "-": a - b, "*": a * b, "&": a & b, "|": a | b, "^": a ^ b}[op]
-
-
-class _Skip(Exception):
-    pass
-
-
-def None_():
-    raise _Skip
 
 
 def checked(exact: int, wrapped: int, s: str, out: list):
