@@ -4,9 +4,12 @@ For a target that has assignment and ++ as statements only (WGSL; its table's SE
 `a = b = c`, `float a = pa = 0.0;`, `x += 1.0` or `--i` as a value, the comma operator,
 and a call whose out/inout argument goes through a copy (its table's `copy_arg`) become
 statements before the statement they were in, their values in temporaries:
-- operands are evaluated left to right, each exactly once (ES 3.00 6.1.1 says so of a
-  call's arguments): an operand evaluated before a side effect is kept in a temporary
-  first, so `x + (x = 2.0)` adds the old x;
+- operands are evaluated left to right, each exactly once: ES 3.00 6.1.1 says so of a
+  call's arguments, 5.8 puts an assignment's left side before its right, and no order
+  is fixed for an operator's operands (WGSL's is left to right, W 14.x); an operand
+  evaluated before a side effect is kept in a temporary first, so `x + (x = 2.0)` adds
+  the old x. Mesa hoists side effects first instead (`pair(x, x++)`, `a[i] = i++`): the
+  port keeps the specification's order, and the canonical render differs there;
 - && and || keep their short circuit, and ?: evaluates one side, as nested ifs;
 - an out/inout argument that is not a variable the target can point at is copied in
   (inout) and back after the call, which is GLSL's calling convention exactly
