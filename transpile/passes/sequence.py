@@ -6,7 +6,7 @@ and a call whose out/inout argument goes through a copy (its table's `copy_arg`)
 statements before the statement they were in, their values in temporaries:
 - operands are evaluated left to right, each exactly once: ES 3.00 6.1.1 says so of a
   call's arguments, 5.8 puts an assignment's left side before its right, and no order
-  is fixed for an operator's operands (WGSL's is left to right, W 14.x); an operand
+  is fixed for an operator's operands (WGSL's is left to right); an operand
   evaluated before a side effect is kept in a temporary first, so `x + (x = 2.0)` adds
   the old x. Mesa hoists side effects first instead (`pair(x, x++)`, `a[i] = i++`): the
   port keeps the specification's order, and the canonical render differs there;
