@@ -20,12 +20,12 @@ tree the writer prints (transpile/backends/wgsl/writer.py):
 from __future__ import annotations
 
 from ... import ast as A
-from ...passes import steps
+from ...passes import sequence, steps
 from ...passes.base import (Rewriter, all_of, copy_expr, decl_stmt, ident, is_simple,
                             refuse, root_symbol)
 from ...typecheck import FunctionInfo, int_literal_value
 from ...types import BOOL, INT, Type, vec
-from . import table
+from . import consts, table
 
 T = table.NAME
 
@@ -168,9 +168,15 @@ def pure(e: A.Expr) -> bool:
     for n in e.walk():
         if isinstance(n, A.Call) and not isinstance(n.fn, str):
             return False
-        if isinstance(n, (A.Assign, A.Postfix)) or (isinstance(n, A.Unary) and n.op in ("++", "--")):
-            return False
+        if isinstance(n, (A.Assign, A.Postfix)) or (isinstance(n, A.Unary) and n.op in ("++", "--", "&")):
+            return False  # & is an out argument of a builtin's helper (modf)
     return True
+
+
+def reads_variables(*es) -> bool:
+    """Reads a variable something could write: anything but a literal, const or uniform."""
+    return any(isinstance(n, A.Ident) and getattr(n.sym, "kind", None) not in ("const", "uniform")
+               for e in es for n in e.walk())
 
 
 def cheap(e: A.Expr) -> bool:
@@ -186,9 +192,20 @@ class Ternaries(Rewriter):
     """c ? a : b -> select(b, a, c), or an if/else before the statement."""
     target = T
 
+    def stmt(self, s) -> list:
+        return sequence.lead_comments(s, super().stmt(s))
+
     def rewrite(self, e):
         if not isinstance(e, A.Ternary):
             return e
+        if selectable(e.ty) and pure(e.then) and pure(e.other) and not pure(e.cond) \
+                and reads_variables(e.then, e.other):
+            # select() evaluates its operands in order, the sides before the condition:
+            # a condition that calls a function (which may write what a side reads) first
+            if not self.can_hoist():
+                raise refuse(e, "a ?: whose condition calls a function and whose sides read "
+                             "variables, inside a loop condition, another ?: or && / ||", T)
+            e.cond = self.temp(e.cond, "c")
         if selectable(e.ty) and cheap(e.then) and cheap(e.other):
             e.select = True
             return e
@@ -355,7 +372,7 @@ def literals_and_names(decls: list) -> None:
                     raise refuse(n, f"the float literal {n.text}, past f32's range", T)
             if isinstance(n, A.Binary) and n.op in ("/", "%") and n.ty.scalar in ("int", "uint") \
                     and isinstance(n.right, A.Literal) and int_literal_value(n.right.text) == 0:
-                raise refuse(n, "an integer division by a constant zero (naga rejects it)", T)
+                raise refuse(n, table.CONST_UNDEFINED["zero"], T)
             if isinstance(n, (A.Declarator, A.Param, A.FunctionDef)) and n.name == "_":
                 raise refuse(n, "the name '_' (WGSL reserves it)", T)
 
@@ -444,6 +461,8 @@ def written(node) -> set:
             targets = [n.operand]
         elif isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo):
             targets = [a for a, q in zip(n.args, n.fn.param_quals) if q != "in"]
+        elif isinstance(n, A.Unary) and n.op == "&":  # a builtin helper's out argument (modf)
+            targets = [n.operand]
         for t in targets:
             sym = root_symbol(t)
             if sym is not None:
@@ -503,6 +522,7 @@ def run(decls: list, namer, images: dict | None = None) -> dict:
     """Lower in place; the helpers the port needs, {name: text}. `images`: each image
     input's texture and sampler names."""
     overloads(decls, namer)
+    consts.run(decls)
     b = Builtins(namer, images)
     b.run(decls)
     Conversions(namer).run(decls)

@@ -5,6 +5,8 @@ specification with a reference validator, so nothing here is UNVERIFIED: naga ch
 every port in the tests."""
 from __future__ import annotations
 
+from ... import ast as A
+
 NAME = "WGSL"
 
 # GLSL type -> WGSL type (W 6.2 plain types). Matrices are column-major as in GLSL
@@ -91,6 +93,19 @@ RENAMED.update({"dFdx": "dpdx"})
 DERIVATIVE_Y = "dpdy"
 # Refused, with the reason a user reads.
 REFUSED: dict = {}
+# Integer constant expressions: GLSL keeps the low 32 bits of + - * << (ES 3.00 4.1.3)
+# where WGSL's constant evaluation refuses a value past i32/u32 (W 8.1), so the port
+# writes the 32-bit value (consts.py); what GLSL leaves undefined is refused (naga
+# refuses the first two as well, and the machine trapped on INT_MIN / -1):
+CONST_UNDEFINED = {
+    "shift": "a shift by a constant outside 0..31 (GLSL leaves it undefined)",
+    "zero": "an integer division by a constant zero (naga rejects it)",
+    "overflow": "an integer division that overflows (GLSL leaves it undefined)",
+    # a float one past f32's range, dividing by zero or outside a builtin's domain: GLSL
+    # gives an infinity or leaves it undefined, and WGSL's constant evaluation refuses it
+    "float": "a float constant expression past f32's range, dividing by zero or outside "
+             "its builtin's domain (WGSL evaluates it when compiling and refuses it)",
+}
 
 # Where a multi-component swizzle is written or passed to an out parameter it is
 # expanded (W 8.5: a swizzle of several components is not a reference); reads keep it.
@@ -105,6 +120,19 @@ RESERVED |= SAME | set(RENAMED.values()) | set(RENAMED_BY_ARITY.values()) | {
 # what has no ++: WGSL increments integer scalars only (WGSL spec, increment and
 # decrement statements); passes/steps writes `x += 1.0` instead
 STEPLESS = frozenset({"vector", "float"})
+
+# WGSL has assignment, ++ and -- as statements only and no comma operator (W 9.3, 9.4):
+# one used as a value becomes statements before its statement (passes/sequence.py).
+SEQUENCE = True
+
+
+def copy_arg(arg) -> bool:
+    """An out/inout argument WGSL cannot point at goes through a variable copied in and
+    back around the call (GLSL's own convention, ES 3.00 6.1.1): a global (ptr<private>
+    parameters need naga's unrestricted_pointer_parameters), a member, element or
+    component (W 6.4: a pointer parameter points at a whole function variable)."""
+    return not (isinstance(arg, A.Ident) and getattr(arg.sym, "kind", None) in ("local", "param"))
+
 
 SWIZZLE_READS = True
 # WGSL cannot take the address of a vector component (W 6.4.6: a vector component is

@@ -1,0 +1,239 @@
+"""Integer constant expressions WGSL's const evaluation refuses and GLSL defines.
+
+WGSL evaluates an expression of literals when it compiles and refuses one whose value
+leaves i32 or u32 (W 8.1: `1 << 31`, `2147483647 + 1`, `uint(-1)`), where GLSL ES
+3.00 keeps the low 32 bits (4.1.3; 5.4.1 for the conversions). Such an expression is
+written as its 32-bit value (the writer spells an int past 2^31 - 1 as bitcast<i32>);
+one GLSL leaves undefined (a shift by 32 or more, INT_MIN / -1, which trapped the
+machine here) is refused by name, as is a float one WGSL evaluates past f32's range or
+outside a builtin's domain (1.0 / 0.0, sqrt(-1.0)). Expressions in range are left as
+written; a negative `%` (GLSL leaves its sign undefined) too. Integer vectors of literals
+likewise, component by component.
+"""
+from __future__ import annotations
+
+import math
+
+from ... import ast as A
+from ...passes.base import Rewriter, refuse
+from ...typecheck import int_literal_value
+from ...types import Type
+from . import table
+
+T = table.NAME
+BITS = {"int": (-2 ** 31, 2 ** 31 - 1), "uint": (0, 2 ** 32 - 1)}
+
+
+class Undefined(Exception):
+    """GLSL leaves the value undefined: the reason, for a refusal."""
+
+
+class _Skip(Exception):
+    """Not folded: left as written."""
+
+
+def wrap(v: int, scalar: str) -> int:
+    v &= 0xFFFFFFFF
+    return v - 2 ** 32 if scalar == "int" and v >= 2 ** 31 else v
+
+
+def scalar_of(e) -> str | None:
+    t = e.ty
+    return t.scalar if t is not None and t.is_scalar and t.scalar in BITS else None
+
+
+def value(e, out: list):
+    """(exact, wrapped) value of an integer expression of literals, or None; `out`
+    collects whether any step left its type's range."""
+    s = scalar_of(e)
+    if s is None:
+        return None
+    if isinstance(e, A.Literal):
+        v = int_literal_value(e.text.rstrip("uU"))
+        return v, wrap(v, s)
+    if isinstance(e, A.Paren):
+        return value(e.inner, out)
+    if isinstance(e, A.Ident):
+        sym = e.sym
+        decl = getattr(sym, "decl", None)
+        if getattr(sym, "kind", None) == "const" and isinstance(decl, A.Declarator) \
+                and decl.init is not None:
+            got = value(decl.init, [])
+            return None if got is None else (got[1], got[1])
+        return None
+    if isinstance(e, A.Unary) and e.op in ("-", "~", "+"):
+        got = value(e.operand, out)
+        if got is None:
+            return None
+        x, w = got
+        if e.op == "~":  # never past the type: the complement of its 32 bits
+            return checked(wrap(~w, s), ~w, s, out)
+        f = (lambda v: -v) if e.op == "-" else (lambda v: v)
+        return checked(f(x), f(w), s, out)
+    if isinstance(e, A.Call) and e.fn == "builtin" and e.name == "abs" and len(e.args) == 1:
+        got = value(e.args[0], out)  # abs(INT_MIN) is INT_MIN in 32 bits
+        return None if got is None else checked(abs(got[0]), abs(got[1]), s, out)
+    if isinstance(e, A.Call) and e.fn == "ctor" and len(e.args) == 1:
+        got = value(e.args[0], out)
+        return None if got is None else checked(got[0], got[1], s, out)
+    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^"):
+        a, b = value(e.left, out), value(e.right, out)
+        if a is None or b is None:
+            return None
+        wrapped = binary(e.op, a[1], b[1], s)  # refuses what GLSL leaves undefined first
+        amount = b[1] if e.op in ("<<", ">>") else b[0]
+        return checked(binary(e.op, a[0], amount, s, exact=True), wrapped, s, out)
+    return None
+
+
+def components(e, out: list):
+    """[(exact, wrapped)] of each component of an integer vector of literals (a scalar:
+    one, standing for every component), or None."""
+    t = e.ty
+    if t is None or t.scalar not in BITS or not (t.is_scalar or t.is_vector):
+        return None
+    if t.is_scalar:
+        got = value(e, out)
+        return None if got is None else [got]
+    s = t.scalar
+    if isinstance(e, A.Paren):
+        return components(e.inner, out)
+    if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and \
+            all(a.ty is not None and a.ty.is_scalar for a in e.args) and len(e.args) in (1, t.size):
+        parts = [value(a, out) for a in e.args]
+        if any(p is None for p in parts):
+            return None
+        return [checked(x, w, s, out) for x, w in parts] * (t.size if len(parts) == 1 else 1)
+    if isinstance(e, A.Unary) and e.op in ("-", "~"):
+        parts = components(e.operand, out)
+        if parts is None:
+            return None
+        if e.op == "~":
+            return [checked(wrap(~w, s), ~w, s, out) for x, w in parts]
+        return [checked(-x, -w, s, out) for x, w in parts]
+    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "<<", ">>", "&", "|", "^"):
+        a, b = components(e.left, out), components(e.right, out)
+        if a is None or b is None:
+            return None
+        a, b = a * (t.size if len(a) == 1 else 1), b * (t.size if len(b) == 1 else 1)
+        return [checked(binary(e.op, x[0], min(y[1], 63) if e.op in ("<<", ">>") else y[0], s,
+                               exact=True), binary(e.op, x[1], y[1], s), s, out)
+                for x, y in zip(a, b)]
+    return None
+
+
+def binary(op: str, a: int, b: int, s: str, exact: bool = False) -> int:
+    if op in ("<<", ">>") and not 0 <= b < 32 and not exact:
+        raise Undefined(table.CONST_UNDEFINED["shift"])
+    if op in ("/", "%"):
+        if b == 0:
+            raise Undefined(table.CONST_UNDEFINED["zero"])
+        if op == "%" and (a < 0 or b < 0):
+            raise _Skip  # GLSL leaves the sign undefined: left as written
+        q = abs(a) // abs(b) * (1 if (a < 0) == (b < 0) else -1)  # C's truncation
+        if not exact and s == "int" and not BITS["int"][0] <= q <= BITS["int"][1]:
+            raise Undefined(table.CONST_UNDEFINED["overflow"])
+        return q if op == "/" else a - q * b
+    if op == "<<":
+        return a << b
+    if op == ">>":
+        return a >> b  # arithmetic for int, as GLSL's (the sign bit copied), logical for uint
+    return {"+": a + b, "-": a - b, "*": a * b, "&": a & b, "|": a | b, "^": a ^ b}[op]
+
+
+def checked(exact: int, wrapped: int, s: str, out: list):
+    lo, hi = BITS[s]
+    if not lo <= exact <= hi:
+        out.append(True)
+    return exact, wrap(wrapped, s)
+
+
+def literal(v: int, s: str, pos) -> A.Expr:
+    """The 32-bit value as a literal (an int past 2^31 - 1 is written by its bits)."""
+    if s == "uint":
+        return A.Literal("uint", f"{v}u", ty=Type("uint"), const=True, pos=pos)
+    return A.Literal("int", str(v & 0xFFFFFFFF), ty=Type("int"), const=True, pos=pos)
+
+
+FLT_MAX = 3.4028234663852886e38
+FLOAT_BUILTINS = {"sqrt": math.sqrt, "inversesqrt": lambda x: 1.0 / math.sqrt(x),
+                  "log": math.log, "log2": math.log2, "exp": math.exp, "exp2": lambda x: 2.0 ** x,
+                  "pow": math.pow}
+
+
+def float_value(e):
+    """The value of a float expression of literals (f64), None where it is not one;
+    raises Undefined where WGSL's constant evaluation would refuse it."""
+    if e.ty is None or not (e.ty.is_scalar and e.ty.scalar == "float"):
+        return None
+    if isinstance(e, A.Literal):
+        return float(e.text.rstrip("fF"))
+    if isinstance(e, A.Paren):
+        return float_value(e.inner)
+    if isinstance(e, A.Unary) and e.op in ("-", "+"):
+        v = float_value(e.operand)
+        return None if v is None else (-v if e.op == "-" else v)
+    args = [e.left, e.right] if isinstance(e, A.Binary) and e.op in "+-*/" else \
+        e.args if isinstance(e, A.Call) and e.fn == "builtin" and e.name in FLOAT_BUILTINS else None
+    if args is None:
+        return None
+    vals = [float_value(a) for a in args]
+    if any(v is None for v in vals):
+        return None
+    try:
+        if isinstance(e, A.Binary):
+            a, b = vals
+            v = a + b if e.op == "+" else a - b if e.op == "-" else a * b if e.op == "*" else a / b
+        else:
+            v = FLOAT_BUILTINS[e.name](*vals)
+    except (ZeroDivisionError, ValueError, OverflowError):
+        raise Undefined(table.CONST_UNDEFINED["float"])
+    if not abs(v) <= FLT_MAX:
+        raise Undefined(table.CONST_UNDEFINED["float"])
+    return v
+
+
+class Fold(Rewriter):
+    target = T
+
+    def before(self, e):
+        if isinstance(e, (A.Binary, A.Call)):
+            try:
+                float_value(e)
+            except Undefined as why:
+                raise refuse(e, str(why), T)
+        if e.ty is not None and e.ty.is_vector and e.ty.scalar in BITS:
+            return self.vector(e)
+        s = scalar_of(e)
+        if s is None or isinstance(e, (A.Literal, A.Ident)):
+            return e
+        out: list = []
+        try:
+            got = value(e, out)
+        except Undefined as why:
+            raise refuse(e, str(why), T)
+        except _Skip:
+            return e
+        if got is None or not out:
+            return e
+        return literal(got[1], s, e.pos)
+
+    def vector(self, e):
+        """An integer vector of literals past 32 bits: a constructor of its 32-bit values."""
+        out: list = []
+        try:
+            parts = components(e, out)
+        except Undefined as why:
+            raise refuse(e, str(why), T)
+        except _Skip:
+            return e
+        if parts is None or not out:
+            return e
+        s = e.ty.scalar
+        return A.Call(e.ty.name, [literal(w, s, e.pos) for _, w in parts], ty=e.ty, fn="ctor",
+                      pos=e.pos)
+
+
+def run(decls: list) -> None:
+    Fold().run(decls)
+
