@@ -466,8 +466,8 @@ def read_header_json(path: Path) -> dict:
 
 
 def cmd_import(args) -> int:
-    """A Shadertoy or ISF shader as shaders/NAME.glsl, loaded back as any plate is."""
-    from transpile.importers import isf, plate_text, shadertoy
+    """A Shadertoy, ISF or GLSL Sandbox shader as shaders/NAME.glsl, loaded back as any plate is."""
+    from transpile.importers import glslsandbox, isf, plate_text, shadertoy
     from transpile.plate import check_file_name
     src = Path(args.file)
     name = args.name or src.stem
@@ -478,11 +478,13 @@ def cmd_import(args) -> int:
         raise FormaError(f"{out} exists: give {other}, or --force to replace it")
     given = {"author": args.author, "licence": args.licence, "source": args.source,
              "title": args.title, "number": args.plate or next_plate_number(out.parent, out)}
-    imported = {"shadertoy": shadertoy, "isf": isf}[args.kind].import_shader(src, name, given)
+    imported = {"shadertoy": shadertoy, "isf": isf, "glslsandbox": glslsandbox}[args.kind].import_shader(src, name, given)
     if args.header:  # keys the user adds (THRESHOLDS with their WHY, CHECK): the schema judges
         imported.header.update(read_header_json(Path(args.header)))
     text, _ = plate_text.load_back(imported, out)
     write_text(out, text)
+    for note in imported.source_notes:
+        print(note.line(), file=sys.stderr)
     for key, message in imported.notes:
         pos = plate_text.header_line(text, key)
         print(f"{out}:{pos.line}:{pos.col}: note: {message}", file=sys.stderr)
@@ -578,10 +580,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--size", default="159x128", help="WIDTHxHEIGHT (default: half the card)")
     p.set_defaults(fn=cmd_stress)
 
-    p = sub.add_parser("import", help="a Shadertoy or ISF shader as a plate in shaders/")
-    p.add_argument("kind", choices=["shadertoy", "isf"], help="what FILE is")
+    p = sub.add_parser("import", help="a Shadertoy, ISF or GLSL Sandbox shader as a plate in "
+                       "shaders/")
+    p.add_argument("kind", choices=["shadertoy", "isf", "glslsandbox"], help="what FILE is")
     p.add_argument("file", help="Shadertoy: the image pass's code (.glsl) or its JSON export; "
-                   "ISF: the .fs file")
+                   "ISF: the .fs file; GLSL Sandbox: the shader's code")
     p.add_argument("--name", help="the plate's name (default: FILE's stem)")
     p.add_argument("--author", help="whose shader it is (the header's CREDIT)")
     p.add_argument("--licence", "--license", dest="licence", help="its licence, as its author gave it")

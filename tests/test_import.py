@@ -91,8 +91,8 @@ def test_the_export_json_gives_title_author_and_address(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("passes, message", [
-    ([{"type": "buffer", "name": "Buffer A"}, {"type": "common", "name": "Common"}],
-     "has passes Buffer A, Common besides 1 image pass(es)"),
+    ([{"type": "buffer", "name": "Buffer A"}, {"type": "sound", "name": "Sound"}],
+     "has passes Buffer A, Sound besides 1 image pass(es)"),
     ([], "has passes none besides 0 image pass(es)"),
 ])
 def test_multipass_is_refused_in_one_line_naming_the_passes(tmp_path, capsys, passes, message):

@@ -24,6 +24,7 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
+from . import formats, source
 from .mapping import Mapper, annotate, licence_hint
 from .plate_text import (KIT_NAMES, Imported, ImportedImage, ImportedParam, expression, header,
                          missing)
@@ -67,16 +68,15 @@ REFUSED_TYPES = {"event": "an event input (a trigger: a plate is a still)",
 
 
 def split(text: str, file: str) -> dict:
-    """The ISF JSON header (the file is parsed whole; its header comment is dropped)."""
-    from ..metadata import parse_json
+    """The ISF JSON header, valid against transpile/schema/isf.schema.json (the file is
+    parsed whole; its header comment is dropped)."""
     start = text.find("/*")
     end = text.find("*/", start + 2)
-    if start < 0 or end < 0 or not text[start + 2:].lstrip().startswith("{"):
+    if start < 0 or end < 0 or not text[start + 2:].lstrip().startswith("{") \
+            or text[:start].strip():
+        source.refuse_other_kind(text, file, "isf")
         raise FormaError("not an ISF shader: no /*{ ... }*/ JSON header", file, Pos(1, 1), text)
-    head = parse_json(text[start + 2:end], file)
-    if not isinstance(head, dict):
-        raise FormaError("the ISF header is not a JSON object", file, Pos(1, 1), text)
-    return head
+    return formats.load(text, file, "isf", "the ISF header", start + 2, end)
 
 
 def refuse_header(head: dict, file: str) -> None:
@@ -89,7 +89,7 @@ def refuse_header(head: dict, file: str) -> None:
         raise FormaError("this ISF shader IMPORTs images from files: give them as image inputs "
                          "instead (not carried)", file, Pos(1, 1))
     for i in head.get("INPUTS", []):
-        if i.get("TYPE") in REFUSED_TYPES:
+        if i["TYPE"] in REFUSED_TYPES:
             raise FormaError(f"INPUT '{i.get('NAME')}' is {REFUSED_TYPES[i['TYPE']]}: not carried",
                              file, Pos(1, 1))
 
@@ -150,14 +150,14 @@ def meta(label: str, default, lo, hi) -> dict:
 PIXEL_PARAMS = (("isf_FragNormCoord", "vec2"), ("isf_FragCoord", "vec4"))
 
 
-def pixel_names(unit: A.Unit, file: str, code: str) -> None:
+def pixel_names(unit: A.Unit, file: str, code: str, host: str = "an ISF") -> None:
     """gl_FragColor, gl_FragCoord, isf_FragNormCoord and texture2D by the names ISF's
     GLSL gives them (none can be a variable of the shader's own: gl_ is reserved), and
     the IMG_ functions as GLSL ES reads images. gl_FragColor is main()'s alone."""
     main = next((d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main"
                  and d.body is not None), None)
     if main is None:
-        raise FormaError("no main(): not an ISF fragment shader", file, Pos(1, 1), code)
+        raise FormaError(f"no main(): not {host} fragment shader", file, Pos(1, 1), code)
     for d in unit.decls:
         for n in d.walk():
             if isinstance(n, A.Ident) and n.name in PIXEL and n.name != "texture2D":
@@ -232,7 +232,7 @@ def substitute(template: A.Expr, args: list) -> A.Expr:
     return sub(template)
 
 
-def entry_function(unit: A.Unit) -> None:
+def entry_function(unit: A.Unit, host: str = "ISF") -> None:
     """main() as vec4 isf_main(vec2 isf_FragNormCoord, vec4 isf_FragCoord), returning
     what it wrote to gl_FragColor (isf_FragColor, 0 until written)."""
     main = next(d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main")
@@ -244,14 +244,13 @@ def entry_function(unit: A.Unit) -> None:
     main.ret, main.name, main.params = shape.ret, shape.name, shape.params
     main.body.stmts = [shape.body.stmts[0], *main.body.stmts, shape.body.stmts[1]]
     main.comments = list(main.comments) + [Comment(
-        "// forma import: ISF's main() of the pixel; gl_FragColor is isf_FragColor, which it "
+        f"// forma import: {host}'s main() of the pixel; gl_FragColor is isf_FragColor, which it "
         "returns", Pos(0, 1), True, False)]
 
 
 def import_shader(path: Path, name: str, given: dict) -> Imported:
-    from ..plate import read_source
     file = str(path)
-    text = read_source(path)
+    text, notes = source.read(path)
     head = split(text, file)
     refuse_header(head, file)
     inputs = head.get("INPUTS", [])
@@ -278,5 +277,5 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
                     intro=[f"The shader as imported from ISF (forma import isf {path.name}); its "
                            "inputs and ISF's built-ins mapped to the plate's own, as the comment at "
                            "each declaration says."],
-                    notes=missing(given, said, licence_hint(unit, file)),
+                    notes=missing(given, said, licence_hint(unit, file)), source_notes=notes,
                     precisions=["precision highp int;"])

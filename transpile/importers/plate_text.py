@@ -43,6 +43,7 @@ class Imported:
     entry: str = ""                                # GLSL of plate(), calling the shader
     notes: list = field(default_factory=list)      # (header key, message): what is missing
     precisions: list = field(default_factory=list)  # the host's own precision statements
+    source_notes: list = field(default_factory=list)  # [source.Note]: about the file imported
 
 
 def uniform_line(kind: str, name: str, meta: dict) -> str:

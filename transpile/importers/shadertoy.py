@@ -3,8 +3,10 @@
 FILE is the image pass's code (`mainImage(out vec4, in vec2)`, what Shadertoy's editor
 shows) or Shadertoy's JSON export of a shader (`{"Shader": {"info": …, "renderpass":
 […]}}`, as its API and its export give it), whose info gives the title, author and
-address. One image pass is carried; a shader with Buffer A–D, a Common tab, a sound or
-cube-map pass, or any iChannel input is refused in one line naming what it has.
+address; every field is checked against transpile/schema/shadertoy.schema.json first.
+One image pass is carried, after its Common tab when it has one; a shader with Buffer
+A–D, a sound or cube-map pass, or a non-image iChannel input is refused in one line
+naming what it has.
 
 Shadertoy's inputs become the plate's own on the tree (INPUTS below); each declaration
 that used one carries a comment saying which, so the plate reads as a person would
@@ -12,7 +14,6 @@ have written it.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from .. import ast as A
@@ -21,6 +22,7 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
+from . import formats, source
 from .mapping import Mapper, annotate, licence_hint, used_inputs
 from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, header, missing
 
@@ -83,35 +85,43 @@ vec3 plate(vec2 uv){
 """
 
 
-def read(path: Path) -> tuple[str, dict]:
-    """(the image pass's code, what the export says of the shader; info["channels"] the
-    image pass's texture inputs, {channel: what Shadertoy bound there})."""
-    from ..plate import read_source
-    text = read_source(path)
+def read(path: Path) -> tuple[str, dict, list]:
+    """(the image pass's code, Common's first, what the export says of the shader,
+    [Note]); info["channels"] is the image pass's texture inputs, {channel: what
+    Shadertoy bound there}, and info["common"] the Common tab's lines."""
+    text, notes = source.read(path)
     if path.suffix.lower() != ".json":
-        return text, {}
-    try:
-        doc = json.loads(text)
-        shader = doc["Shader"] if "Shader" in doc else doc
-        info, passes = shader.get("info", {}), shader["renderpass"]
-    except (ValueError, KeyError, TypeError, AttributeError) as e:
-        raise FormaError(f"not a Shadertoy export ({{\"Shader\": {{\"info\", \"renderpass\"}}}}): "
-                         f"{e}", str(path), Pos(1, 0))
-    others = [p.get("name") or p.get("type", "?") for p in passes if p.get("type") != "image"]
-    images = [p for p in passes if p.get("type") == "image"]
-    if others or len(images) != 1:
+        return text, {}, notes
+    doc = formats.load(text, str(path), "shadertoy", "a Shadertoy export")
+    shader = doc["Shader"] if "Shader" in doc else doc
+    info, passes = shader.get("info", {}), shader["renderpass"]
+    others = [p.get("name") or p["type"] for p in passes if p["type"] not in ("image", "common")]
+    images = [p for p in passes if p["type"] == "image"]
+    commons = [p for p in passes if p["type"] == "common"]
+    if others or len(images) != 1 or len(commons) > 1:
         raise FormaError(f"this Shadertoy shader has passes {', '.join(others) or 'none'} besides "
-                         f"{len(images)} image pass(es): forma imports one image pass "
-                         "(multipass is not carried)", str(path), Pos(1, 0))
+                         f"{len(images)} image pass(es): forma imports one image pass and its "
+                         "Common tab (multipass is not carried)", str(path), Pos(1, 0))
     inputs = images[0].get("inputs") or []
     others = [i for i in inputs if i.get("ctype", i.get("type")) != "texture"]
     if others:
-        chans = ", ".join(f"iChannel{i.get('channel', '?')} ({i.get('ctype', i.get('type', '?'))})"
+        chans = ", ".join(f"iChannel{i['channel']} ({i.get('ctype', i.get('type', '?'))})"
                           for i in others)
         raise FormaError(f"its image pass reads {chans}: forma carries image (texture) inputs "
                          "only", str(path), Pos(1, 0))
-    channels = {int(i.get("channel", 0)): i for i in inputs}
-    return images[0].get("code", ""), dict(info, channels=channels)
+    channels = {i["channel"]: i for i in inputs}
+    common = commons[0]["code"] if commons else ""
+    return with_common(common, images[0]["code"]), dict(info, channels=channels,
+                                                        common=bool(common)), notes
+
+
+def with_common(common: str, image: str) -> str:
+    """Shadertoy's Common tab is compiled before each pass: the image pass follows it,
+    its lines numbered from 1 again (#line) so an error points where its tab says."""
+    if not common:
+        return image
+    return (f"// Shadertoy's Common tab, which Shadertoy compiles before the image pass\n{common}\n"
+            f"// Shadertoy's image pass\n#line 1\n{image}")
 
 
 def mapped(decls: list) -> dict:
@@ -149,9 +159,23 @@ def refuse_unmapped(unit: A.Unit, file: str, code: str) -> None:
                              file, n.pos, code)
 
 
+# What Shadertoy's prefix to every shader defines besides its uniforms and precisions:
+# HW_PERFORMANCE, 1 on a desktop and 0 on a low-end device; a plate's ports run on desktops.
+PREFIX = ("// Shadertoy's prefix defines HW_PERFORMANCE: 1 on a desktop (0 on a low-end device)\n"
+          "#define HW_PERFORMANCE 1\n#line 1\n")
+
+
+def with_prefix(code: str) -> str:
+    """The code after Shadertoy's HW_PERFORMANCE, where it names it (a word it may use
+    in #if as in code; added only then, so other plates gain no constant)."""
+    return PREFIX + code if "HW_PERFORMANCE" in code else code
+
+
 def import_shader(path: Path, name: str, given: dict) -> Imported:
-    code, info = read(path)
+    code, info, notes = read(path)
     file = str(path)
+    source.refuse_other_kind(code, file, "shadertoy")
+    code = with_prefix(code)
     try:
         unit = parse(code)
         prelude = parse(DECLARED).decls
@@ -179,8 +203,11 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
                     images=channels(unit, info.get("channels", {})),
                     intro=[f"The shader as imported from Shadertoy (forma import shadertoy "
                            f"{path.name}); Shadertoy's inputs mapped to the plate's own, as the "
-                           "comment at each declaration says."],
+                           "comment at each declaration says."
+                           + (" Its Common tab comes first, as Shadertoy compiles it."
+                              if info.get("common") else "")],
                     entry=ENTRY, notes=missing(given, said, licence_hint(unit, file)),
+                    source_notes=notes,
                     # Shadertoy's own prefix to every shader declares highp ints
                     precisions=["precision highp int;"])
 
