@@ -30,7 +30,8 @@ def position(text: str, offset: int) -> Pos:
 
 
 def load(text: str, file: str, host: str, what: str, start: int = 0, end: int | None = None):
-    """The JSON in text[start:end], valid against <host>.schema.json, or a located error."""
+    """(the JSON in text[start:end], valid against <host>.schema.json, and a function of a
+    path giving its Pos in the text), or a located error."""
     try:
         doc = Located(text[:len(text) if end is None else end], start)
     except JSONDecodeError as e:
@@ -43,7 +44,7 @@ def load(text: str, file: str, host: str, what: str, start: int = 0, end: int | 
         path = tuple(e.absolute_path)
         raise FormaError(f"{what}: {json_path(path)}: {_message(e)}", file,
                          position(text, doc.where(path)), text)
-    return doc.value
+    return doc.value, lambda *path: position(text, doc.where(path))
 
 
 @lru_cache(maxsize=None)

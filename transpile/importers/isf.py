@@ -11,7 +11,8 @@ The shader becomes a plate on the tree: each INPUT a param (its LABEL, DEFAULT, 
 MAX as they are; a color's four components and a point2D's two as a param each, a bool
 as an int 0..1, a long as an int over its VALUES) or an image input; the built-ins the
 plate's own (TIME is u_t, RENDERSIZE u_res); main() a function `isf_main` of the pixel
-that returns what it wrote to gl_FragColor, which plate() calls.
+that returns what it wrote to gl_FragColor, which plate() calls. ISF hosts compile
+desktop GLSL, whose implicit int-to-float conversions are written out (desktop.py).
 """
 from __future__ import annotations
 
@@ -23,8 +24,7 @@ from ..lexer import Comment
 from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
-from ..typecheck import check
-from . import formats, source
+from . import desktop, formats, source
 from .mapping import Mapper, annotate, licence_hint
 from .plate_text import (KIT_NAMES, Imported, ImportedImage, ImportedParam, expression, header,
                          missing)
@@ -67,9 +67,10 @@ REFUSED_TYPES = {"event": "an event input (a trigger: a plate is a still)",
                  "audio": "an audio input", "audioFFT": "an audio input"}
 
 
-def split(text: str, file: str) -> dict:
-    """The ISF JSON header, valid against transpile/schema/isf.schema.json (the file is
-    parsed whole; its header comment is dropped)."""
+def split(text: str, file: str) -> tuple:
+    """(the ISF JSON header, valid against transpile/schema/isf.schema.json, and a
+    function of a JSON path giving its Pos); the file is parsed whole, its header
+    comment dropped."""
     start = text.find("/*")
     end = text.find("*/", start + 2)
     if start < 0 or end < 0 or not text[start + 2:].lstrip().startswith("{") \
@@ -107,22 +108,26 @@ def number_list(value, n: int, fallback: list) -> list:
     return list(fallback)
 
 
-def params_of(inputs: list) -> tuple[list, list, dict]:
-    """(params, images, {input: (expression, why)}) for the INPUTS."""
+def params_of(inputs: list, at, file: str) -> tuple[list, list, dict]:
+    """(params, images, {input: (expression, why)}) for the INPUTS; a range that is
+    empty is refused at its MIN, one that leaves out its DEFAULT widened to hold it."""
     params, images, table = [], [], {}
-    for i in inputs:
+    for k, i in enumerate(inputs):
+        refuse_empty_range(i, at("INPUTS", k, "MIN"), file)
         name, kind, label = i["NAME"], i["TYPE"], i.get("LABEL") or i["NAME"]
         if kind == "image":
             images.append(ImportedImage(name, {"LABEL": label}, f"ISF image input '{name}'"))
         elif kind == "float":
             d = float(i.get("DEFAULT", 0.0))
             lo, hi = float(i.get("MIN", min(0.0, d))), float(i.get("MAX", max(1.0, d)))
+            lo, hi = min(lo, d), max(hi, d)
             params.append(ImportedParam(name, "float", meta(label, d, lo, hi), f"ISF float '{name}'"))
         elif kind in ("long", "bool"):
             values = [int(v) for v in i.get("VALUES", [])] or ([0, 1] if kind == "bool" else [])
             d = int(bool(i.get("DEFAULT", 0))) if kind == "bool" else int(i.get("DEFAULT", values[0] if values else 0))
-            lo = min(values) if values else int(i.get("MIN", 0))
+            lo = min(values) if values else int(i.get("MIN", min(0, d)))
             hi = max(values) if values else int(i.get("MAX", max(1, d)))
+            lo, hi = min(lo, d), max(hi, d)
             params.append(ImportedParam(name, "int", meta(label, d, lo, hi),
                                         f"ISF {kind} '{name}'" + (", 0 or 1" if kind == "bool" else "")))
             if kind == "bool":
@@ -141,6 +146,16 @@ def params_of(inputs: list) -> tuple[list, list, dict]:
             table[name] = (f"{ctor}({', '.join(names)})",
                            f"{name} is the params {', '.join(names)}")
     return params, images, table
+
+
+def refuse_empty_range(i: dict, pos: Pos, file: str) -> None:
+    lo, hi = i.get("MIN"), i.get("MAX")
+    if isinstance(lo, list) and isinstance(hi, list):
+        bad = any(a > b for a, b in zip(lo, hi))
+    else:
+        bad = isinstance(lo, (int, float)) and isinstance(hi, (int, float)) and lo > hi
+    if bad:
+        raise FormaError(f"INPUT '{i['NAME']}': its MIN {lo} is above its MAX {hi}", file, pos)
 
 
 def meta(label: str, default, lo, hi) -> dict:
@@ -251,10 +266,10 @@ def entry_function(unit: A.Unit, host: str = "ISF") -> None:
 def import_shader(path: Path, name: str, given: dict) -> Imported:
     file = str(path)
     text, notes = source.read(path)
-    head = split(text, file)
+    head, at = split(text, file)
     refuse_header(head, file)
     inputs = head.get("INPUTS", [])
-    params, images, table = params_of(inputs)
+    params, images, table = params_of(inputs, at, file)
     try:
         unit = parse(text)
         for d in unit.decls:  # the ISF header is the plate's now
@@ -263,14 +278,17 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
         ImageCalls().map(unit.decls)
         entry_function(unit)
         prelude = parse(BUILTINS + declarations(inputs)).decls
-        check(A.Unit(prelude + unit.decls))
+        checker = desktop.DesktopChecker().unit(A.Unit(prelude + unit.decls))
     except FormaError as e:
         raise e.located(file, text)
     table = dict(INPUTS, **table)
     reserved = KIT_NAMES | {p.name for p in params if p.name not in {i["NAME"] for i in inputs}}
     renamed = rename.run(unit.decls, reserved, Namer(prelude + unit.decls))
-    annotate(unit.decls, Mapper(table, {"RENDERSIZE": {"x": "u_res.x", "y": "u_res.y"}}).map(unit.decls),
-             renamed)
+    changed = Mapper(table, {"RENDERSIZE": {"x": "u_res.x", "y": "u_res.y"}}).map(unit.decls)
+    for k, whys in desktop.comments(unit.decls, checker).items():
+        changed.setdefault(k, []).extend(whys)
+    annotate(unit.decls, changed, renamed)
+    notes += [n for n in [desktop.note(checker, file)] if n]
     said = {"title": name, "credit": head.get("CREDIT"), "description": head.get("DESCRIPTION")}
     return Imported(name=name, header=header("ISF", given, said, path, draws=3), params=params,
                     images=images, decls=unit.decls, entry=ENTRY,

@@ -47,9 +47,11 @@ class Imported:
 
 
 def uniform_line(kind: str, name: str, meta: dict) -> str:
-    """A param's or image's uniform with its metadata as its trailing comment."""
-    import json
-    text = json.dumps(meta, ensure_ascii=False, separators=(", ", ": "))
+    """A param's or image's uniform with its metadata as its trailing comment: the
+    header's JSON (hidden characters, a NEL or U+2028 among them, as \\u escapes) on one
+    line (its layout's line breaks are between items, never inside a string)."""
+    lines = header_json(meta).split("\n")
+    text = lines[0] + " ".join(line.strip() for line in lines[1:-1]) + lines[-1]
     return f"uniform {kind} {name};  // {comment_text(text)}"
 
 
@@ -84,10 +86,14 @@ def load_back(imp: Imported, out: Path):
     text = plate_text(imp)
     try:
         plate = load_plate(out, variant=text)
-        glslang.check_es(text, str(out))
     except FormaError as e:
         raise FormaError(f"internal error: the plate forma import made does not load "
                          f"({e.headline()}); a bug in forma, please report it")
+    try:
+        glslang.check_es(text, str(out))
+    except FormaError as e:  # the shader's own error, which forma's front end let through
+        raise FormaError(f"glslang rejects the plate made of this shader ({e.headline()}): "
+                         "forma's own checks missed it, please report it")
     return text, plate
 
 

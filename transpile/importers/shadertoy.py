@@ -92,7 +92,7 @@ def read(path: Path) -> tuple[str, dict, list]:
     text, notes = source.read(path)
     if path.suffix.lower() != ".json":
         return text, {}, notes
-    doc = formats.load(text, str(path), "shadertoy", "a Shadertoy export")
+    doc, _ = formats.load(text, str(path), "shadertoy", "a Shadertoy export")
     shader = doc["Shader"] if "Shader" in doc else doc
     info, passes = shader.get("info", {}), shader["renderpass"]
     others = [p.get("name") or p["type"] for p in passes if p["type"] not in ("image", "common")]
