@@ -290,3 +290,235 @@ def test_a_licence_in_the_shaders_own_comments_is_pointed_at_not_assumed(tmp_pat
     note = next(line for line in err.splitlines() if "no licence given" in line)
     assert f"{src}:1" in note and "The MIT License" in note
     assert load_plate(out).header["LICENCE"] == "not given at import"
+
+
+# ---- inputs of the wrong kind, the wrong importer, a BOM -------------------------------
+
+IMAGE = "void mainImage(out vec4 o, in vec2 p){ o = vec4(p.x / iResolution.x); }"
+
+
+def export(**pass_fields) -> dict:
+    image = dict({"type": "image", "name": "Image", "inputs": [], "code": IMAGE}, **pass_fields)
+    return {"Shader": {"info": {"id": "abc", "name": "n"}, "renderpass": [image]}}
+
+
+@pytest.mark.parametrize("doc, message", [
+    (export(inputs="s"), "$.Shader.renderpass[0].inputs: 's' is not of type 'array'"),
+    (export(inputs=[{"channel": None, "ctype": "texture"}]),
+     "$.Shader.renderpass[0].inputs[0].channel: None is not of type 'integer'"),
+    (export(code=None), "$.Shader.renderpass[0].code: None is not of type 'string'"),
+    (export(code=["a"]), "$.Shader.renderpass[0].code: ['a'] is not of type 'string'"),
+    ({"Shader": {"info": {"description": 5}, "renderpass": []}},
+     "$.Shader.info.description: 5 is not of type 'string'"),
+])
+def test_an_export_field_of_the_wrong_kind_is_one_line_at_its_json_path(tmp_path, capsys, doc,
+                                                                        message):
+    src = tmp_path / "bad.json"
+    src.write_text(json.dumps(doc, indent=1), encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "b.glsl")], capsys)
+    head = err.splitlines()[0]
+    assert status == 2 and message in head, err
+    line = int(head.split(":")[1])  # the line of the offending key in the file
+    key = message.split(":")[0].rsplit(".", 1)[-1].split("[")[0]
+    assert f'"{key}"' in src.read_text().split("\n")[line - 1]
+
+
+ISF_ONE = '/*{"ISFVSN": "2.0", "INPUTS": [%s]}*/\nvoid main() { gl_FragColor = vec4(level); }\n'
+
+
+@pytest.mark.parametrize("given, message", [
+    ('{"NAME": "level", "TYPE": "float", "DEFAULT": {}}', "$.INPUTS[0].DEFAULT: {} is not of type 'number'"),
+    ('{"NAME": "level", "TYPE": "float", "MIN": [1]}', "$.INPUTS[0].MIN: [1] is not of type 'number'"),
+    ('{"NAME": "level", "TYPE": "float", "MAX": ""}', "$.INPUTS[0].MAX: '' is not of type 'number'"),
+    ('{"NAME": "level", "TYPE": "long", "VALUES": null}', "$.INPUTS[0].VALUES: None is not of type 'array'"),
+    ('{"NAME": "level", "TYPE": "float", "MIN": 3, "MAX": 1}', "INPUT 'level': its MIN 3 is above its MAX 1"),
+])
+def test_an_isf_header_value_of_the_wrong_kind_is_one_located_line(tmp_path, capsys, given, message):
+    src = tmp_path / "bad.fs"
+    src.write_text(ISF_ONE % given, encoding="utf-8")
+    status, _, err = run(["import", "isf", str(src), "-o", str(tmp_path / "b.glsl")], capsys)
+    assert status == 2 and message in err.splitlines()[0] and err.startswith(f"{src}:1:"), err
+
+
+@pytest.mark.parametrize("label", ["a\\b", "a\u0085b", "a\u2028b\u202e", "x *\\/ y"])
+def test_a_label_with_a_backslash_or_a_line_break_reads_back_exactly(tmp_path, capsys, label):
+    src = tmp_path / "l.fs"
+    src.write_text(ISF_ONE % json.dumps({"NAME": "level", "TYPE": "float", "LABEL": label}),
+                   encoding="utf-8")
+    out = tmp_path / "l.glsl"
+    status, _, err = run(["import", "isf", str(src), "-o", str(out)], capsys)
+    assert status == 0, err
+    assert load_plate(out).params[0].label == label
+
+
+SANDBOX = """// rings about the pointer, GLSL Sandbox style
+#ifdef GL_ES
+precision mediump float;
+#endif
+#extension GL_OES_standard_derivatives : enable
+
+uniform float time;
+uniform vec2 mouse;
+uniform vec2 resolution;
+varying vec2 surfacePosition;
+
+float ring(vec2 p) { return 0.5 + 0.5 * sin(length(p) * 40.0 - time * 2.0); }
+
+void main( void ) {
+    vec2 position = gl_FragCoord.xy / resolution.xy;
+    float r = ring(position - mouse);
+    gl_FragColor = vec4(r, position.x, position.y * r, 1.0);
+}
+"""
+
+
+@pytest.mark.parametrize("kind, text, says", [
+    ("shadertoy", ISF, "this is an ISF shader"),
+    ("shadertoy", SANDBOX, "this is a GLSL Sandbox shader"),
+    ("isf", WAVES, "this is a Shadertoy image shader"),
+    ("isf", SANDBOX, "this is a GLSL Sandbox shader"),
+    ("glslsandbox", WAVES, "this is a Shadertoy image shader"),
+    ("glslsandbox", ISF, "this is an ISF shader"),
+])
+def test_a_file_given_to_the_wrong_importer_names_the_right_one(tmp_path, capsys, kind, text, says):
+    src = tmp_path / "x.txt"
+    src.write_text(text, encoding="utf-8")
+    status, _, err = run(["import", kind, str(src), "-o", str(tmp_path / "x.glsl")], capsys)
+    right = {"ISF": "isf", "GLSL Sandbox": "glslsandbox", "Shadertoy": "shadertoy"}
+    want = next(v for k, v in right.items() if k in says)
+    assert status == 2 and len(err.splitlines()) <= 3 and says in err.splitlines()[0], err
+    assert f"use `forma import {want} x.txt`" in err.splitlines()[0]
+
+
+def test_a_byte_order_mark_is_stripped_with_a_note(tmp_path, capsys):
+    src = tmp_path / "bom.glsl"
+    src.write_bytes(b"\xef\xbb\xbf" + WAVES.encode("utf-8"))
+    out = tmp_path / "bom_out.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 0, err
+    assert f"{src}:1:1: note: a UTF-8 byte-order mark (U+FEFF) stripped" in err
+    assert not out.read_bytes().startswith(b"\xef\xbb\xbf") and "\ufeff" not in out.read_text()
+    load_plate(out)
+
+
+# ---- Shadertoy's prefix and Common tab ---------------------------------------------------
+
+def test_hw_performance_is_1_as_shadertoy_defines_it_on_a_desktop(tmp_path, capsys):
+    src = tmp_path / "hw.glsl"
+    src.write_text("#if HW_PERFORMANCE == 0\n#define K 0.25\n#else\n#define K 0.75\n#endif\n"
+                   "void mainImage(out vec4 o, in vec2 p){\n  o = vec4(K + float(HW_PERFORMANCE) * 0.0); }\n")
+    out = tmp_path / "hw_out.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 0, err
+    plate = load_plate(out)
+    assert "const int HW_PERFORMANCE = 1;" in out.read_text(encoding="utf-8")
+    img, _ = render.render_canonical(plate, plate.defaults(), (8, 8))
+    assert abs(img[0, 0, 0] - 0.75) < 1e-3
+    bad = tmp_path / "hw_bad.glsl"  # the prefix shifts no line: an error is where it was
+    bad.write_text("void mainImage(out vec4 o, in vec2 p){\n  o = vec4(nope * float(HW_PERFORMANCE)); }\n")
+    status, _, err = run(["import", "shadertoy", str(bad), "-o", str(tmp_path / "x.glsl")], capsys)
+    assert status == 2 and err.startswith(f"{bad}:2:") and "nope" in err.splitlines()[0]
+
+
+def test_the_common_tab_comes_before_the_image_pass(tmp_path, capsys):
+    doc = export(code="void mainImage(out vec4 o, in vec2 p){ o = vec4(shade(p.x / iResolution.x)); }")
+    doc["Shader"]["renderpass"].append({"type": "common", "name": "Common",
+                                        "code": "float shade(float x) { return x * 0.5; }"})
+    src = tmp_path / "common.json"
+    src.write_text(json.dumps(doc), encoding="utf-8")
+    out = tmp_path / "common.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 0, err
+    text = out.read_text(encoding="utf-8")
+    assert text.index("float shade(float x)") < text.index("void mainImage(")
+    plate = load_plate(out)
+    img, _ = render.render_canonical(plate, plate.defaults(), (16, 4))
+    assert abs(img[0, 15, 0] - 0.5 * 15.5 / 16) < 1e-3
+
+
+# ---- ISF's desktop GLSL ------------------------------------------------------------------
+
+def test_isf_implicit_conversions_are_written_out_on_the_tree(tmp_path, capsys):
+    src = tmp_path / "conv.fs"
+    src.write_text('/*{"ISFVSN": "2.0", "INPUTS": []}*/\n'
+                   "float half_of(float x) { return x / 2; }\n"
+                   "void main() {\n    float one = 1;\n"
+                   "    vec2 size = RENDERSIZE / uvec2(2u, 2u);\n"
+                   "    float k = pow(gl_FragCoord.x / size.x, 2) * half_of(1) + (one > 0 ? 0 : 0.5);\n"
+                   "    gl_FragColor = vec4(k, 0.0, 0.0, 1.0);\n}\n", encoding="utf-8")
+    out = tmp_path / "conv.glsl"
+    status, _, err = run(["import", "isf", str(src), "-o", str(out)], capsys)
+    assert status == 0, err
+    text = out.read_text(encoding="utf-8")
+    for written in ("return x / float(2);", "float one = float(1);", "u_res / vec2(uvec2(2u, 2u))",
+                    "pow(isf_FragCoord.x / size.x, float(2)) * half_of(float(1))",
+                    "one > float(0) ? float(0) : 0.5"):
+        assert written in text
+    assert "implicit conversions of desktop GLSL (which ISF hosts compile) written out" in text
+    assert f"{src}:2:37: note: 7 implicit conversions" in err
+    plate = load_plate(out)
+    img, _ = render.render_canonical(plate, plate.defaults(), (8, 4))
+    x = 7.5 / 4.0  # the last column: gl_FragCoord.x / (RENDERSIZE.x / 2)
+    assert abs(img[0, 7, 0] - x * x * 0.5) < 1e-3
+
+
+# ---- GLSL Sandbox --------------------------------------------------------------------------
+
+def test_a_glsl_sandbox_shader_becomes_a_plate_that_ports_and_checks(tmp_path, capsys):
+    src = tmp_path / "rings.glsl"
+    src.write_text(SANDBOX, encoding="utf-8")
+    out = tmp_path / "rings.glsl.d" / "rings.glsl"
+    status, _, err = run(["import", "glslsandbox", str(src), "-o", str(out), "--licence", "MIT"],
+                         capsys)
+    assert status == 0, err
+    text = out.read_text(encoding="utf-8")
+    plate = load_plate(out)
+    assert [p.name for p in plate.params] == ["p_mouse_x", "p_mouse_y"]
+    assert "sin(length(p) * 40.0 - u_t * 2.0)" in text and "isf_FragCoord.xy / u_res;" in text
+    assert "ring(position - vec2(p_mouse_x, p_mouse_y))" in text
+    assert "mediump" not in text and "surfacePosition" not in text and "varying" not in text
+    assert "// rings about the pointer, GLSL Sandbox style" in text
+    img, _ = render.render_canonical(plate, plate.defaults(), (32, 16), t=0.5)
+    h, w = 16, 32
+    y, x = np.mgrid[0:h, 0:w]
+    u, v = (x + 0.5) / w, (h - 1 - y + 0.5) / h
+    r = 0.5 + 0.5 * np.sin(np.hypot(u - 0.5, v - 0.5) * 40.0 - 1.0)
+    assert np.abs(img[..., 0] - r).max() < 2e-3 and np.abs(img[..., 1] - u).max() < 2e-3
+    ports = tmp_path / "ports"
+    assert main(["port", str(out), "--out", str(ports)]) == 0
+    assert main(["check", str(out), "--ports", str(ports), "--out", str(tmp_path / "c")]) == 0
+
+
+@pytest.mark.parametrize("change, message", [
+    (("    float r = ring(position - mouse);", "    float r = ring(surfacePosition);"),
+     "16:20: error: surfacePosition (GLSL Sandbox's pan and zoom of the page) is not carried"),
+    (("uniform vec2 resolution;", "uniform vec2 resolution;\nuniform sampler2D backbuffer;"),
+     None),
+    (("    gl_FragColor = vec4(r,", "    gl_FragColor = texture2D(backbuffer, position) + vec4(r,"),
+     "backbuffer (the previous frame: feedback is multipass) is not carried"),
+    (("uniform float time;", "uniform float time;\nuniform float speed;"),
+     "8:15: error: uniform 'speed' is not one GLSL Sandbox gives"),
+    (("uniform vec2 mouse;", "uniform vec4 mouse;"), "GLSL Sandbox's 'mouse' is a vec2"),
+])
+def test_what_glsl_sandbox_has_and_a_plate_does_not_is_refused_by_name(tmp_path, capsys, change,
+                                                                        message):
+    text = SANDBOX.replace(*change)
+    if "texture2D(backbuffer" in text:
+        text = text.replace("uniform vec2 resolution;", "uniform vec2 resolution;\nuniform sampler2D backbuffer;")
+    src = tmp_path / "s.glsl"
+    src.write_text(text, encoding="utf-8")
+    status, _, err = run(["import", "glslsandbox", str(src), "-o", str(tmp_path / "s_out.glsl")], capsys)
+    if message is None:  # declared and never read: dropped
+        assert status == 0, err
+        return
+    assert status == 2 and message in err.splitlines()[0], err
+
+
+def test_a_short_import_fuzz_run_never_crashes():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("importfuzz", ROOT / "scripts" / "importfuzz.py")
+    fuzz = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(fuzz)
+    result = fuzz.run(60, seed=7)
+    assert result["crashes"] == [] and result.get("refused", 0) > 0
+    assert result.get("imported", 0) + result.get("refused", 0) == 60

@@ -112,7 +112,7 @@ def read(path: Path) -> tuple[str, dict, list]:
     channels = {i["channel"]: i for i in inputs}
     common = commons[0]["code"] if commons else ""
     return with_common(common, images[0]["code"]), dict(info, channels=channels,
-                                                        common=bool(common)), notes
+                                                        common=common), notes
 
 
 def with_common(common: str, image: str) -> str:
@@ -121,7 +121,7 @@ def with_common(common: str, image: str) -> str:
     if not common:
         return image
     return (f"// Shadertoy's Common tab, which Shadertoy compiles before the image pass\n{common}\n"
-            f"// Shadertoy's image pass\n#line 1\n{image}")
+            f"// Shadertoy's image pass\n{image}")
 
 
 def mapped(decls: list) -> dict:
@@ -171,24 +171,59 @@ def with_prefix(code: str) -> str:
     return PREFIX + code if "HW_PERFORMANCE" in code else code
 
 
+def before_image(code: str, info: dict) -> int:
+    """How many lines of the code forma put before the image pass's first."""
+    lines = PREFIX.count("\n") if "HW_PERFORMANCE" in code else 0
+    return lines + (info["common"].count("\n") + 2 if info.get("common") else 0)
+
+
+def shift(unit: A.Unit, n: int) -> None:
+    """Every position n lines up: each line the image pass's own (the prefix and the
+    Common tab above it at line 0 or less)."""
+    for node in unit.walk():
+        if node.pos is not None:
+            node.pos = Pos(node.pos.line - n, node.pos.col)
+        for c in getattr(node, "comments", []):
+            c.pos = Pos(c.pos.line - n, c.pos.col)
+    for c in unit.end_comments:
+        c.pos = Pos(c.pos.line - n, c.pos.col)
+
+
+def relocated(e: FormaError, n: int, file: str, info: dict) -> FormaError:
+    """An error at its line in the image pass, or in the Common tab."""
+    if e.pos is None or not n or e.file is not None:
+        return e
+    common = info.get("common") or ""
+    line = e.pos.line - n
+    if line < 1 and common and line + common.count("\n") + 2 >= 1:
+        return FormaError(e.message, f"{file} (Common tab)", Pos(line + common.count("\n") + 2,
+                                                                 e.pos.col), common)
+    return FormaError(e.message, file, Pos(max(line, 1), e.pos.col), e.source)
+
+
 def import_shader(path: Path, name: str, given: dict) -> Imported:
     code, info, notes = read(path)
     file = str(path)
     source.refuse_other_kind(code, file, "shadertoy")
-    code = with_prefix(code)
+    image = code[len(with_common(info["common"], "")):] if info.get("common") else code
+    n = before_image(with_prefix(code), info)
     try:
-        unit = parse(code)
+        unit = parse(with_prefix(code))
+    except FormaError as e:  # at the line of the text parsed: the image pass's, or Common's
+        raise relocated(e, n, file, info).located(file, image)
+    shift(unit, n)
+    try:
         prelude = parse(DECLARED).decls
         for d in prelude:
             d.pos = Pos(0, 0)
         check(A.Unit(prelude + unit.decls))
-        refuse_unmapped(unit, file, code)
+        refuse_unmapped(unit, file, image)
     except FormaError as e:
-        raise e.located(file, code)
+        raise e.located(file, image)
     if not any(isinstance(d, A.FunctionDef) and d.name == "mainImage" and d.body is not None
                for d in unit.decls):
         raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,
-                         Pos(1, 0), code)
+                         Pos(1, 0), image)
     used = used_inputs(unit.decls, INPUTS)
     reserved = KIT_NAMES | ({"p_mouse_x", "p_mouse_y"} if "iMouse" in used else set())
     if any(isinstance(d, A.VarDecl) and any(x.name == "fragColor" for x in d.declarators)
