@@ -481,7 +481,7 @@ def cmd_import(args) -> int:
     imported = {"shadertoy": shadertoy, "isf": isf, "glslsandbox": glslsandbox}[args.kind].import_shader(src, name, given)
     if args.header:  # keys the user adds (THRESHOLDS with their WHY, CHECK): the schema judges
         imported.header.update(read_header_json(Path(args.header)))
-    text, _ = plate_text.load_back(imported, out)
+    text, _ = plate_text.load_back(imported, out, str(src))
     write_text(out, text)
     for note in imported.source_notes:
         print(note.line(), file=sys.stderr)

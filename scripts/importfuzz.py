@@ -46,7 +46,7 @@ void main( void ) {
 VALUES = [None, "", "x", "\\", "a\u0085b", "\u2028", "*/", "/*", 0, 1, -1, 3, 4, 1.5, 1e300,
           -0.0, True, False, [], [1, "a"], [0.5, 0.5], [1, 1, 1, 1], {}, {"a": 1}, ["x"],
           "image", "common", "buffer", "texture", "float", "color", "long", "point2D", "bool",
-          "9abc", "gl_FragColor", "main"]
+          "9abc", "gl_FragColor", "main", "u_t", "plate", "isf_main", "float", "level_r"]
 KINDS = ("shadertoy", "isf", "glslsandbox")
 
 

@@ -522,3 +522,26 @@ def test_a_short_import_fuzz_run_never_crashes():
     result = fuzz.run(60, seed=7)
     assert result["crashes"] == [] and result.get("refused", 0) > 0
     assert result.get("imported", 0) + result.get("refused", 0) == 60
+
+
+@pytest.mark.parametrize("name, why", [
+    ("float", "a word of GLSL, not a name"), ("gl_X", "a name GLSL reserves"),
+    ("u_t", "a name of the plate's kit or of ISF's own"), ("isf_main", "of ISF's own"),
+    ("tint_r", "'tint_r' is taken by INPUT 'tint_r'"),
+])
+def test_an_isf_input_name_the_plate_cannot_take_is_refused_at_it(tmp_path, capsys, name, why):
+    inputs = [{"NAME": name, "TYPE": "float"}, {"NAME": "tint", "TYPE": "color"}]
+    src = tmp_path / "n.fs"
+    src.write_text("/*{\"ISFVSN\": \"2.0\",\n\"INPUTS\": " + json.dumps(inputs) + "}*/\n"
+                   "void main() { gl_FragColor = vec4(1.0); }\n", encoding="utf-8")
+    status, _, err = run(["import", "isf", str(src), "-o", str(tmp_path / "n.glsl")], capsys)
+    assert status == 2 and why in err.splitlines()[0] and err.startswith(f"{src}:2:"), err
+
+
+def test_what_only_glslang_finds_is_the_shaders_error_not_forma_internal(tmp_path, capsys):
+    src = tmp_path / "nr.glsl"
+    src.write_text("float f() { }\nvoid mainImage(out vec4 o, in vec2 p) { o = vec4(f()); }\n")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "nr_out.glsl")], capsys)
+    head = err.splitlines()[0]
+    assert status == 2 and head.startswith(f"{src}: error: not valid GLSL ES 3.00 where") and \
+        "function does not return a value" in head and "internal" not in head

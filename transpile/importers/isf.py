@@ -108,6 +108,42 @@ def number_list(value, n: int, fallback: list) -> list:
     return list(fallback)
 
 
+HOST_NAMES = set(INPUTS) | set(PIXEL.values()) | {"isf_main", "isf_FragColor", "main"}
+
+
+def param_names(i: dict) -> list:
+    """The names an INPUT takes in the plate: its own, or a param's per component."""
+    parts = {"color": "rgba", "point2D": "xy"}.get(i["TYPE"])
+    return [f"{i['NAME']}_{c}" for c in parts] if parts else [i["NAME"]]
+
+
+def refuse_names(inputs: list, at, file: str) -> None:
+    """An INPUT's NAME that cannot be a uniform of the plate, refused at it: a GLSL word,
+    a reserved name (gl_, __), one of the kit's or ISF's own, or a name taken twice (a
+    color's and a point2D's params are NAME_r…, NAME_x…)."""
+    seen: dict = {}
+    for k, i in enumerate(inputs):
+        name, pos = i["NAME"], at("INPUTS", k, "NAME")
+        why = None
+        if name.startswith("gl_") or "__" in name:
+            why = "a name GLSL reserves (gl_, __)"
+        elif name in KIT_NAMES or name in HOST_NAMES:
+            why = "a name of the plate's kit or of ISF's own"
+        else:
+            try:
+                ok = [getattr(x, "name", None) for d in parse(f"uniform float {name};").decls
+                      for x in getattr(d, "declarators", [])] == [name]
+            except FormaError:
+                ok = False
+            why = None if ok else "a word of GLSL, not a name"
+        for n in [] if why else param_names(i) + ([name] if name not in param_names(i) else []):
+            if n in seen:
+                why = f"'{n}' is taken by INPUT '{seen[n]}'"
+            seen[n] = name
+        if why:
+            raise FormaError(f"INPUT '{name}' cannot be a uniform of the plate: {why}", file, pos)
+
+
 def params_of(inputs: list, at, file: str) -> tuple[list, list, dict]:
     """(params, images, {input: (expression, why)}) for the INPUTS; a range that is
     empty is refused at its MIN, one that leaves out its DEFAULT widened to hold it."""
@@ -269,6 +305,7 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
     head, at = split(text, file)
     refuse_header(head, file)
     inputs = head.get("INPUTS", [])
+    refuse_names(inputs, at, file)
     params, images, table = params_of(inputs, at, file)
     try:
         unit = parse(text)

@@ -78,7 +78,7 @@ def plate_text(imp: Imported) -> str:
     return restamp("\n".join(lines))
 
 
-def load_back(imp: Imported, out: Path):
+def load_back(imp: Imported, out: Path, source_file: str | None = None):
     """The plate text, loaded as forma loads any plate (front end, schema, glslang): a
     failure here is forma's, since the shader itself type-checked."""
     from .. import glslang
@@ -91,9 +91,11 @@ def load_back(imp: Imported, out: Path):
                          f"({e.headline()}); a bug in forma, please report it")
     try:
         glslang.check_es(text, str(out))
-    except FormaError as e:  # the shader's own error, which forma's front end let through
-        raise FormaError(f"glslang rejects the plate made of this shader ({e.headline()}): "
-                         "forma's own checks missed it, please report it")
+    except FormaError as e:  # the shader's own error, which glslang finds (as for a plate)
+        lines = text.split("\n")
+        at = lines[e.pos.line - 1].strip() if e.pos and 0 < e.pos.line <= len(lines) else ""
+        where = f" where the plate made of it reads `{comment_text(at[:80])}`" if at else ""
+        raise FormaError(f"not valid GLSL ES 3.00{where}: {e.message}", source_file)
     return text, plate
 
 
