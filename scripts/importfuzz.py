@@ -133,10 +133,11 @@ def import_one(kind: str, src: Path, out: Path) -> tuple[int, str]:
 
 
 def run(n: int, seed: int = 0, keep: Path | None = None) -> dict:
-    """{"imported", "refused", "crashed": counts, "crashes": [(importer, file, line)]}."""
+    """{"imported", "refused", "crashed": counts, "crashes": [(importer, file, line)],
+    "why": Counter of the refusals' first words}."""
     rnd = random.Random(seed)
     pool = seeds()
-    counts = collections.Counter()
+    counts, why = collections.Counter(), collections.Counter()
     crashes = []
     tmp = Path(tempfile.mkdtemp(prefix="importfuzz-"))
     for i in range(n):
@@ -151,11 +152,13 @@ def run(n: int, seed: int = 0, keep: Path | None = None) -> dict:
             status = 3  # load_back's: the importer made a plate that does not load
         outcome = {0: "imported", 2: "refused", 3: "crashed"}.get(status, f"exit {status}")
         counts[outcome] += 1
+        if status == 2:
+            why[" ".join(line.partition(" error: ")[2].split()[:4])] += 1
         if status not in (0, 2):
             crashes.append((kind, str(src), line))
         elif keep:
             src.unlink()
-    return dict(counts, crashes=crashes)
+    return dict(counts, crashes=crashes, why=why)
 
 
 def main() -> int:
@@ -163,8 +166,10 @@ def main() -> int:
     seed = int(sys.argv[2]) if len(sys.argv) > 2 else 0
     keep = Path(tempfile.mkdtemp(prefix="importfuzz-crashes-"))
     result = run(n, seed, keep)
-    crashes = result.pop("crashes")
+    crashes, why = result.pop("crashes"), result.pop("why")
     print(f"{n} mutants (seed {seed}): " + ", ".join(f"{v} {k}" for k, v in sorted(result.items())))
+    for words, count in why.most_common(8):
+        print(f"  {count:6d} refused: {words} ...")
     for kind, file, line in crashes[:20]:
         print(f"  crash: forma import {kind} {file}: {line}")
     return 1 if crashes else 0
