@@ -332,6 +332,8 @@ ISF_ONE = '/*{"ISFVSN": "2.0", "INPUTS": [%s]}*/\nvoid main() { gl_FragColor = v
     ('{"NAME": "level", "TYPE": "float", "MAX": ""}', "$.INPUTS[0].MAX: '' is not of type 'number'"),
     ('{"NAME": "level", "TYPE": "long", "VALUES": null}', "$.INPUTS[0].VALUES: None is not of type 'array'"),
     ('{"NAME": "level", "TYPE": "float", "MIN": 3, "MAX": 1}', "INPUT 'level': its MIN 3 is above its MAX 1"),
+    ('{"NAME": "level", "TYPE": "long", "DEFAULT": 4294967296}',  # a plate's int is 32 bits
+     "$.INPUTS[0].DEFAULT: 4294967296 is greater than the maximum of 2147483647"),
 ])
 def test_an_isf_header_value_of_the_wrong_kind_is_one_located_line(tmp_path, capsys, given, message):
     src = tmp_path / "bad.fs"

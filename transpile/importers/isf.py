@@ -80,19 +80,18 @@ def split(text: str, file: str) -> tuple:
     return formats.load(text, file, "isf", "the ISF header", start + 2, end)
 
 
-def refuse_header(head: dict, file: str) -> None:
+def refuse_header(head: dict, file: str, at) -> None:
     passes = head.get("PASSES") or []
-    if len(passes) > 1 or any(isinstance(p, dict) and (p.get("TARGET") or p.get("PERSISTENT"))
-                              for p in passes):
+    if len(passes) > 1 or any(p.get("TARGET") or p.get("PERSISTENT") for p in passes):
         raise FormaError(f"this ISF shader has {len(passes)} PASSES: forma imports one pass "
-                         "(multipass is not carried)", file, Pos(1, 1))
+                         "(multipass is not carried)", file, at("PASSES"))
     if head.get("IMPORTED"):
         raise FormaError("this ISF shader IMPORTs images from files: give them as image inputs "
-                         "instead (not carried)", file, Pos(1, 1))
-    for i in head.get("INPUTS", []):
+                         "instead (not carried)", file, at("IMPORTED"))
+    for k, i in enumerate(head.get("INPUTS", [])):
         if i["TYPE"] in REFUSED_TYPES:
-            raise FormaError(f"INPUT '{i.get('NAME')}' is {REFUSED_TYPES[i['TYPE']]}: not carried",
-                             file, Pos(1, 1))
+            raise FormaError(f"INPUT '{i['NAME']}' is {REFUSED_TYPES[i['TYPE']]}: not carried",
+                             file, at("INPUTS", k, "TYPE"))
 
 
 def declarations(inputs: list) -> str:
@@ -303,7 +302,7 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
     file = str(path)
     text, notes = source.read(path)
     head, at = split(text, file)
-    refuse_header(head, file)
+    refuse_header(head, file, at)
     inputs = head.get("INPUTS", [])
     refuse_names(inputs, at, file)
     params, images, table = params_of(inputs, at, file)
