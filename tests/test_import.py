@@ -392,6 +392,15 @@ def test_a_file_given_to_the_wrong_importer_names_the_right_one(tmp_path, capsys
     assert f"use `forma import {want} x.txt`" in err.splitlines()[0]
 
 
+def test_a_main_without_mainimage_points_at_the_importers_that_take_one(tmp_path, capsys):
+    src = tmp_path / "m.glsl"
+    src.write_text("void main(){ gl_FragColor = vec4(1.0); }\n")  # no uniform says which host
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "m_out.glsl")], capsys)
+    head = err.splitlines()[0]
+    assert status == 2 and "not a Shadertoy image shader; it has a main()" in head
+    assert "`forma import glslsandbox`" in head and "gl_FragColor' is not declared" not in err
+
+
 def test_a_byte_order_mark_is_stripped_with_a_note(tmp_path, capsys):
     src = tmp_path / "bom.glsl"
     src.write_bytes(b"\xef\xbb\xbf" + WAVES.encode("utf-8"))

@@ -205,6 +205,10 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
     code, info, notes = read(path)
     file = str(path)
     source.refuse_other_kind(code, file, "shadertoy")
+    if not source.defines(code, "mainImage") and source.defines(code, "main"):
+        raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader; it has "
+                         "a main(), as GLSL Sandbox's (`forma import glslsandbox`) and ISF's "
+                         "(`forma import isf`) do", file, Pos(1, 0))
     image = code[len(with_common(info["common"], "")):] if info.get("common") else code
     n = before_image(with_prefix(code), info)
     try:

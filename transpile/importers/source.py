@@ -113,6 +113,11 @@ def kind_of(text: str) -> str | None:
     return None
 
 
+def defines(text: str, name: str) -> bool:
+    """Whether the text defines a function NAME at file scope (by its tokens)."""
+    return _defines(_tokens(text), name)
+
+
 def refuse_other_kind(text: str, file: str, mine: str) -> None:
     """One line naming the importer to use, when the text is another host's shader."""
     kind = kind_of(text)
