@@ -148,6 +148,8 @@ def run(n: int, seed: int = 0, keep: Path | None = None) -> dict:
         src = (keep or tmp) / f"mutant{i if keep else ''}{suffix}"
         src.write_bytes(data)
         status, line = import_one(kind, src, tmp / "out.glsl")
+        if status == 130:  # forma's handler made a SIGTERM or Ctrl-C its exit 130: stop here
+            raise KeyboardInterrupt
         if status == 2 and "internal error" in line:
             status = 3  # load_back's: the importer made a plate that does not load
         outcome = {0: "imported", 2: "refused", 3: "crashed"}.get(status, f"exit {status}")
