@@ -556,3 +556,16 @@ def test_what_only_glslang_finds_is_the_shaders_error_not_forma_internal(tmp_pat
     head = err.splitlines()[0]
     assert status == 2 and head.startswith(f"{src}: error: not valid GLSL ES 3.00 where") and \
         "function does not return a value" in head and "internal" not in head
+
+
+@pytest.mark.parametrize("kind, text, where", [
+    ("shadertoy", "uniform float speed;\n" + IMAGE, "1:15"),
+    ("isf", '/*{"ISFVSN": "2.0"}*/\nuniform float extra;\nvoid main() { gl_FragColor = vec4(extra); }\n',
+     "2:15"),
+])
+def test_a_uniform_the_shader_declares_itself_is_refused_at_it(tmp_path, capsys, kind, text, where):
+    src = tmp_path / "u.txt"
+    src.write_text(text, encoding="utf-8")
+    status, _, err = run(["import", kind, str(src), "-o", str(tmp_path / "u.glsl")], capsys)
+    assert status == 2 and err.startswith(f"{src}:{where}: error: the shader declares its own "
+                                          "uniform"), err

@@ -25,7 +25,7 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from . import desktop, formats, source
-from .mapping import Mapper, annotate, licence_hint
+from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms
 from .plate_text import (KIT_NAMES, Imported, ImportedImage, ImportedParam, expression, header,
                          missing)
 
@@ -310,6 +310,7 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
         unit = parse(text)
         for d in unit.decls:  # the ISF header is the plate's now
             d.comments = [c for c in d.comments if not c.text.startswith("/*{")]
+        refuse_own_uniforms(unit.decls, file, text, "an ISF host")
         pixel_names(unit, file, text)
         ImageCalls().map(unit.decls)
         entry_function(unit)

@@ -97,3 +97,15 @@ def annotate(decls: list, changed: dict, renamed: dict, prefix: str = "forma imp
                  for old, new in renamed.items() if declares(d, new)]
         if whys:
             d.comments = list(d.comments) + [note(prefix + "; ".join(whys))]
+
+
+def refuse_own_uniforms(decls: list, file: str, code: str, host: str) -> None:
+    """A uniform the shader declares itself: the host never sets it, and a plate's
+    uniforms are the kit's and its params, each with metadata the host does not give."""
+    from ..errors import FormaError
+    for d in decls:
+        if isinstance(d, A.VarDecl) and "uniform" in d.quals:
+            x = d.declarators[0] if d.declarators else d
+            raise FormaError(f"the shader declares its own uniform '{getattr(x, 'name', '?')}', "
+                             f"which {host} never sets: not carried (make it a const)", file,
+                             x.pos, code)
