@@ -478,7 +478,8 @@ def cmd_import(args) -> int:
         raise FormaError(f"{out} exists: give {other}, or --force to replace it")
     given = {"author": args.author, "licence": args.licence, "source": args.source,
              "title": args.title, "number": args.plate or next_plate_number(out.parent, out)}
-    imported = {"shadertoy": shadertoy, "isf": isf, "glslsandbox": glslsandbox}[args.kind].import_shader(src, name, given)
+    importer = {"shadertoy": shadertoy, "isf": isf, "glslsandbox": glslsandbox}[args.kind]
+    imported = importer.import_shader(src, name, given)
     if args.header:  # keys the user adds (THRESHOLDS with their WHY, CHECK): the schema judges
         imported.header.update(read_header_json(Path(args.header)))
     text, _ = plate_text.load_back(imported, out, str(src))

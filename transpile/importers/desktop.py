@@ -17,7 +17,9 @@ RANK = {"int": 0, "uint": 1, "float": 2}  # desktop GLSL converts up this order 
 
 
 def widened(t: Type, scalar: str) -> Type:
-    return FLOAT if scalar == "float" and t.is_scalar else UINT if t.is_scalar else vec(scalar, t.size)
+    if t.is_scalar:
+        return FLOAT if scalar == "float" else UINT
+    return vec(scalar, t.size)
 
 
 class DesktopChecker(Checker):

@@ -43,9 +43,9 @@ MOUSE = [ImportedParam(n, "float", {"LABEL": f"mouse.{a}: the pointer, 0 at the 
                                     "DEFAULT": 0.5, "MIN": 0, "MAX": 1},
                        f"GLSL Sandbox's mouse.{a}; 0.5 is the canvas's middle")
          for n, a in (("p_mouse_x", "x"), ("p_mouse_y", "y"))]
-ENTRY = """// GLSL Sandbox's main(), called as its page calls it: gl_FragCoord at the pixel's centre,
-// from the bottom-left (the plate's uv runs y-down; uv is a pixel centre on every path,
-// so floor() + 0.5 is the page's to the bit).
+ENTRY = """// GLSL Sandbox's main(), called as its page calls it: gl_FragCoord at the pixel's
+// centre, from the bottom-left (the plate's uv runs y-down; uv is a pixel centre on
+// every path, so floor() + 0.5 is the page's to the bit).
 vec3 plate(vec2 uv){
     vec2 fc = floor(vec2(uv.x, 1.0 - uv.y) * u_res) + 0.5;
     return isf_main(fc / u_res, vec4(fc, 0.0, 1.0)).rgb;
