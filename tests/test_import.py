@@ -447,6 +447,20 @@ def test_the_common_tab_comes_before_the_image_pass(tmp_path, capsys):
     assert abs(img[0, 15, 0] - 0.5 * 15.5 / 16) < 1e-3
 
 
+@pytest.mark.parametrize("common, image, where", [
+    ("float shade(float x) {\n  return x * nope; }", "o = vec4(shade(1.0));", " (Common tab):2:14:"),
+    ("float shade(float x) {\n  return x * ; }", "o = vec4(shade(1.0));", " (Common tab):2:14:"),
+    ("float shade(float x) {\n  return x; }", "o = vec4(shade(nope));", ":2:17:"),
+])
+def test_an_error_with_a_common_tab_is_at_its_tab_and_line(tmp_path, capsys, common, image, where):
+    doc = export(code="void mainImage(out vec4 o, in vec2 p){\n " + image + " }")
+    doc["Shader"]["renderpass"].append({"type": "common", "name": "Common", "code": common})
+    src = tmp_path / "c.json"
+    src.write_text(json.dumps(doc), encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "c.glsl")], capsys)
+    assert status == 2 and err.startswith(f"{src}{where} error:"), err
+
+
 # ---- ISF's desktop GLSL ------------------------------------------------------------------
 
 def test_isf_implicit_conversions_are_written_out_on_the_tree(tmp_path, capsys):

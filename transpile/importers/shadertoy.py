@@ -174,7 +174,8 @@ def with_prefix(code: str) -> str:
 def before_image(code: str, info: dict) -> int:
     """How many lines of the code forma put before the image pass's first."""
     lines = PREFIX.count("\n") if "HW_PERFORMANCE" in code else 0
-    return lines + (info["common"].count("\n") + 2 if info.get("common") else 0)
+    # Common is after a comment line, and the image pass after another
+    return lines + (info["common"].count("\n") + 3 if info.get("common") else 0)
 
 
 def shift(unit: A.Unit, n: int) -> None:
@@ -190,14 +191,15 @@ def shift(unit: A.Unit, n: int) -> None:
 
 
 def relocated(e: FormaError, n: int, file: str, info: dict) -> FormaError:
-    """An error at its line in the image pass, or in the Common tab."""
-    if e.pos is None or not n or e.file is not None:
+    """An error at its line in the image pass, or in the Common tab (parse's errors
+    count the lines of the text parsed: n more than the image pass's)."""
+    if e.pos is None or e.file is not None:
         return e
     common = info.get("common") or ""
     line = e.pos.line - n
-    if line < 1 and common and line + common.count("\n") + 2 >= 1:
-        return FormaError(e.message, f"{file} (Common tab)", Pos(line + common.count("\n") + 2,
-                                                                 e.pos.col), common)
+    above = common.count("\n") + 2  # Common's lines and the comment before the image pass
+    if line < 1 and common and line + above >= 1:
+        return FormaError(e.message, f"{file} (Common tab)", Pos(line + above, e.pos.col), common)
     return FormaError(e.message, file, Pos(max(line, 1), e.pos.col), e.source)
 
 
@@ -223,8 +225,8 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
         refuse_own_uniforms(unit.decls, file, image, "Shadertoy")
         check(A.Unit(prelude + unit.decls))
         refuse_unmapped(unit, file, image)
-    except FormaError as e:
-        raise e.located(file, image)
+    except FormaError as e:  # the tree's lines are the image pass's already
+        raise relocated(e, 0, file, info).located(file, image)
     if not any(isinstance(d, A.FunctionDef) and d.name == "mainImage" and d.body is not None
                for d in unit.decls):
         raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,
