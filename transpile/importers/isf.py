@@ -11,7 +11,8 @@ The shader becomes a plate on the tree: each INPUT a param (its LABEL, DEFAULT, 
 MAX as they are; a color's four components and a point2D's two as a param each, a bool
 as an int 0..1, a long as an int over its VALUES) or an image input; the built-ins the
 plate's own (TIME is u_t, RENDERSIZE u_res); main() a function `isf_main` of the pixel
-that returns what it wrote to gl_FragColor, which plate() calls.
+that returns what it wrote to gl_FragColor, which plate() calls. ISF hosts compile
+desktop GLSL, whose implicit int-to-float conversions are written out (desktop.py).
 """
 from __future__ import annotations
 
@@ -23,8 +24,8 @@ from ..lexer import Comment
 from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
-from ..typecheck import check
-from .mapping import Mapper, annotate, licence_hint
+from . import desktop, formats, source
+from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms
 from .plate_text import (KIT_NAMES, Imported, ImportedImage, ImportedParam, expression, header,
                          missing)
 
@@ -66,32 +67,31 @@ REFUSED_TYPES = {"event": "an event input (a trigger: a plate is a still)",
                  "audio": "an audio input", "audioFFT": "an audio input"}
 
 
-def split(text: str, file: str) -> dict:
-    """The ISF JSON header (the file is parsed whole; its header comment is dropped)."""
-    from ..metadata import parse_json
+def split(text: str, file: str) -> tuple:
+    """(the ISF JSON header, valid against transpile/schema/isf.schema.json, and a
+    function of a JSON path giving its Pos); the file is parsed whole, its header
+    comment dropped."""
     start = text.find("/*")
     end = text.find("*/", start + 2)
-    if start < 0 or end < 0 or not text[start + 2:].lstrip().startswith("{"):
+    if start < 0 or end < 0 or not text[start + 2:].lstrip().startswith("{") \
+            or text[:start].strip():
+        source.refuse_other_kind(text, file, "isf")
         raise FormaError("not an ISF shader: no /*{ ... }*/ JSON header", file, Pos(1, 1), text)
-    head = parse_json(text[start + 2:end], file)
-    if not isinstance(head, dict):
-        raise FormaError("the ISF header is not a JSON object", file, Pos(1, 1), text)
-    return head
+    return formats.load(text, file, "isf", "the ISF header", start + 2, end)
 
 
-def refuse_header(head: dict, file: str) -> None:
+def refuse_header(head: dict, file: str, at) -> None:
     passes = head.get("PASSES") or []
-    if len(passes) > 1 or any(isinstance(p, dict) and (p.get("TARGET") or p.get("PERSISTENT"))
-                              for p in passes):
+    if len(passes) > 1 or any(p.get("TARGET") or p.get("PERSISTENT") for p in passes):
         raise FormaError(f"this ISF shader has {len(passes)} PASSES: forma imports one pass "
-                         "(multipass is not carried)", file, Pos(1, 1))
+                         "(multipass is not carried)", file, at("PASSES"))
     if head.get("IMPORTED"):
         raise FormaError("this ISF shader IMPORTs images from files: give them as image inputs "
-                         "instead (not carried)", file, Pos(1, 1))
-    for i in head.get("INPUTS", []):
-        if i.get("TYPE") in REFUSED_TYPES:
-            raise FormaError(f"INPUT '{i.get('NAME')}' is {REFUSED_TYPES[i['TYPE']]}: not carried",
-                             file, Pos(1, 1))
+                         "instead (not carried)", file, at("IMPORTED"))
+    for k, i in enumerate(head.get("INPUTS", [])):
+        if i["TYPE"] in REFUSED_TYPES:
+            raise FormaError(f"INPUT '{i['NAME']}' is {REFUSED_TYPES[i['TYPE']]}: not carried",
+                             file, at("INPUTS", k, "TYPE"))
 
 
 def declarations(inputs: list) -> str:
@@ -107,22 +107,62 @@ def number_list(value, n: int, fallback: list) -> list:
     return list(fallback)
 
 
-def params_of(inputs: list) -> tuple[list, list, dict]:
-    """(params, images, {input: (expression, why)}) for the INPUTS."""
+HOST_NAMES = set(INPUTS) | set(PIXEL.values()) | {"isf_main", "isf_FragColor", "main"}
+
+
+def param_names(i: dict) -> list:
+    """The names an INPUT takes in the plate: its own, or a param's per component."""
+    parts = {"color": "rgba", "point2D": "xy"}.get(i["TYPE"])
+    return [f"{i['NAME']}_{c}" for c in parts] if parts else [i["NAME"]]
+
+
+def refuse_names(inputs: list, at, file: str) -> None:
+    """An INPUT's NAME that cannot be a uniform of the plate, refused at it: a GLSL word,
+    a reserved name (gl_, __), one of the kit's or ISF's own, or a name taken twice (a
+    color's and a point2D's params are NAME_r…, NAME_x…)."""
+    seen: dict = {}
+    for k, i in enumerate(inputs):
+        name, pos = i["NAME"], at("INPUTS", k, "NAME")
+        why = None
+        if name.startswith("gl_") or "__" in name:
+            why = "a name GLSL reserves (gl_, __)"
+        elif name in KIT_NAMES or name in HOST_NAMES:
+            why = "a name of the plate's kit or of ISF's own"
+        else:
+            try:
+                ok = [getattr(x, "name", None) for d in parse(f"uniform float {name};").decls
+                      for x in getattr(d, "declarators", [])] == [name]
+            except FormaError:
+                ok = False
+            why = None if ok else "a word of GLSL, not a name"
+        for n in [] if why else param_names(i) + ([name] if name not in param_names(i) else []):
+            if n in seen:
+                why = f"'{n}' is taken by INPUT '{seen[n]}'"
+            seen[n] = name
+        if why:
+            raise FormaError(f"INPUT '{name}' cannot be a uniform of the plate: {why}", file, pos)
+
+
+def params_of(inputs: list, at, file: str) -> tuple[list, list, dict]:
+    """(params, images, {input: (expression, why)}) for the INPUTS; a range that is
+    empty is refused at its MIN, one that leaves out its DEFAULT widened to hold it."""
     params, images, table = [], [], {}
-    for i in inputs:
+    for k, i in enumerate(inputs):
+        refuse_empty_range(i, at("INPUTS", k, "MIN"), file)
         name, kind, label = i["NAME"], i["TYPE"], i.get("LABEL") or i["NAME"]
         if kind == "image":
             images.append(ImportedImage(name, {"LABEL": label}, f"ISF image input '{name}'"))
         elif kind == "float":
             d = float(i.get("DEFAULT", 0.0))
             lo, hi = float(i.get("MIN", min(0.0, d))), float(i.get("MAX", max(1.0, d)))
+            lo, hi = min(lo, d), max(hi, d)
             params.append(ImportedParam(name, "float", meta(label, d, lo, hi), f"ISF float '{name}'"))
         elif kind in ("long", "bool"):
             values = [int(v) for v in i.get("VALUES", [])] or ([0, 1] if kind == "bool" else [])
             d = int(bool(i.get("DEFAULT", 0))) if kind == "bool" else int(i.get("DEFAULT", values[0] if values else 0))
-            lo = min(values) if values else int(i.get("MIN", 0))
+            lo = min(values) if values else int(i.get("MIN", min(0, d)))
             hi = max(values) if values else int(i.get("MAX", max(1, d)))
+            lo, hi = min(lo, d), max(hi, d)
             params.append(ImportedParam(name, "int", meta(label, d, lo, hi),
                                         f"ISF {kind} '{name}'" + (", 0 or 1" if kind == "bool" else "")))
             if kind == "bool":
@@ -143,6 +183,16 @@ def params_of(inputs: list) -> tuple[list, list, dict]:
     return params, images, table
 
 
+def refuse_empty_range(i: dict, pos: Pos, file: str) -> None:
+    lo, hi = i.get("MIN"), i.get("MAX")
+    if isinstance(lo, list) and isinstance(hi, list):
+        bad = any(a > b for a, b in zip(lo, hi))
+    else:
+        bad = isinstance(lo, (int, float)) and isinstance(hi, (int, float)) and lo > hi
+    if bad:
+        raise FormaError(f"INPUT '{i['NAME']}': its MIN {lo} is above its MAX {hi}", file, pos)
+
+
 def meta(label: str, default, lo, hi) -> dict:
     return {"LABEL": label, "DEFAULT": default, "MIN": lo, "MAX": hi}
 
@@ -150,14 +200,14 @@ def meta(label: str, default, lo, hi) -> dict:
 PIXEL_PARAMS = (("isf_FragNormCoord", "vec2"), ("isf_FragCoord", "vec4"))
 
 
-def pixel_names(unit: A.Unit, file: str, code: str) -> None:
+def pixel_names(unit: A.Unit, file: str, code: str, host: str = "an ISF") -> None:
     """gl_FragColor, gl_FragCoord, isf_FragNormCoord and texture2D by the names ISF's
     GLSL gives them (none can be a variable of the shader's own: gl_ is reserved), and
     the IMG_ functions as GLSL ES reads images. gl_FragColor is main()'s alone."""
     main = next((d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main"
                  and d.body is not None), None)
     if main is None:
-        raise FormaError("no main(): not an ISF fragment shader", file, Pos(1, 1), code)
+        raise FormaError(f"no main(): not {host} fragment shader", file, Pos(1, 1), code)
     for d in unit.decls:
         for n in d.walk():
             if isinstance(n, A.Ident) and n.name in PIXEL and n.name != "texture2D":
@@ -232,7 +282,7 @@ def substitute(template: A.Expr, args: list) -> A.Expr:
     return sub(template)
 
 
-def entry_function(unit: A.Unit) -> None:
+def entry_function(unit: A.Unit, host: str = "ISF") -> None:
     """main() as vec4 isf_main(vec2 isf_FragNormCoord, vec4 isf_FragCoord), returning
     what it wrote to gl_FragColor (isf_FragColor, 0 until written)."""
     main = next(d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main")
@@ -244,39 +294,43 @@ def entry_function(unit: A.Unit) -> None:
     main.ret, main.name, main.params = shape.ret, shape.name, shape.params
     main.body.stmts = [shape.body.stmts[0], *main.body.stmts, shape.body.stmts[1]]
     main.comments = list(main.comments) + [Comment(
-        "// forma import: ISF's main() of the pixel; gl_FragColor is isf_FragColor, which it "
+        f"// forma import: {host}'s main() of the pixel; gl_FragColor is isf_FragColor, which it "
         "returns", Pos(0, 1), True, False)]
 
 
 def import_shader(path: Path, name: str, given: dict) -> Imported:
-    from ..plate import read_source
     file = str(path)
-    text = read_source(path)
-    head = split(text, file)
-    refuse_header(head, file)
+    text, notes = source.read(path)
+    head, at = split(text, file)
+    refuse_header(head, file, at)
     inputs = head.get("INPUTS", [])
-    params, images, table = params_of(inputs)
+    refuse_names(inputs, at, file)
+    params, images, table = params_of(inputs, at, file)
     try:
         unit = parse(text)
         for d in unit.decls:  # the ISF header is the plate's now
             d.comments = [c for c in d.comments if not c.text.startswith("/*{")]
+        refuse_own_uniforms(unit.decls, file, text, "an ISF host")
         pixel_names(unit, file, text)
         ImageCalls().map(unit.decls)
         entry_function(unit)
         prelude = parse(BUILTINS + declarations(inputs)).decls
-        check(A.Unit(prelude + unit.decls))
+        checker = desktop.DesktopChecker().unit(A.Unit(prelude + unit.decls))
     except FormaError as e:
         raise e.located(file, text)
     table = dict(INPUTS, **table)
     reserved = KIT_NAMES | {p.name for p in params if p.name not in {i["NAME"] for i in inputs}}
     renamed = rename.run(unit.decls, reserved, Namer(prelude + unit.decls))
-    annotate(unit.decls, Mapper(table, {"RENDERSIZE": {"x": "u_res.x", "y": "u_res.y"}}).map(unit.decls),
-             renamed)
+    changed = Mapper(table, {"RENDERSIZE": {"x": "u_res.x", "y": "u_res.y"}}).map(unit.decls)
+    for k, whys in desktop.comments(unit.decls, checker).items():
+        changed.setdefault(k, []).extend(whys)
+    annotate(unit.decls, changed, renamed)
+    notes += [n for n in [desktop.note(checker, file)] if n]
     said = {"title": name, "credit": head.get("CREDIT"), "description": head.get("DESCRIPTION")}
     return Imported(name=name, header=header("ISF", given, said, path, draws=3), params=params,
                     images=images, decls=unit.decls, entry=ENTRY,
                     intro=[f"The shader as imported from ISF (forma import isf {path.name}); its "
                            "inputs and ISF's built-ins mapped to the plate's own, as the comment at "
                            "each declaration says."],
-                    notes=missing(given, said, licence_hint(unit, file)),
+                    notes=missing(given, said, licence_hint(unit, file)), source_notes=notes,
                     precisions=["precision highp int;"])

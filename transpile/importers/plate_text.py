@@ -43,12 +43,15 @@ class Imported:
     entry: str = ""                                # GLSL of plate(), calling the shader
     notes: list = field(default_factory=list)      # (header key, message): what is missing
     precisions: list = field(default_factory=list)  # the host's own precision statements
+    source_notes: list = field(default_factory=list)  # [source.Note]: about the file imported
 
 
 def uniform_line(kind: str, name: str, meta: dict) -> str:
-    """A param's or image's uniform with its metadata as its trailing comment."""
-    import json
-    text = json.dumps(meta, ensure_ascii=False, separators=(", ", ": "))
+    """A param's or image's uniform with its metadata as its trailing comment: the
+    header's JSON (hidden characters, a NEL or U+2028 among them, as \\u escapes) on one
+    line (its layout's line breaks are between items, never inside a string)."""
+    lines = header_json(meta).split("\n")
+    text = lines[0] + " ".join(line.strip() for line in lines[1:-1]) + lines[-1]
     return f"uniform {kind} {name};  // {comment_text(text)}"
 
 
@@ -75,7 +78,7 @@ def plate_text(imp: Imported) -> str:
     return restamp("\n".join(lines))
 
 
-def load_back(imp: Imported, out: Path):
+def load_back(imp: Imported, out: Path, source_file: str | None = None):
     """The plate text, loaded as forma loads any plate (front end, schema, glslang): a
     failure here is forma's, since the shader itself type-checked."""
     from .. import glslang
@@ -83,10 +86,16 @@ def load_back(imp: Imported, out: Path):
     text = plate_text(imp)
     try:
         plate = load_plate(out, variant=text)
-        glslang.check_es(text, str(out))
     except FormaError as e:
         raise FormaError(f"internal error: the plate forma import made does not load "
                          f"({e.headline()}); a bug in forma, please report it")
+    try:
+        glslang.check_es(text, str(out))
+    except FormaError as e:  # the shader's own error, which glslang finds (as for a plate)
+        lines = text.split("\n")
+        at = lines[e.pos.line - 1].strip() if e.pos and 0 < e.pos.line <= len(lines) else ""
+        where = f" where the plate made of it reads `{comment_text(at[:80])}`" if at else ""
+        raise FormaError(f"not valid GLSL ES 3.00{where}: {e.message}", source_file)
     return text, plate
 
 

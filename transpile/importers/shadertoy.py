@@ -3,8 +3,10 @@
 FILE is the image pass's code (`mainImage(out vec4, in vec2)`, what Shadertoy's editor
 shows) or Shadertoy's JSON export of a shader (`{"Shader": {"info": …, "renderpass":
 […]}}`, as its API and its export give it), whose info gives the title, author and
-address. One image pass is carried; a shader with Buffer A–D, a Common tab, a sound or
-cube-map pass, or any iChannel input is refused in one line naming what it has.
+address; every field is checked against transpile/schema/shadertoy.schema.json first.
+One image pass is carried, after its Common tab when it has one; a shader with Buffer
+A–D, a sound or cube-map pass, or a non-image iChannel input is refused in one line
+naming what it has.
 
 Shadertoy's inputs become the plate's own on the tree (INPUTS below); each declaration
 that used one carries a comment saying which, so the plate reads as a person would
@@ -12,7 +14,6 @@ have written it.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from .. import ast as A
@@ -21,7 +22,8 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
-from .mapping import Mapper, annotate, licence_hint, used_inputs
+from . import formats, source
+from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms, used_inputs
 from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, header, missing
 
 # Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
@@ -83,35 +85,43 @@ vec3 plate(vec2 uv){
 """
 
 
-def read(path: Path) -> tuple[str, dict]:
-    """(the image pass's code, what the export says of the shader; info["channels"] the
-    image pass's texture inputs, {channel: what Shadertoy bound there})."""
-    from ..plate import read_source
-    text = read_source(path)
+def read(path: Path) -> tuple[str, dict, list]:
+    """(the image pass's code, Common's first, what the export says of the shader,
+    [Note]); info["channels"] is the image pass's texture inputs, {channel: what
+    Shadertoy bound there}, and info["common"] the Common tab's lines."""
+    text, notes = source.read(path)
     if path.suffix.lower() != ".json":
-        return text, {}
-    try:
-        doc = json.loads(text)
-        shader = doc["Shader"] if "Shader" in doc else doc
-        info, passes = shader.get("info", {}), shader["renderpass"]
-    except (ValueError, KeyError, TypeError, AttributeError) as e:
-        raise FormaError(f"not a Shadertoy export ({{\"Shader\": {{\"info\", \"renderpass\"}}}}): "
-                         f"{e}", str(path), Pos(1, 0))
-    others = [p.get("name") or p.get("type", "?") for p in passes if p.get("type") != "image"]
-    images = [p for p in passes if p.get("type") == "image"]
-    if others or len(images) != 1:
+        return text, {}, notes
+    doc, _ = formats.load(text, str(path), "shadertoy", "a Shadertoy export")
+    shader = doc["Shader"] if "Shader" in doc else doc
+    info, passes = shader.get("info", {}), shader["renderpass"]
+    others = [p.get("name") or p["type"] for p in passes if p["type"] not in ("image", "common")]
+    images = [p for p in passes if p["type"] == "image"]
+    commons = [p for p in passes if p["type"] == "common"]
+    if others or len(images) != 1 or len(commons) > 1:
         raise FormaError(f"this Shadertoy shader has passes {', '.join(others) or 'none'} besides "
-                         f"{len(images)} image pass(es): forma imports one image pass "
-                         "(multipass is not carried)", str(path), Pos(1, 0))
+                         f"{len(images)} image pass(es): forma imports one image pass and its "
+                         "Common tab (multipass is not carried)", str(path), Pos(1, 0))
     inputs = images[0].get("inputs") or []
     others = [i for i in inputs if i.get("ctype", i.get("type")) != "texture"]
     if others:
-        chans = ", ".join(f"iChannel{i.get('channel', '?')} ({i.get('ctype', i.get('type', '?'))})"
+        chans = ", ".join(f"iChannel{i['channel']} ({i.get('ctype', i.get('type', '?'))})"
                           for i in others)
         raise FormaError(f"its image pass reads {chans}: forma carries image (texture) inputs "
                          "only", str(path), Pos(1, 0))
-    channels = {int(i.get("channel", 0)): i for i in inputs}
-    return images[0].get("code", ""), dict(info, channels=channels)
+    channels = {i["channel"]: i for i in inputs}
+    common = commons[0]["code"] if commons else ""
+    return with_common(common, images[0]["code"]), dict(info, channels=channels,
+                                                        common=common), notes
+
+
+def with_common(common: str, image: str) -> str:
+    """Shadertoy's Common tab is compiled before each pass: the image pass follows it,
+    its lines numbered from 1 again (#line) so an error points where its tab says."""
+    if not common:
+        return image
+    return (f"// Shadertoy's Common tab, which Shadertoy compiles before the image pass\n{common}\n"
+            f"// Shadertoy's image pass\n{image}")
 
 
 def mapped(decls: list) -> dict:
@@ -149,22 +159,78 @@ def refuse_unmapped(unit: A.Unit, file: str, code: str) -> None:
                              file, n.pos, code)
 
 
+# What Shadertoy's prefix to every shader defines besides its uniforms and precisions:
+# HW_PERFORMANCE, 1 on a desktop and 0 on a low-end device; a plate's ports run on desktops.
+PREFIX = ("// Shadertoy's prefix defines HW_PERFORMANCE: 1 on a desktop (0 on a low-end device)\n"
+          "#define HW_PERFORMANCE 1\n#line 1\n")
+
+
+def with_prefix(code: str) -> str:
+    """The code after Shadertoy's HW_PERFORMANCE, where it names it (a word it may use
+    in #if as in code; added only then, so other plates gain no constant)."""
+    return PREFIX + code if "HW_PERFORMANCE" in code else code
+
+
+def before_image(code: str, info: dict) -> int:
+    """How many lines of the code forma put before the image pass's first."""
+    lines = PREFIX.count("\n") if "HW_PERFORMANCE" in code else 0
+    # Common is after a comment line, and the image pass after another
+    return lines + (info["common"].count("\n") + 3 if info.get("common") else 0)
+
+
+def shift(unit: A.Unit, n: int) -> None:
+    """Every position n lines up: each line the image pass's own (the prefix and the
+    Common tab above it at line 0 or less)."""
+    for node in unit.walk():
+        if node.pos is not None:
+            node.pos = Pos(node.pos.line - n, node.pos.col)
+        for c in getattr(node, "comments", []):
+            c.pos = Pos(c.pos.line - n, c.pos.col)
+    for c in unit.end_comments:
+        c.pos = Pos(c.pos.line - n, c.pos.col)
+
+
+def relocated(e: FormaError, n: int, file: str, info: dict) -> FormaError:
+    """An error at its line in the image pass, or in the Common tab (parse's errors
+    count the lines of the text parsed: n more than the image pass's)."""
+    if e.pos is None or e.file is not None:
+        return e
+    common = info.get("common") or ""
+    line = e.pos.line - n
+    above = common.count("\n") + 2  # Common's lines and the comment before the image pass
+    if line < 1 and common and line + above >= 1:
+        return FormaError(e.message, f"{file} (Common tab)", Pos(line + above, e.pos.col), common)
+    return FormaError(e.message, file, Pos(max(line, 1), e.pos.col), e.source)
+
+
 def import_shader(path: Path, name: str, given: dict) -> Imported:
-    code, info = read(path)
+    code, info, notes = read(path)
     file = str(path)
+    source.refuse_other_kind(code, file, "shadertoy")
+    if not source.defines(code, "mainImage") and source.defines(code, "main"):
+        raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader; it has "
+                         "a main(), as GLSL Sandbox's (`forma import glslsandbox`) and ISF's "
+                         "(`forma import isf`) do", file, Pos(1, 0))
+    image = code[len(with_common(info["common"], "")):] if info.get("common") else code
+    n = before_image(with_prefix(code), info)
     try:
-        unit = parse(code)
+        unit = parse(with_prefix(code))
+    except FormaError as e:  # at the line of the text parsed: the image pass's, or Common's
+        raise relocated(e, n, file, info).located(file, image)
+    shift(unit, n)
+    try:
         prelude = parse(DECLARED).decls
         for d in prelude:
             d.pos = Pos(0, 0)
+        refuse_own_uniforms(unit.decls, file, image, "Shadertoy")
         check(A.Unit(prelude + unit.decls))
-        refuse_unmapped(unit, file, code)
-    except FormaError as e:
-        raise e.located(file, code)
+        refuse_unmapped(unit, file, image)
+    except FormaError as e:  # the tree's lines are the image pass's already
+        raise relocated(e, 0, file, info).located(file, image)
     if not any(isinstance(d, A.FunctionDef) and d.name == "mainImage" and d.body is not None
                for d in unit.decls):
         raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,
-                         Pos(1, 0), code)
+                         Pos(1, 0), image)
     used = used_inputs(unit.decls, INPUTS)
     reserved = KIT_NAMES | ({"p_mouse_x", "p_mouse_y"} if "iMouse" in used else set())
     if any(isinstance(d, A.VarDecl) and any(x.name == "fragColor" for x in d.declarators)
@@ -179,8 +245,11 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
                     images=channels(unit, info.get("channels", {})),
                     intro=[f"The shader as imported from Shadertoy (forma import shadertoy "
                            f"{path.name}); Shadertoy's inputs mapped to the plate's own, as the "
-                           "comment at each declaration says."],
+                           "comment at each declaration says."
+                           + (" Its Common tab comes first, as Shadertoy compiles it."
+                              if info.get("common") else "")],
                     entry=ENTRY, notes=missing(given, said, licence_hint(unit, file)),
+                    source_notes=notes,
                     # Shadertoy's own prefix to every shader declares highp ints
                     precisions=["precision highp int;"])
 
