@@ -224,6 +224,11 @@ METADATA = {
     "an int param's DEFAULT is 5.5": (('"DEFAULT": 1,', '"DEFAULT": 1.5,'), 'uniform int p_mode',
                                       "param 'p_mode': 'DEFAULT': 1.5 is not of type 'integer'"),
     "MIN above MAX": (('"MIN": 0, "MAX": 3', '"MIN": 3, "MAX": 0'), 'uniform int p_mode', "MIN 3 is above MAX 0"),
+    # a value a port cannot hold: past float32 (a slider to 1e300) or int (a literal glslang refuses)
+    "MAX is 1e300": (('"MAX": 1.0}', '"MAX": 1e300}'), 'uniform float p_a',
+                     "'MAX': 1e+300 is greater than the maximum of 3.4028234663852886e+38"),
+    "an int param's MAX is 2^31": (('"MIN": 0, "MAX": 3', '"MIN": 0, "MAX": 2147483648'),
+                                   'uniform int p_mode', "'MAX': 2147483648 is greater than the maximum"),
 }
 
 
