@@ -32,6 +32,13 @@ from ....passes.base import Rewriter, all_of, copy_expr, is_simple, refuse, root
 from .arrays import ArrayParts, is_array, lit_int, unconsumed_arrays
 
 
+def has_effects(e: A.Expr) -> bool:
+    """Whether evaluating e can change anything: an assignment, ++ or --, or a call to
+    one of the plate's functions (which may write a global or an out parameter)."""
+    return any(isinstance(n, A.Assign) or (isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--"))
+               or (isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo)) for n in e.walk())
+
+
 def is_aggregate(t) -> bool:
     return t is not None and t.array is None and (t.is_struct or t.is_matrix)
 
@@ -315,7 +322,7 @@ class Members(ArrayParts, Rewriter):
             return self.column(e)  # f(x)[i]: the element of what the call wrote
         if isinstance(e, A.Member) and is_aggregate(e.base.ty) and not is_aggregate(e.ty):
             r = field_index(e.base.ty, e.name)
-            return self.flatten(e.base)[r.start]
+            return self.pick(self.flatten(e.base), r)[0]
         if isinstance(e, A.Call) and e.fn != "ctor" and e.array_ctor is None and any(
                 splits(a.ty) for a in e.args):
             args = []
@@ -347,13 +354,25 @@ class Members(ArrayParts, Rewriter):
         element of the array a call returns."""
         cols = self.flatten(e.base)
         if isinstance(e.index, A.Literal):
-            return cols[int(e.index.text.rstrip("uU"), 0)]
+            k = int(e.index.text.rstrip("uU"), 0)
+            return self.pick(cols, range(k, k + 1))[0]
+        cols = self.pick(cols, range(len(cols)), every=True)
         i = e.index if is_simple(e.index) else self.temp(e.index, "i")
         out = cols[-1]
         for k in range(len(cols) - 2, -1, -1):
             test = A.Binary("==", copy_expr(i), lit_int(k), ty=BOOL)
             out = A.Ternary(test, cols[k], out, ty=e.ty, pos=e.pos)
         return A.Paren(out, ty=e.ty, pos=e.pos)
+
+    def pick(self, parts: list, keep: range, every: bool = False) -> list:
+        """The leaves in `keep` of an aggregate's leaves. GLSL evaluates every argument of
+        `S(x, f(), y).a` or `mat2(a, f())[0]`, in order: where a leaf left out (or, with
+        `every`, any leaf: one of them is chosen at run time) has a side effect, each
+        leaf is evaluated into a temporary first, in order, and the kept ones read."""
+        dropped = parts if every else [p for i, p in enumerate(parts) if i not in keep]
+        if any(has_effects(p) for p in dropped):
+            parts = [p if isinstance(p, A.Literal) else self.temp(p, "part") for p in parts]
+        return parts[keep.start:keep.stop]
 
     def equal(self, e: A.Binary) -> A.Expr:
         """Whole structs or matrices equal when every component of every leaf is."""
@@ -389,7 +408,7 @@ class Members(ArrayParts, Rewriter):
             return self.leaf_idents(id(e.sym) if e.sym is not None else e.name, e.name, e.ty, e.pos)
         if isinstance(e, A.Member):
             r = field_index(e.base.ty, e.name)
-            return self.flatten(e.base)[r.start:r.stop]
+            return self.pick(self.flatten(e.base), r)
         if isinstance(e, A.Index) and is_aggregate_array(e.base.ty):
             # once, before any leaf is written: `qs[qs[0].k] = Q(...)` reads what it writes
             i = e.index if isinstance(e.index, (A.Literal, A.Ident)) else self.temp(e.index, "i")
