@@ -91,15 +91,15 @@ local:
     float2 forma_vec_mat(float2 v, float2 m0, float2 m1){ return float2(dot(v, m0), dot(v, m1)); }
     float3 forma_mat_vec(float3 m0, float3 m1, float3 m2, float3 v){ return m0 * v.x + m1 * v.y + m2 * v.z; }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
-    template <class T, class S> T forma_min(T a, S b){ return min(a, a * 0.0f + b); }
-    float forma_min(float a, float b){ return min(a, b); }
-    template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }
-    float forma_max(float a, float b){ return max(a, b); }
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_min(float a, float b){ return b < a || a != a ? b : a; }
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
-    float forma_clamp(float v, float lo, float hi){ return clamp(v, lo, hi); }
+    float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
@@ -113,7 +113,8 @@ local:
     /* The order's ramp — the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
-        return forma_clamp(u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d)), 0.0f, 1.0f);
+        float3 forma_arg0 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));
+        return float3(forma_clamp(forma_arg0.x, 0.0f, 1.0f), forma_clamp(forma_arg0.y, 0.0f, 1.0f), forma_clamp(forma_arg0.z, 0.0f, 1.0f));
     }
 
     // The nearer of two hits; b on a tie, as a.d < b.d ? a : b would give, which WebGL
@@ -137,7 +138,7 @@ local:
 
     float sdf_box(float3 p, float3 b, float r) {
         float3 q = fabs(p) - b;
-        return length(forma_max(q, 0.0f)) + forma_min(forma_max(q.x, forma_max(q.y, q.z)), 0.0f) - r;
+        return length(float3(forma_max(q.x, 0.0f), forma_max(q.y, 0.0f), forma_max(q.z, 0.0f))) + forma_min(forma_max(q.x, forma_max(q.y, q.z)), 0.0f) - r;
     }
 
     float sdf_torus(float3 p, float2 t) {

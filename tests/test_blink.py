@@ -46,7 +46,7 @@ def test_kernel_shape(bulb):
 def test_kernel_carries_only_the_helpers_it_uses(bulb):
     text = blink.emit(bulb)
     for used in ("forma_min", "forma_max", "forma_clamp"):
-        assert f"T {used}(" in text
+        assert f"float {used}(float " in text
     for unused in ("forma_fract", "forma_mod", "forma_step", "forma_shr", "float u_t",
                    "defineParam(u_t", "u_phase", "cycle(", "pingpong("):
         assert unused not in text
@@ -502,3 +502,59 @@ def test_a_global_passed_to_inout_of_a_function_that_reads_it_is_copied_in_and_o
         img, _ = TARGETS[t].render(plate, plate.defaults())
         assert images.compare(canon, img).max == 0.0, t
     assert canon[..., 0].std() > 0.05  # acc varies across the frame
+
+
+def test_geometric_builtins_of_a_float_render_as_gl(tmp_path):
+    """genType includes float: Blink's dot, normalize and the rest take vectors, so of a
+    float they are written out as GLSL defines them (lowering/scalars.py); the WGSL port
+    emits these invalid, so they are tested here rather than on a plate."""
+    body = ("vec3 plate(vec2 uv){\n    float x = uv.x - 0.5, y = uv.y - 0.5;\n"
+            "    float n = normalize(x + 0.001) * 0.2 + dot(x, y);\n"
+            "    float r = reflect(x, y) + faceforward(0.4, x, y);\n"
+            "    float t = refract(x, 1.0, uv.y * 2.0);\n"
+            "    return vec3(n + 0.5, r * 0.5 + 0.5, t * 0.5 + 0.5);\n}\n\n")
+    plate = aggregates_with(tmp_path, "floatgeom", body)
+    text = blink.emit(plate)
+    assert "dot(" not in text and "normalize(" not in text and "forma_refract" not in text
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    for t in ("blink", "td"):
+        img, _ = TARGETS[t].render(plate, plate.defaults())
+        assert images.compare(canon, img).failures(images.THRESHOLDS) == [], t
+    assert canon[..., 2].std() > 0.05  # refract bends and fails across the frame
+
+
+def test_a_vector_min_inside_a_condition_reads_components_or_is_refused_by_name(tmp_path):
+    """min of a float vector goes component by component (NaN as GL gives it). Inside
+    ?: no temporary can be taken: an operand without side effects is read a component
+    at a time and renders as GL; one with a side effect is refused by name and line."""
+    pure = ("vec3 plate(vec2 uv){\n    vec2 v = uv.x > 0.5 ? min(uv * 2.0, vec2(0.7)) : uv;\n"
+            "    return vec3(v, 0.5);\n}\n\n")
+    plate = aggregates_with(tmp_path, "minpure", pure)
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    img, _ = TARGETS["blink"].render(plate, plate.defaults())
+    assert images.compare(canon, img).max == 0.0
+    line = "    vec2 v = uv.x > 0.5 ? min(next() * 0.1, uv) : uv;"
+    effect = ("float cnt = 0.0;\nvec2 next() { cnt += 1.0; return vec2(cnt); }\n"
+              f"vec3 plate(vec2 uv){{\n{line}\n    return vec3(v, cnt);\n}}\n\n")
+    plate = aggregates_with(tmp_path, "mineffect", effect)
+    with pytest.raises(FormaError, match=r"min\(\) of a vector expression with a side effect "
+                       r"inside \?:") as e:
+        blink.emit(plate)
+    assert e.value.pos.line == plate.source.splitlines().index(line) + 1
+
+
+def test_the_emulation_min_gives_the_nan_first_operand_and_the_kernel_does_not_lean_on_it(tmp_path):
+    """What Blink's own min gives for a NaN is unknown (table.BOUNDS): the emulation's is
+    std::min's, so a kernel calling it on a NaN renders black where GL does not; the
+    port's forma_min is GL's minNum (tests/plates/nan_bounds is the image test)."""
+    from transpile.backends.blink import table
+    ours = table.HELPERS["forma_min"][0].replace("float forma_min", "float ours")
+    kernel = ("kernel K : ImageComputationKernel<ePixelWise>\n{\n    Image<eWrite> dst;\n"
+              f"    void define() {{}}\n    void init() {{}}\n    {ours}\n"
+              "    void process(int2 pos) {\n        float z = float(pos.x) * 0.0f;\n"
+              "        float nan = z / z;\n"
+              "        dst() = float4(min(nan, 0.5f), ours(nan, 0.5f), min(0.5f, nan), 1.0f);\n"
+              "    }\n};\n")
+    binary = harness_blink.compile_kernel(kernel, "K", "nan.blink")
+    img = harness_blink.run_kernel(binary, (4, 4), {})
+    assert np.isnan(img[..., 0]).all() and (img[..., 1] == 0.5).all() and (img[..., 2] == 0.5).all()

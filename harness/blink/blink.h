@@ -62,6 +62,9 @@ inline forma_real sign(forma_real x) { return x > 0 ? forma_real(1) : x < 0 ? fo
 inline forma_real atan2(forma_real y, forma_real x) { return FORMA_M(atan2)(y, x); }
 inline forma_real pow(forma_real x, forma_real y) { return FORMA_M(pow)(x, y); }
 inline forma_real fmod(forma_real x, forma_real y) { return FORMA_M(fmod)(x, y); }
+// What Blink's min/max give for a NaN is unknown (Foundry says nothing; the Blink
+// table's BOUNDS note): these are C++'s std::min/std::max, which give the NaN when it
+// is the first operand, so a port leaning on Blink's own would render wrong here.
 inline forma_real min(forma_real a, forma_real b) { return b < a ? b : a; }
 inline forma_real max(forma_real a, forma_real b) { return a < b ? b : a; }
 inline forma_real clamp(forma_real v, forma_real lo, forma_real hi) { return min(max(v, lo), hi); }

@@ -62,11 +62,15 @@ local:
     void forma_mat_mat(float2 a0, float2 a1, float2 b0, float2 b1, float2& o0, float2& o1){ o0 = forma_mat_vec(a0, a1, b0); o1 = forma_mat_vec(a0, a1, b1); }
     void forma_mat_mat(float3 a0, float3 a1, float3 a2, float3 b0, float3 b1, float3 b2, float3& o0, float3& o1, float3& o2){ o0 = forma_mat_vec(a0, a1, a2, b0); o1 = forma_mat_vec(a0, a1, a2, b1); o2 = forma_mat_vec(a0, a1, a2, b2); }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_min(float a, float b){ return b < a || a != a ? b : a; }
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
-    float forma_clamp(float v, float lo, float hi){ return clamp(v, lo, hi); }
+    float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
@@ -126,7 +130,7 @@ local:
         pr_ray_o.z = pr_w * 0.5f; // a field of a field, through a swizzle
         float acc = 0.0f;
         for (int i = 0; i < 4; i++) acc += AGG_W[i] * float(i + pr_k);
-        return forma_clamp(float3(h.x + 0.5f, 0.25f + 0.25f * sin(3.0f * q.y + col0.x) + pr_ray_o.z, acc * 0.2f), 0.0f, 1.0f);
+        return float3(forma_clamp(h.x + 0.5f, 0.0f, 1.0f), forma_clamp(0.25f + 0.25f * sin(3.0f * q.y + col0.x) + pr_ray_o.z, 0.0f, 1.0f), forma_clamp(acc * 0.2f, 0.0f, 1.0f));
     }
 
     void process(int2 pos) {

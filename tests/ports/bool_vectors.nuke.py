@@ -57,8 +57,7 @@ local:
 
     // Which of a point's coordinates lie past the edge, as a boolean vector handed around.
     int2 past(float2 p, float edge) {
-        float2 forma_t1 = float2(edge);
-        return int2((p.x > forma_t1.x) ? 1 : 0, (p.y > forma_t1.y) ? 1 : 0);
+        return int2((p.x > edge) ? 1 : 0, (p.y > edge) ? 1 : 0);
     }
 
     // A cell's corners: the ones past the edge are lit, and the test reads them back.
@@ -70,23 +69,22 @@ local:
     float3 plate(float2 uv) {
         int2 b = past(uv, p_edge);
         int3 n = (int3(1) - int3(b.x, b.y, (uv.x + uv.y > 1.0f) ? 1 : 0));
-        float2 forma_t9 = uv - 0.5f;
-        float3 v = float3(forma_t9.x, forma_t9.y, 0.0f) / float3(uv.x - 0.5f, 1.0f, uv.y - 0.5f); // inf and nan at the axes
+        float2 forma_t7 = uv - 0.5f;
+        float3 v = float3(forma_t7.x, forma_t7.y, 0.0f) / float3(uv.x - 0.5f, 1.0f, uv.y - 0.5f); // inf and nan at the axes
         int3 odd = int3(forma_isnan(v.x) ? 1 : 0, forma_isnan(v.y) ? 1 : 0, forma_isnan(v.z) ? 1 : 0);
         odd.z = (odd.z != 0 || forma_isinf(v.z)) ? 1 : 0;
-        float2 forma_t10 = uv * 3.0f;
-        int2 forma_t2 = int2(int(forma_t10.x), int(forma_t10.y));
-        float2 forma_t3 = float2(uv.y - 0.5f, 0.0f);
-        int2 forma_t4 = int2((forma_t2.x != 0) ? 1 : 0, (forma_t2.y != 0) ? 1 : 0);
-        int2 forma_t5 = int2((forma_t3.x != 0.0f) ? 1 : 0, (forma_t3.y != 0.0f) ? 1 : 0);
-        int4 mixed = int4(forma_t4.x, forma_t4.y, forma_t5.x, forma_t5.y); // numbers as booleans
-        float3 forma_t6 = float3(0.2f, 0.3f, 0.4f);
-        float3 forma_t7 = float3(0.9f, 0.7f, 0.1f);
-        int3 forma_t8 = int3(b.x, b.y, n.z);
-        float3 c = float3(forma_t8.x != 0 ? forma_t7.x : forma_t6.x, forma_t8.y != 0 ? forma_t7.y : forma_t6.y, forma_t8.z != 0 ? forma_t7.z : forma_t6.z);
+        float2 forma_t8 = uv * 3.0f;
+        int2 forma_t0 = int2(int(forma_t8.x), int(forma_t8.y));
+        float2 forma_t1 = float2(uv.y - 0.5f, 0.0f);
+        int2 forma_t2 = int2((forma_t0.x != 0) ? 1 : 0, (forma_t0.y != 0) ? 1 : 0);
+        int2 forma_t3 = int2((forma_t1.x != 0.0f) ? 1 : 0, (forma_t1.y != 0.0f) ? 1 : 0);
+        int4 mixed = int4(forma_t2.x, forma_t2.y, forma_t3.x, forma_t3.y); // numbers as booleans
+        float3 forma_t4 = float3(0.2f, 0.3f, 0.4f);
+        float3 forma_t5 = float3(0.9f, 0.7f, 0.1f);
+        int3 forma_t6 = int3(b.x, b.y, n.z);
+        float3 c = float3(forma_t6.x != 0 ? forma_t5.x : forma_t4.x, forma_t6.y != 0 ? forma_t5.y : forma_t4.y, forma_t6.z != 0 ? forma_t5.z : forma_t4.z);
         if ((n.x != 0 || n.y != 0 || n.z != 0) && !(b.x != 0 && b.y != 0)) c.z += 0.2f;
-        int2 forma_t0 = int2(1, 0);
-        if (((b.x == forma_t0.x) && (b.y == forma_t0.y))) c.x -= 0.1f;
+        if (((b.x != 0 == true) && (b.y != 0 == false))) c.x -= 0.1f;
         c.y += lit(b, uv.y > 0.5f) * 0.2f + ((odd.x != 0 || odd.y != 0 || odd.z != 0) ? 0.1f : 0.0f);
         c.z += float(mixed.x != 0) * 0.05f + float(mixed.w != 0) * 0.05f + float(mixed.z != 0) * 0.03f;
         return c;

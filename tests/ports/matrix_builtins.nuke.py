@@ -61,11 +61,15 @@ local:
     /* the rows of the inverse are the columns' cross products over the determinant */
     void forma_inverse(float3 m0, float3 m1, float3 m2, float3& o0, float3& o1, float3& o2){ float d = forma_determinant(m0, m1, m2); forma_transpose(cross(m1, m2) / d, cross(m2, m0) / d, cross(m0, m1) / d, o0, o1, o2); }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_min(float a, float b){ return b < a || a != a ? b : a; }
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
-    float forma_clamp(float v, float lo, float hi){ return clamp(v, lo, hi); }
+    float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
@@ -109,7 +113,7 @@ local:
         float3 k_c2;
         forma_matrixCompMult(m_c0, m_c1, m_c2, forma_m2_c0, forma_m2_c1, forma_m2_c2, k_c0, k_c1, k_c2);
         float d = forma_determinant(m_c0, m_c1, m_c2) * 0.25f + forma_determinant(r_c0, r_c1) * 0.05f;
-        return forma_clamp(float3(q.x + 0.5f, q.y + 0.5f, d + 0.1f * k_c1[1]), 0.0f, 1.0f);
+        return float3(forma_clamp(q.x + 0.5f, 0.0f, 1.0f), forma_clamp(q.y + 0.5f, 0.0f, 1.0f), forma_clamp(d + 0.1f * k_c1[1], 0.0f, 1.0f));
     }
 
     void process(int2 pos) {

@@ -103,19 +103,17 @@ local:
         float order = float(forma_ult(lo, hi)) * 0.25f + forma_u2f(forma_shr(mid, 24)) / 1024.0f;
         // whole uvec2 arithmetic: the same bits as int2, and >> / % per component, unsigned
         int2 w = int2(a, b) * (-1640531535) + int2(7, 11);
-        int2 forma_t3 = int2(16, 8);
-        int2 forma_t4 = int2(977, 65521);
-        w = (int2(forma_shr(w.x, forma_t3.x), forma_shr(w.y, forma_t3.y))) ^ (int2(forma_umod(w.x, forma_t4.x), forma_umod(w.y, forma_t4.y)));
+        int2 forma_t1 = int2(16, 8);
+        int2 forma_t2 = int2(977, 65521);
+        w = (int2(forma_shr(w.x, forma_t1.x), forma_shr(w.y, forma_t1.y))) ^ (int2(forma_umod(w.x, forma_t2.x), forma_umod(w.y, forma_t2.y)));
         order += forma_u2f(w.x & 255) / 4096.0f + forma_u2f(w.y & 255) / 8192.0f;
-        int2 forma_t1 = int2((-2147483647 - 1));
-        int2 below = int2((forma_ult(w.x, forma_t1.x)) ? 1 : 0, (forma_ult(w.y, forma_t1.y)) ? 1 : 0); // the unsigned order, whole vectors
-        int2 forma_t0 = int2(65536);
-        order += float(below.x != 0) * 0.03f + (((!forma_ult(w.x, forma_t0.x)) || (!forma_ult(w.y, forma_t0.y))) ? 0.02f : 0.0f);
+        int2 below = int2((forma_ult(w.x, (-2147483647 - 1))) ? 1 : 0, (forma_ult(w.y, (-2147483647 - 1))) ? 1 : 0); // the unsigned order, whole vectors
+        order += float(below.x != 0) * 0.03f + (((!forma_ult(w.x, 65536)) || (!forma_ult(w.y, 65536))) ? 0.02f : 0.0f);
         // refract into a denser and out of a lighter medium (past the critical angle, zero),
         // and faceforward turning a normal to face the view
         float3 n = normalize(float3(0.3f, 1.0f, 0.2f));
-        float2 forma_t2 = uv - 0.5f;
-        float3 i = normalize(float3(forma_t2.x, forma_t2.y, -0.6f));
+        float2 forma_t0 = uv - 0.5f;
+        float3 i = normalize(float3(forma_t0.x, forma_t0.y, -0.6f));
         float3 t = forma_refract(i, n, 0.6f + 1.2f * uv.x) + 0.5f * forma_faceforward(n, i, float3(s.x, s.y, 1.0f));
         order += 0.05f * (t.x + t.y + t.z);
         return float3(0.5f + 0.25f * s.x + 0.1f * frac, 0.5f + 0.05f * (even + tr) + 0.05f * whole / 9.0f, order);

@@ -51,7 +51,7 @@ local:
     // Reads the global it returns into: the call must not write it while reading it.
     void swapped(float& out_x, float& out_y, float& swirl_x, float& swirl_y) { out_x = swirl_y; out_y = swirl_x; }
 
-    void flags(float2 uv, int2& out_on, float& out_w) { float2 forma_t0 = float2(0.4f, 0.6f); out_on = int2((uv.x > forma_t0.x) ? 1 : 0, (uv.y > forma_t0.y) ? 1 : 0); out_w = uv.x; }
+    void flags(float2 uv, int2& out_on, float& out_w) { out_on = int2((uv.x > 0.4f) ? 1 : 0, (uv.y > 0.6f) ? 1 : 0); out_w = uv.x; }
 
     void halve(float& x) { x *= 0.5f; }
     void add(float x, float& forma_c_0, float& forma_acc_0) { forma_acc_0 += x; forma_c_0 += x * 0.5f; }
@@ -63,9 +63,9 @@ local:
 
     float3 plate(float2 uv, float& glow, float& swirl_x, float& swirl_y, float& forma_c_0, float& forma_acc_0) {
         float3 v = float3(uv.x, uv.y, 0.25f);
-        float2 forma_t1 = float2(v.y, v.x);
-        v.x = forma_t1.x;
-        v.y = forma_t1.y; // a permutation, written in place
+        float2 forma_t0 = float2(v.y, v.x);
+        v.x = forma_t0.x;
+        v.y = forma_t0.y; // a permutation, written in place
         brighten(p_gain * uv.x, glow);
         float forma_swapped0_x;
         float forma_swapped0_y;

@@ -46,13 +46,15 @@ local:
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
     }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
-    template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }
-    float forma_max(float a, float b){ return max(a, b); }
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_min(float a, float b){ return b < a || a != a ? b : a; }
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
-    float forma_clamp(float v, float lo, float hi){ return clamp(v, lo, hi); }
+    float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
     int forma_min(int a, int b){ return min(a, b); }
     int forma_max(int a, int b){ return max(a, b); }
 
@@ -112,8 +114,8 @@ local:
         int k = forma_min(int(uv.x * 10.0f), 7) + forma_max(2, int(uv.y * 3.0f)) + abs(-3);
         float3 c = lerp_(p, float3(q.z, q.y, q.x), forma_clamp(local_, 0.0f, 1.0f));
         float2 forma_t3 = uv - 0.5f;
-        c = forma_clamp(c, 0.0f, 1.0f) * 0.6f + float3(param_, new_ * 0.1f, float(k) * 0.02f) + fabs(float3(forma_t3.x, forma_t3.y, -0.2f)) * 0.2f;
-        float2 forma_t4 = forma_max(float2(c.x, c.z), float2(0.05f));
+        c = float3(forma_clamp(c.x, 0.0f, 1.0f), forma_clamp(c.y, 0.0f, 1.0f), forma_clamp(c.z, 0.0f, 1.0f)) * 0.6f + float3(param_, new_ * 0.1f, float(k) * 0.02f) + fabs(float3(forma_t3.x, forma_t3.y, -0.2f)) * 0.2f;
+        float2 forma_t4 = float2(forma_max(c.x, 0.05f), forma_max(c.z, 0.05f));
         c.x = forma_t4.x;
         c.z = forma_t4.y;
         return forma_mix(c, float3(forma_fract(new_)), p_mix);

@@ -23,8 +23,9 @@ from ... import valid
 from ..target import Backend
 from . import table
 from .rules import RULES
-from .lowering import (aggregates, booleans, comparisons, constants, images, matrices,
-                       members, order, overloads, per_pixel, single_exit, uint)
+from .lowering import (aggregates, booleans, comparisons, constants, images, integers,
+                       matrices, members, order, overloads, per_pixel, scalars, single_exit,
+                       uint)
 from .writer import BlinkWriter
 
 HOW = [
@@ -80,6 +81,8 @@ def lower(prep: Prepared) -> tuple[list, set, list]:
         decls = p.run(decls, namer)
     aggregates.run(decls, namer)
     mats = matrices.run(decls, namer)
+    decls = integers.run(decls, namer)
+    decls = scalars.run(decls, namer)
     decls = swizzle.run(decls, namer, table)
     decls = uint.run(decls, namer)
     used = builtins.run(decls, table) | base.with_dependencies(mats, matrices.HELPERS)

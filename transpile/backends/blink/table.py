@@ -32,6 +32,13 @@ TYPES = {
 # Types refused, with the reason a user reads: none now. (bvecN travels as intN of 0
 # and 1, lowering/booleans.py; every matrix as its columns, lowering/members.py.)
 REFUSED_TYPES: dict = {}
+# Forms refused, with the reason a user reads. A vector's min/max/clamp (NaN as GL
+# gives it, BOUNDS) and an int vector's abs/sign are written a component at a time, so
+# an operand that is neither a variable nor its own components is evaluated once first,
+# into a temporary; inside ?:, && / || or a loop condition no statement can go first,
+# so there an operand with a side effect (which each component would repeat) is refused.
+PER_COMPONENT_REFUSED = ("{name}() of a vector expression with a side effect inside ?:, "
+                         "&& / || or a loop condition (give it a variable first)")
 
 # Names a kernel cannot use for its own things: C++ keywords and alternative tokens,
 # Blink's own names (F; targets.md), the kernel's members, and the emulation's
@@ -119,9 +126,20 @@ TEMPLATES = """/* GLSL builtins Blink lacks, written as templates rather than ov
 # Each operand has its own template parameter, so a literal (always float) beside a
 # value of the kernel's own precision deduces: the double-precision reference build
 # (harness/blink/blink.h, FORMA_BLINK_DOUBLE) failed on forma_smoothstep(0.0f, p_wall, x).
-BOUNDS = """/* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-   does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-   float overload, which Blink's own functions serve whole, infinity included. */"""
+# What Blink's own min/max give where an operand is NaN is UNVERIFIED: Foundry lists
+# min, max and clamp (F 15.1) and says nothing of NaN; targets.md has no measurement.
+# GL (llvmpipe), the page and naga behave as IEEE 754 minNum/maxNum: the operand that
+# is not NaN, so a ray direction with an exact zero component (0/0 in a slab test)
+# still hits. So the kernel does not lean on Blink's: a float's min and max are
+# written as comparisons that give minNum/maxNum whatever Blink's own does, and GLSL's
+# clamp is min(max(v, lo), hi) of those (ES 3.00 8.3). The emulation's min is C++'s
+# std::min (`b < a ? b : a`, the NaN operand when it is the first), the reading under
+# which leaning on Blink's own would be wrong (harness/blink/blink.h).
+BOUNDS = """/* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+   minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+   give for a NaN; a vector's go component by component. The template clamp
+   takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+   vector's own width. */"""
 UINT = """/* Blink has no unsigned type: a uint travels as an int with the same 32 bits
    (signed arithmetic wraps), and these give the operations whose meaning
    differs for an unsigned value. */"""
@@ -209,15 +227,15 @@ PACKERS = {
 HELPERS: dict[str, tuple[str, tuple]] = {
     "forma_fract": ("template <class T> T forma_fract(T v){ return v - floor(v); }", ()),
     "forma_mod": ("template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }", ()),
-    # the float overload is chosen over the template for a scalar: v * 0.0f + b is NaN
-    # where v is infinite, where GLSL's clamp(inf, 0, 1) is 1 (tests/plates/special_values)
-    "forma_min": ("template <class T, class S> T forma_min(T a, S b){ return min(a, a * 0.0f + b); }\n"
-                  "float forma_min(float a, float b){ return min(a, b); }", ()),
-    "forma_max": ("template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }\n"
-                  "float forma_max(float a, float b){ return max(a, b); }", ()),
+    # (NaN: see BOUNDS) a float's min and max compare in the kernel itself, returning the
+    # operand that is not NaN; a float vector's go component by component
+    # (lowering/integers.py). The template clamp serves forma_smoothstep's vector case.
+    "forma_min": ("float forma_min(float a, float b){ return b < a || a != a ? b : a; }", ()),
+    "forma_max": ("float forma_max(float a, float b){ return a < b || a != a ? b : a; }", ()),
     "forma_clamp": ("template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ "
                     "return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }\n"
-                    "float forma_clamp(float v, float lo, float hi){ return clamp(v, lo, hi); }", ()),
+                    "float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }",
+                    ("forma_min", "forma_max")),
     "forma_min:int": ("int forma_min(int a, int b){ return min(a, b); }", ()),
     "forma_max:int": ("int forma_max(int a, int b){ return max(a, b); }", ()),
     "forma_clamp:int": ("int forma_clamp(int v, int lo, int hi){ return clamp(v, lo, hi); }", ()),

@@ -14,7 +14,7 @@ vector kept as a value travels as an int vector of 0 and 1 (lowering/booleans.py
 from __future__ import annotations
 
 from .... import ast as A
-from ....passes.base import Rewriter, copy_expr
+from ....passes.base import Rewriter, copy_expr, is_simple
 from ....types import BOOL, Type
 
 OPS = {"lessThan": "<", "lessThanEqual": "<=", "greaterThan": ">", "greaterThanEqual": ">=",
@@ -51,8 +51,21 @@ class Comparisons(Rewriter):
         return e
 
     def parts(self, op, a, b) -> list:
-        a, b = self.once(a), self.once(b)
-        return [A.Binary(op, self.comp(a, i), self.comp(b, i), ty=BOOL) for i in range(a.ty.size)]
+        ca, cb = self.split(a), self.split(b)
+        return [A.Binary(op, x, y, ty=BOOL) for x, y in zip(ca, cb)]
+
+    def split(self, e) -> list:
+        """A vector's components, each read once: a constructor's own scalars (a splat's
+        where it is simple), so `notEqual(u, uvec3(0u))` needs no temporary, which
+        inside && / || or ?: could not be taken; else the vector once, then its members."""
+        if isinstance(e, A.Call) and e.fn == "ctor" and all(
+                a.ty == Type(e.ty.scalar) for a in e.args):
+            if len(e.args) == e.ty.size:
+                return e.args
+            if len(e.args) == 1 and is_simple(e.args[0]):
+                return [copy_expr(e.args[0]) for _ in range(e.ty.size)]
+        e = self.once(e)
+        return [self.comp(e, i) for i in range(e.ty.size)]
 
     def comp(self, e, i):
         return A.Member(copy_expr(e), XYZW[i], ty=Type(e.ty.scalar), pos=e.pos)

@@ -30,13 +30,7 @@ from ....types import BOOL, Type, VOID, vec
 from ....typecheck import FunctionInfo
 from ....passes.base import Rewriter, all_of, copy_expr, is_simple, refuse, root_symbol
 from .arrays import ArrayParts, is_array, lit_int, unconsumed_arrays
-
-
-def has_effects(e: A.Expr) -> bool:
-    """Whether evaluating e can change anything: an assignment, ++ or --, or a call to
-    one of the plate's functions (which may write a global or an out parameter)."""
-    return any(isinstance(n, A.Assign) or (isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--"))
-               or (isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo)) for n in e.walk())
+from .order import has_effects
 
 
 def is_aggregate(t) -> bool:

@@ -34,6 +34,13 @@ def effects(e: A.Expr) -> tuple[set, set]:
     return written, read
 
 
+def has_effects(e: A.Expr) -> bool:
+    """Whether evaluating e can change anything: an assignment, ++ or --, or a call to
+    one of the plate's functions (which may write a global or an out parameter)."""
+    return any(isinstance(n, A.Assign) or (isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--"))
+               or (isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo)) for n in e.walk())
+
+
 def read_somewhere(fn: A.FunctionDef) -> set:
     """Variables whose value the function reads: anything but the target of a plain
     assignment or an `out` argument."""

@@ -92,6 +92,8 @@ class Uint(Rewriter):
         l, r = e.left.ty, e.right.ty
         if not (is_uint(l) or is_uint(r)):
             return e
+        if e.op == ">>" and not is_uint(l):
+            return e  # an int shifted by a uint shifts arithmetically, as the int's own
         if (l.is_vector or r.is_vector) and e.op in HELPER:
             return self.per_component(e)
         if (l.is_vector or r.is_vector) and e.op in ORDER:
