@@ -163,6 +163,9 @@ def process(w, pixel_vars: list):
         w.emit(line_comment(PER_PIXEL))
     for d in pixel_vars:
         for x in d.declarators:
+            if x.sym.type.array is not None:
+                names += pixel_array(w, d, x)
+                continue
             value = w.expr(x.init) if x.init is not None else zero_value(d, x)
             w.emit(f"{w.type_name(d.type)} {x.name} = {value};")
             names.append(x.name)
@@ -170,6 +173,18 @@ def process(w, pixel_vars: list):
     w.depth = 1
     for line in PROCESS_TAIL:
         w.emit(line)
+
+
+def pixel_array(w, d, x) -> list:
+    """A written file-scope array, a pixel's own: declared, each element set from the
+    array constructor (C++ has none); what plate() is passed, its elements."""
+    t = x.sym.type
+    if not (isinstance(x.init, A.Call) and x.init.array_ctor is not None):
+        zero_value(d, x)  # refused: no value to start from
+    w.emit(f"{w.type_name(A.TypeSpec(t.element.name))} {x.name}[{t.array}];")
+    for k, a in enumerate(x.init.args):
+        w.emit(f"{x.name}[{k}] = {w.expr(a)};")
+    return [f"{x.name}[{k}]" for k in range(t.array)]
 
 
 def knobs(w, plate, prep, options, timed):

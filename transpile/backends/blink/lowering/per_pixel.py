@@ -12,14 +12,23 @@ reads or writes it and to their callers:
     void bump() { gf += 0.1; }      ->  void bump(float& gf) { gf += 0.1f; }
     vec3 plate(vec2 uv) { bump(); } ->  float3 plate(float2 uv, float& gf) { bump(gf); ...
 
-A written file-scope array is refused by name and line (C++ passes no array by value,
-and a reference to one is no documented Blink type).
+A written file-scope array is declared in process() the same way and passed down as
+its elements, each by reference (a reference to a whole array, `float (&a)[4]`, is no
+documented Blink type; `float&` is): a function that needs it declares the array it
+was from them on entry and writes them back before its end, as arrays.py rebuilds an
+array parameter:
+
+    float h[2] = float[2](..);      ->  process(): float h[2]; h[0] = ..; plate(uv, h[0], h[1]);
+    void put(float v) { h[1] = v; } ->  void put(float v, float& h_0, float& h_1) {
+                                            float h[2]; h[0] = h_0; h[1] = h_1;
+                                            h[1] = v; h_0 = h[0]; h_1 = h[1]; }
 """
 from __future__ import annotations
 
 from .... import ast as A
 from ....typecheck import FunctionInfo
-from ....passes.base import Rewriter, copy_expr, decl_stmt, ident, refuse, root_symbol
+from ....passes.base import Rewriter, copy_expr, decl_stmt, ident, is_simple, refuse, root_symbol
+from .arrays import lit_int
 
 
 def written(decls: list) -> set:
@@ -112,6 +121,84 @@ class Aliases(Rewriter):
         return ident(name, a.ty, a.pos, self.namer)
 
 
+def size(x: A.Declarator):
+    """The length of a threaded array, or None for a scalar or vector."""
+    return x.sym.type.array
+
+
+def threaded_params(x: A.Declarator, d: A.VarDecl, names: dict) -> list:
+    """The parameters standing for threaded variable x: itself, or an array's elements."""
+    n = size(x)
+    ty = x.sym.type
+    if n is None:
+        p = A.Param(["inout"], A.TypeSpec(d.type.name, pos=x.pos), x.name, pos=x.pos)
+        p.sym = x.sym
+        return [p]
+    out = []
+    for k, name in enumerate(names[id(x.sym)]):
+        p = A.Param(["inout"], A.TypeSpec(ty.element.name, pos=x.pos), name, pos=x.pos)
+        p.sym = names[(id(x.sym), k)]
+        out.append(p)
+    return out
+
+
+def threaded_args(x: A.Declarator, pos) -> list:
+    """What a call passes for threaded variable x: itself, or an array's elements."""
+    var = A.Ident(x.name, ty=x.sym.type, sym=x.sym, pos=pos)
+    if size(x) is None:
+        return [var]
+    return [A.Index(copy_expr(var), lit_int(k), ty=x.sym.type.element, pos=pos)
+            for k in range(size(x))]
+
+
+def element_names(syms: dict, kept: list, namer) -> dict:
+    """Each threaded array's element parameters: `h_0`, ... (fresh where taken)."""
+    taken = set(namer.taken)
+    out = {}
+    for s, (x, _) in syms.items():
+        if size(x) is None:
+            continue
+        names = []
+        for k in range(size(x)):
+            name = f"{x.name}_{k}"
+            name = namer.fresh(name + "_") if name in taken else name
+            namer.taken.add(name)
+            names.append(name)
+            out[(s, k)] = namer.symbol(name, x.sym.type.element)
+        out[s] = names
+    return out
+
+
+def rebuild(f: A.FunctionDef, x: A.Declarator, names: list, namer) -> None:
+    """A threaded array inside a function: declared from its element parameters on
+    entry, written back to them before the end (the value returned taken first, so a
+    call in it writes the array before the write-back)."""
+    t = x.sym.type
+    decl = A.Declarator(x.name, array=lit_int(t.array), pos=x.pos)
+    decl.sym = x.sym
+    array = A.Ident(x.name, ty=t, sym=x.sym, pos=x.pos)
+    items = [A.Index(copy_expr(array), lit_int(k), ty=t.element) for k in range(t.array)]
+
+    def param(k):
+        return ident(names[k], t.element, x.pos, namer)
+
+    def set_(a, b):
+        return A.ExprStmt(A.Assign("=", a, b, ty=a.ty, pos=x.pos), pos=x.pos)
+    head = [A.DeclStmt(A.VarDecl([], A.TypeSpec(t.element.name, pos=x.pos), [decl], pos=x.pos))]
+    head += [set_(i, param(k)) for k, i in enumerate(items)]
+    body = f.body.stmts
+    body[:0] = head
+    back = [set_(param(k), copy_expr(i)) for k, i in enumerate(items)]
+    last = body[-1] if body else None
+    if isinstance(last, A.Return) and last.value is not None and not is_simple(last.value):
+        value = decl_stmt(namer.fresh("result"), last.value.ty, last.value, last.pos, namer)
+        last.value = ident(value.decl.declarators[0].name, value.decl.declarators[0].init.ty,
+                           last.pos, namer)
+        body[-1:-1] = [value]
+    at = len(body) - 1 if isinstance(last, A.Return) else len(body)
+    body[at:at] = back
+
+
 def run(decls: list, namer) -> tuple[list, list]:
     """The declarations without the threaded variables, and those variables' VarDecls
     (one declarator each), for process() to declare a pixel at a time."""
@@ -121,8 +208,6 @@ def run(decls: list, namer) -> tuple[list, list]:
         if isinstance(d, A.VarDecl) and "uniform" not in d.quals and any(
                 x.sym is not None and id(x.sym) in writes for x in d.declarators):
             for x in d.declarators:
-                if x.array is not None or d.type.array is not None or x.sym.type.array is not None:
-                    raise refuse(x, f"a file-scope array written by a function ('{x.name}')", "Blink")
                 syms[id(x.sym)] = (x, d)
             threaded.append(d)
         else:
@@ -130,22 +215,23 @@ def run(decls: list, namer) -> tuple[list, list]:
     if not syms:
         return decls, []
     rename_clashing(kept, syms, namer)
+    names = element_names(syms, kept, namer)
     need = needs(kept, syms)
     added = {}
     for f in (d for d in kept if isinstance(d, A.FunctionDef) and d.body is not None):
         extra = need.get(id(f.info), [])
-        for s in extra:
-            x, d = syms[s]
-            p = A.Param(["inout"], A.TypeSpec(d.type.name, pos=x.pos), x.name, pos=x.pos)
-            p.sym = x.sym
-            f.params.append(p)
-            f.info.params.append(x.sym.type)
-            f.info.param_quals.append("inout")
         for n in f.body.walk():
             if isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo):
-                for s in need.get(id(n.fn), []):
-                    x, _ = syms[s]
-                    n.args.append(A.Ident(x.name, ty=x.sym.type, sym=x.sym, pos=n.pos))
-                added[id(n)] = len(need.get(id(n.fn), []))
+                more = [a for s in need.get(id(n.fn), []) for a in threaded_args(syms[s][0], n.pos)]
+                n.args += more
+                added[id(n)] = len(more)
+        for s in extra:
+            x, d = syms[s]
+            for p in threaded_params(x, d, names):
+                f.params.append(p)
+                f.info.params.append(p.sym.type)
+                f.info.param_quals.append("inout")
+            if size(x) is not None:
+                rebuild(f, x, names[s], namer)
     Aliases(namer, {k: set(v) for k, v in need.items()}, added).run(kept)
     return kept, threaded
