@@ -49,8 +49,11 @@ local:
 
     float3 plate(float2 uv, float& cnt) {
         cnt = 0.0f;
-        float4 forma_part0 = float4(uv.x, bump(0.1f, cnt), 0.0f, 0.0f);
-        float4 forma_part1 = float4(0.0f, bump(0.2f, cnt), 0.0f, 0.0f);
+        float forma_arg0 = uv.x;
+        float forma_arg1 = bump(0.1f, cnt);
+        float forma_arg2 = bump(0.2f, cnt);
+        float4 forma_part0 = float4(forma_arg0, forma_arg1, 0.0f, 0.0f);
+        float4 forma_part1 = float4(0.0f, forma_arg2, 0.0f, 0.0f);
         float4 forma_part2 = float4(0.0f, 0.0f, 1.0f, 0.0f);
         float4 forma_part3 = float4(0.0f, 0.0f, 0.0f, bump(0.3f, cnt));
         float4 c4 = forma_part0;
@@ -59,12 +62,16 @@ local:
         float3 forma_part6 = float3(0.5f);
         float3 c3 = forma_part4;
         int i = int(uv.x * 2.0f);
-        float2 forma_part7 = float2(bump(0.5f, cnt), uv.x);
+        float2 forma_arg3 = float2(bump(0.5f, cnt), uv.x);
+        float2 forma_part7 = forma_arg3;
         float2 forma_part8 = float2(uv.y, bump(0.6f, cnt));
         float2 c2 = (i == 0 ? forma_part7 : forma_part8);
-        float forma_part9 = uv.x;
-        float forma_part10 = bump(0.7f, cnt);
-        float2 forma_part11 = float2(0.1f);
+        float forma_arg4 = uv.x;
+        float forma_arg5_k = bump(0.7f, cnt);
+        float2 forma_arg5_w = float2(0.1f);
+        float forma_part9 = forma_arg4;
+        float forma_part10 = forma_arg5_k;
+        float2 forma_part11 = forma_arg5_w;
         float forma_part12 = bump(0.8f, cnt);
         float a = forma_part9;
         float n_k = uv.y;

@@ -8,7 +8,10 @@ plate). Where the operands of one call or operator interact — one writes a var
 that another reads or writes — every operand but the last is evaluated into a
 temporary first, in GLSL's order. A variable the function only ever writes (the
 plate's `float tr;` passed to `out` parameters and never read) cannot make the order
-matter, so `de(p + e, tr) - de(p - e, tr)` stays as written.
+matter, so `de(p + e, tr) - de(p - e, tr)` stays as written. A call to one of the
+plate's functions writes and reads the file-scope variables that function (or one it
+calls) writes and reads, so `vec2(bump(), bump())`, with bump() advancing a global, is
+fixed too; a written global may be read by any function, so its order always matters.
 """
 from __future__ import annotations
 
@@ -17,10 +20,15 @@ from ....typecheck import FunctionInfo
 from ....passes.base import Rewriter, root_symbol
 
 
-def effects(e: A.Expr) -> tuple[set, set]:
-    """(written, read) variables of an expression, by symbol identity."""
+def effects(e: A.Expr, calls: dict | None = None) -> tuple[set, set]:
+    """(written, read) variables of an expression, by symbol identity; `calls`: the
+    file-scope variables each function writes and reads ({id(info): (written, read)})."""
     written, read = set(), set()
     for n in e.walk():
+        if calls and isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo) and id(n.fn) in calls:
+            w, r = calls[id(n.fn)]
+            written |= w
+            read |= r
         if isinstance(n, A.Assign):
             written.add(id(root_symbol(n.target)))
         elif isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--"):
@@ -56,11 +64,39 @@ def read_somewhere(fn: A.FunctionDef) -> set:
             if isinstance(n, A.Ident) and n.sym is not None and id(n) not in skip}
 
 
+def global_effects(decls: list) -> dict:
+    """{id(FunctionInfo): (written, read)}: the file-scope variables each function
+    writes and reads, itself or through the functions it calls (GLSL has no recursion,
+    so the fixed point is reached)."""
+    globals_ = {id(x.sym) for d in decls if isinstance(d, A.VarDecl)
+                for x in d.declarators if x.sym is not None}
+    fns = [d for d in decls if isinstance(d, A.FunctionDef) and d.body is not None]
+    out = {}
+    for f in fns:
+        w, r = effects(f.body)
+        out[id(f.info)] = (w & globals_, r & globals_)
+    changed = True
+    while changed:
+        changed = False
+        for f in fns:
+            w, r = out[id(f.info)]
+            more = effects(f.body, out)
+            if not (more[0] & globals_ <= w and more[1] & globals_ <= r):
+                out[id(f.info)] = (w | (more[0] & globals_), r | (more[1] & globals_))
+                changed = True
+    return out
+
+
 class Order(Rewriter):
     live: set = frozenset()  # at file scope nothing is written
 
+    def __init__(self, namer, calls: dict):
+        super().__init__(namer)
+        self.calls = calls
+        self.globals = set().union(*(w for w, _ in calls.values())) if calls else set()
+
     def function(self, fn):
-        self.live = read_somewhere(fn)
+        self.live = read_somewhere(fn) | self.globals
         super().function(fn)
 
     def before(self, e):
@@ -81,7 +117,7 @@ class Order(Rewriter):
         return e
 
     def interact(self, operands) -> bool:
-        sets = [effects(a) for a in operands]
+        sets = [effects(a, self.calls) for a in operands]
         for i, (wi, ri) in enumerate(sets):
             wi = wi & self.live
             for j, (wj, rj) in enumerate(sets):
@@ -91,4 +127,4 @@ class Order(Rewriter):
 
 
 def run(decls: list, namer) -> list:
-    return Order(namer).run(decls)
+    return Order(namer, global_effects(decls)).run(decls)
