@@ -59,8 +59,12 @@ class Uint(Rewriter):
         if isinstance(e, A.Assign) and e.op[:-1] in HELPER and is_uint(e.target.ty):
             if not is_simple(e.target):
                 raise refuse(e, f"uint '{e.op}' on an expression with side effects", "Blink")
-            call = helper(HELPER[e.op[:-1]], [copy_expr(e.target), e.value], e.ty, e.pos)
-            return A.Assign("=", e.target, call, ty=e.ty, pos=e.pos)
+            op = e.op[:-1]
+            if e.target.ty.is_vector:  # a uvecN: the helper on each component
+                value = self.per_component(A.Binary(op, copy_expr(e.target), e.value, ty=e.ty, pos=e.pos))
+            else:
+                value = helper(HELPER[op], [copy_expr(e.target), e.value], e.ty, e.pos)
+            return A.Assign("=", e.target, value, ty=e.ty, pos=e.pos)
         if isinstance(e, A.Call) and e.fn == "ctor" and e.ty.basic and len(e.args) == 1:
             a = e.args[0]
             if e.ty == FLOAT and is_uint(a.ty) and a.ty.is_scalar:
