@@ -142,8 +142,9 @@ local:
         q = q * 1664525 + 1013904223;
         q ^= int3(forma_shr(q.x, 16), forma_shr(q.y, 16), forma_shr(q.z, 16));
         int i = forma_floatBitsToInt(p.y);
+        int3 forma_arg0 = int3(forma_floatBitsToUint(p.x), forma_floatBitsToUint(p.y), forma_floatBitsToUint(p.z));
         // back again: the same float, bit for bit
-        float3 back = float3(forma_uintBitsToFloat(forma_floatBitsToUint(p.x)), forma_uintBitsToFloat(forma_floatBitsToUint(p.y)), forma_uintBitsToFloat(forma_floatBitsToUint(p.z)));
+        float3 back = float3(forma_uintBitsToFloat(forma_arg0.x), forma_uintBitsToFloat(forma_arg0.y), forma_uintBitsToFloat(forma_arg0.z));
         float same_ = ((back.x == p.x) && (back.y == p.y) && (back.z == p.z)) ? 1.0f : 0.0f;
         float m = forma_intBitsToFloat((i & 0x007fffff) | 0x3f800000) - 1.0f;
         float2 h = halves(forma_floatBitsToUint(p.x));

@@ -12,6 +12,8 @@
   own (abs) or the forma_ int and uint helpers (passes/builtins.py, uint.py)
 - min, max and clamp of a float vector, likewise: the forma_ float helpers return the
   operand that is not NaN, as GL and WGSL do, whatever Blink's own min does (table.py)
+- the bit casts, roundEven, isnan and isinf of a vector expression: into a variable
+  first, which passes/builtins.py then reads a component at a time
 Each operand is evaluated once, in order, first, unless it is a variable or a
 constructor whose components are its own scalars (or, where no statement can go
 first, it has no side effect: then a component of it is read each time).
@@ -21,11 +23,12 @@ from __future__ import annotations
 from .... import ast as A
 from ....types import FLOAT, INT, Type
 from ....passes.base import Rewriter, copy_expr, is_simple, refuse
-from ..table import PER_COMPONENT_REFUSED
+from ..table import BITCASTS, PER_COMPONENT_REFUSED, SCALAR_ONLY
 from .order import has_effects
 
 PER_COMPONENT = {"abs", "sign", "min", "max", "clamp"}
 BOUNDS = {"min", "max", "clamp"}  # of a float vector too
+SCALAR_HELPED = BITCASTS | SCALAR_ONLY  # a scalar helper, a vector's a component at a time
 
 
 def is_integer(t) -> bool:
@@ -45,6 +48,11 @@ class Integers(Rewriter):
             return A.Binary("!=", e.left, e.right, ty=e.ty, pos=e.pos)
         if isinstance(e, A.Unary) and e.op == "~" and e.ty.is_vector:
             return A.Paren(A.Binary("^", e.operand, lit_int(-1), ty=e.ty, pos=e.pos), ty=e.ty)
+        if isinstance(e, A.Call) and e.fn == "builtin" and e.name in SCALAR_HELPED and (
+                e.ty.is_vector or e.args[0].ty.is_vector) and self.can_hoist():
+            # written a component at a time by passes/builtins, which takes variables
+            e.args = [a if simple_parts(a) else self.temp(a, "arg") for a in e.args]
+            return e
         if not (isinstance(e, A.Call) and e.fn == "builtin" and e.name in PER_COMPONENT):
             return e
         if e.ty.is_vector and e.ty.scalar == "float" and e.name in BOUNDS:
@@ -85,6 +93,13 @@ def spelled(a: A.Expr) -> bool:
     return (isinstance(a, A.Call) and a.fn == "ctor" and a.ty.is_vector
             and all(x.ty == Type(a.ty.scalar) for x in a.args)
             and (len(a.args) == a.ty.size or (len(a.args) == 1 and is_simple(a.args[0]))))
+
+
+def simple_parts(a: A.Expr) -> bool:
+    """A variable, or a constructor of variables (vec3(uv, 1.5)), which the swizzle pass
+    writes as its own scalars: passes/builtins.py reads its components as they are."""
+    return is_simple(a) or (isinstance(a, A.Call) and a.fn == "ctor" and all(
+        is_simple(x) for x in a.args))
 
 
 def part(a: A.Expr, i: int) -> A.Expr:
