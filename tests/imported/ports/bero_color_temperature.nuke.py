@@ -87,15 +87,15 @@ local:
         return below * (1.0f - ay) + above * ay;
     }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
-    template <class T, class S> T forma_min(T a, S b){ return min(a, a * 0.0f + b); }
-    float forma_min(float a, float b){ return min(a, b); }
-    template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }
-    float forma_max(float a, float b){ return max(a, b); }
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_min(float a, float b){ return b < a || a != a ? b : a; }
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
-    float forma_clamp(float v, float lo, float hi){ return clamp(v, lo, hi); }
+    float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
@@ -118,7 +118,8 @@ local:
         float3 m_c1 = forma_c0 ? float3(0.0f, 1669.5803561666639f, 2575.2827530017594f) : float3(-2666.3474220535695f, -2173.1012343082230f, 2575.2827530017594f);
         float3 m_c2 = forma_c0 ? float3(1.0f, 1.3302673723350029f, 1.8993753891711275f) : float3(0.55995389139931482f, 0.70381203140554553f, 1.8993753891711275f);
         float3 forma_t0 = m_c0 / (float3(forma_clamp(temperature, 1000.0f, 40000.0f)) + m_c1) + m_c2;
-        return forma_mix(forma_clamp(float3(forma_t0.x, forma_t0.y, forma_t0.z), float3(0.0f), float3(1.0f)), float3(1.0f), forma_smoothstep(1000.0f, 0.0f, temperature));
+        float3 forma_arg0 = float3(forma_t0.x, forma_t0.y, forma_t0.z);
+        return forma_mix(float3(forma_clamp(forma_arg0.x, 0.0f, 1.0f), forma_clamp(forma_arg0.y, 0.0f, 1.0f), forma_clamp(forma_arg0.z, 0.0f, 1.0f)), float3(1.0f), forma_smoothstep(1000.0f, 0.0f, temperature));
     }
 
     // forma import: iResolution is vec3(u_res, 1.0): the canvas in pixels; iMouse is the params p_mouse_x, p_mouse_y, the button up

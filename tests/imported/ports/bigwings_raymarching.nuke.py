@@ -76,13 +76,13 @@ local:
        with each column, and a matrix result comes back through out parameters. */
     float2 forma_vec_mat(float2 v, float2 m0, float2 m1){ return float2(dot(v, m0), dot(v, m1)); }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
-    template <class T, class S> T forma_min(T a, S b){ return min(a, a * 0.0f + b); }
-    float forma_min(float a, float b){ return min(a, b); }
-    template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }
-    float forma_max(float a, float b){ return max(a, b); }
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_min(float a, float b){ return b < a || a != a ? b : a; }
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
@@ -101,7 +101,7 @@ local:
 
     float sdBox(float3 p, float3 s) {
         p = fabs(p) - s;
-        return length(forma_max(p, 0.f)) + forma_min(forma_max(p.x, forma_max(p.y, p.z)), 0.f);
+        return length(float3(forma_max(p.x, 0.f), forma_max(p.y, 0.f), forma_max(p.z, 0.f))) + forma_min(forma_max(p.x, forma_max(p.y, p.z)), 0.f);
     }
 
     float GetDist(float3 p) {

@@ -51,13 +51,15 @@ local:
        with each column, and a matrix result comes back through out parameters. */
     float2 forma_mat_vec(float2 m0, float2 m1, float2 v){ return m0 * v.x + m1 * v.y; }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
-    template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }
-    float forma_max(float a, float b){ return max(a, b); }
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_min(float a, float b){ return b < a || a != a ? b : a; }
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
-    float forma_clamp(float v, float lo, float hi){ return clamp(v, lo, hi); }
+    float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
@@ -104,7 +106,8 @@ local:
         float2 o = float2(m, 1.0f - m);
         float2 b = a - o + K2;
         float2 c = a - 1.0f + 2.0f * K2;
-        float3 h = forma_max(0.5f - float3(dot(a, a), dot(b, b), dot(c, c)), 0.0f);
+        float3 forma_arg0 = 0.5f - float3(dot(a, a), dot(b, b), dot(c, c));
+        float3 h = float3(forma_max(forma_arg0.x, 0.0f), forma_max(forma_arg0.y, 0.0f), forma_max(forma_arg0.z, 0.0f));
         float3 n = h * h * h * h * float3(dot(a, hash(i + 0.0f)), dot(b, hash(i + o)), dot(c, hash(i + 1.0f)));
         return dot(n, float3(70.0f));
     }

@@ -84,11 +84,12 @@ local:
         tau = 6.28318530718f;
     }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
-    template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }
-    float forma_max(float a, float b){ return max(a, b); }
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call

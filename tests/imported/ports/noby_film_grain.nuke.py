@@ -76,11 +76,12 @@ local:
         return below * (1.0f - ay) + above * ay;
     }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
-    template <class T, class S> T forma_max(T a, S b){ return max(a, a * 0.0f + b); }
-    float forma_max(float a, float b){ return max(a, b); }
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
@@ -156,7 +157,8 @@ local:
         // Control whether to add or multiply or lift the source with the grain.
         // Multiply (0.0) should be more true to life, but adjust to taste.
         const float grain_lift_ratio = 0.5f;
-        color = forma_max(forma_mix(color * grain, color + (grain - 1.0f), grain_lift_ratio), 0.0f);
+        float3 forma_arg0 = forma_mix(color * grain, color + (grain - 1.0f), grain_lift_ratio);
+        color = float3(forma_max(forma_arg0.x, 0.0f), forma_max(forma_arg0.y, 0.0f), forma_max(forma_arg0.z, 0.0f));
 
         // After this you would normally perform tone mapping,
         // apply the grain before that.
