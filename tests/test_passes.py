@@ -167,7 +167,9 @@ def test_builtins_map_to_blink_or_helpers():
     text = w.text()
     assert "float a = fabs(x) + rsqrt(x) + atan2(x, 1.0) + forma_fract(x) + fabs(2.0);" in text
     assert "int i = abs(-3) + forma_min(2, 3);" in text
-    assert used == {"forma_fract", "forma_min:int", "forma_mix", "forma_clamp", "forma_smoothstep"}
+    # forma_clamp of a float is min(max(v, lo), hi) of the NaN-aware forma_min/forma_max
+    assert used == {"forma_fract", "forma_min:int", "forma_mix", "forma_clamp", "forma_smoothstep",
+                    "forma_min", "forma_max"}
 
 
 def test_a_builtin_blink_cannot_carry_is_refused():
@@ -393,7 +395,8 @@ def test_a_boolean_vector_kept_as_a_value_travels_as_ints():
         return bvec2(b.x, p.y);
     }""")
     assert "ivec2 f(vec2 p, bool s) {" in out
-    assert "ivec2 b = ivec2((p.x < forma_t0.x) ? 1 : 0, (p.y < forma_t0.y) ? 1 : 0);" in out
+    # vec2(0.5) is its own components: no temporary
+    assert "ivec2 b = ivec2((p.x < 0.5) ? 1 : 0, (p.y < 0.5) ? 1 : 0);" in out
     assert "b.y = s ? 1 : 0;" in out                       # a component written
     assert "if (b.x != 0 && (b.x != 0 && b.y != 0)) b = (ivec2(1) - b);" in out
     assert "return ivec2(b.x, (p.y != 0.0) ? 1 : 0);" in out  # 0/1 kept, a number tested
