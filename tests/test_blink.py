@@ -558,3 +558,20 @@ def test_the_emulation_min_gives_the_nan_first_operand_and_the_kernel_does_not_l
     binary = harness_blink.compile_kernel(kernel, "K", "nan.blink")
     img = harness_blink.run_kernel(binary, (4, 4), {})
     assert np.isnan(img[..., 0]).all() and (img[..., 1] == 0.5).all() and (img[..., 2] == 0.5).all()
+
+
+def test_a_written_file_scope_array_started_from_a_constant_array_renders_as_gl(tmp_path):
+    """A written file-scope array is a pixel's own, declared in process() (per_pixel.py);
+    one that starts from a constant array takes it element by element (the WGSL port
+    emits this invalid, so it is tested here rather than on a plate)."""
+    body = ("const float K[3] = float[3](0.3, 0.2, 0.1);\nfloat h[3] = K;\n"
+            "void add(float by) { h[1] += by; h[2] = h[0] * by; }\n"
+            "vec3 plate(vec2 uv){\n    add(uv.x);\n    return vec3(h[1], h[2], h[0] + uv.y * 0.5);\n}\n\n")
+    plate = aggregates_with(tmp_path, "arrayfromk", body)
+    text = blink.emit(plate)
+    assert "h[0] = K[0];" in text and "void add(float by, float& h_0, float& h_1, float& h_2)" in text
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    for t in ("blink", "td"):
+        img, _ = TARGETS[t].render(plate, plate.defaults())
+        assert images.compare(canon, img).max == 0.0, t
+    assert canon[..., 0].std() > 0.05  # h[1] follows uv.x: each pixel its own

@@ -46,6 +46,7 @@ uniform float p_gain;  // {"LABEL": "how far each call counts", "DEFAULT": 0.5, 
 
 struct In { float k; vec2 w; };
 struct S { float a; In in_; float b; };
+struct M { mat2 m; float k; };
 
 // Each call counts itself: a constructor argument left out of the value read still
 // runs, in order, so the count and the order are visible in the image.
@@ -62,7 +63,8 @@ vec3 plate(vec2 uv) {
     float a = S(uv.x, In(bump(0.7), vec2(0.1)), bump(0.8)).a;
     In n = S(0.2, In(uv.y, vec2(bump(0.9))), 0.3).in_;
     float b = S(bump(0.15), In(0.0, vec2(0.0)), uv.y).b;
-    return vec3(c4.x * 0.5 + c3.x * 0.5, c2.x * 0.5 + a * 0.5, n.k * 0.3 + b * 0.3 + cnt * 0.4);
+    vec2 mc = M(mat2(bump(0.35), 0.0, 0.0, uv.x), bump(0.45)).m[1];   // a member's column
+    return vec3(c4.x * 0.5 + c3.x * 0.5, c2.x * 0.5 + a * 0.5, n.k * 0.3 + b * 0.3 + cnt * 0.4 + mc.y * 0.1);
 }
 
 // @kit main — shaders/kit/main.glsl, shared by every plate; `forma kit` restamps it

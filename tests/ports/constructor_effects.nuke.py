@@ -80,7 +80,13 @@ local:
         float2 forma_part14 = float2(0.0f);
         float forma_part15 = uv.y;
         float b = forma_part15;
-        return float3(c4.x * 0.5f + c3.x * 0.5f, c2.x * 0.5f + a * 0.5f, n_k * 0.3f + b * 0.3f + cnt * 0.4f);
+        float2 forma_arg6_c0 = float2(bump(0.35f, cnt), 0.0f);
+        float2 forma_arg6_c1 = float2(0.0f, uv.x);
+        float2 forma_part16 = forma_arg6_c0;
+        float2 forma_part17 = forma_arg6_c1;
+        float forma_part18 = bump(0.45f, cnt);
+        float2 mc = forma_part17; // a member's column
+        return float3(c4.x * 0.5f + c3.x * 0.5f, c2.x * 0.5f + a * 0.5f, n_k * 0.3f + b * 0.3f + cnt * 0.4f + mc.y * 0.1f);
     }
 
     void process(int2 pos) {

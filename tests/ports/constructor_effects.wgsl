@@ -29,6 +29,10 @@ struct S {
     in_: In,
     b: f32,
 }
+struct M {
+    m: mat2x2<f32>,
+    k: f32,
+}
 
 // Each call counts itself: a constructor argument left out of the value read still
 // runs, in order, so the count and the order are visible in the image.
@@ -47,7 +51,8 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let a: f32 = S(uv.x, In(bump(0.7), vec2<f32>(0.1)), bump(0.8)).a;
     let n: In = S(0.2, In(uv.y, vec2<f32>(bump(0.9))), 0.3).in_;
     let b: f32 = S(bump(0.15), In(0.0, vec2<f32>(0.0)), uv.y).b;
-    return vec3<f32>(c4.x * 0.5 + c3.x * 0.5, c2.x * 0.5 + a * 0.5, n.k * 0.3 + b * 0.3 + cnt * 0.4);
+    let mc: vec2<f32> = M(mat2x2<f32>(bump(0.35), 0.0, 0.0, uv.x), bump(0.45)).m[1];
+    return vec3<f32>(c4.x * 0.5 + c3.x * 0.5, c2.x * 0.5 + a * 0.5, n.k * 0.3 + b * 0.3 + cnt * 0.4 + mc.y * 0.1);
 }
 
 // The pixel's colour, as the page's main() computes it. WebGPU's position has its

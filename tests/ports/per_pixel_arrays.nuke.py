@@ -12,7 +12,7 @@ import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_per_pixel_arrays'
 KERNEL = """// FORMA — PL. 966 · FILE-SCOPE ARRAYS THAT FUNCTIONS WRITE — FORMA test plate
-// a float array, a vec2 array and a struct array at file scope, written by functions, an element passed to inout of a function that reads the array, and a function returning a value whose call writes it; each pixel starts from the initialisers
+// a float array, a vec2 array and a struct array at file scope, written by functions, an element passed to inout of a function that reads the array, a function returning a value whose call writes it, and one written in a loop; each pixel starts from the initialisers
 // Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
@@ -51,8 +51,22 @@ local:
     float push(float2 p, float& hist_0, float& hist_1, float& hist_2, float& hist_3, float2& trail_0, float2& trail_1) { float2 trail[2]; trail[0] = trail_0; trail[1] = trail_1; float hist[4]; hist[0] = hist_0; hist[1] = hist_1; hist[2] = hist_2; hist[3] = hist_3; trail[1] = trail[0]; trail[0] = p; put(3, p.y * p_gain, hist[0], hist[1], hist[2], hist[3]); hist_0 = hist[0]; hist_1 = hist[1]; hist_2 = hist[2]; hist_3 = hist[3]; trail_0 = trail[0]; trail_1 = trail[1]; return hist[3]; }
     void halve(float& x, float& hist_0, float& hist_1, float& hist_2, float& hist_3) { float hist[4]; hist[0] = hist_0; hist[1] = hist_1; hist[2] = hist_2; hist[3] = hist_3; x *= 0.5f; hist[0] += 0.05f; hist_0 = hist[0]; hist_1 = hist[1]; hist_2 = hist[2]; hist_3 = hist[3]; }
     void tap(int k, float by, float& taps_w_0, float& taps_w_1, int& taps_n_0, int& taps_n_1) { int taps_n[2]; taps_n[0] = taps_n_0; taps_n[1] = taps_n_1; float taps_w[2]; taps_w[0] = taps_w_0; taps_w[1] = taps_w_1; taps_w[k] += by; taps_n[k]++; taps_w_0 = taps_w[0]; taps_w_1 = taps_w[1]; taps_n_0 = taps_n[0]; taps_n_1 = taps_n[1]; }
+    void fill(float by, float& ramp__0, float& ramp__1, float& ramp__2) {
+        float ramp_[3];
+        ramp_[0] = ramp__0;
+        ramp_[1] = ramp__1;
+        ramp_[2] = ramp__2;
+        for (int i = 0; i < 3; i++) ramp_[i] += float(i) * by;
+        ramp__0 = ramp_[0];
+        ramp__1 = ramp_[1];
+        ramp__2 = ramp_[2];
+    }
 
-    float3 plate(float2 uv, float& hist_0, float& hist_1, float& hist_2, float& hist_3, float2& trail_0, float2& trail_1, float& taps_w_0, float& taps_w_1, int& taps_n_0, int& taps_n_1) {
+    float3 plate(float2 uv, float& hist_0, float& hist_1, float& hist_2, float& hist_3, float2& trail_0, float2& trail_1, float& taps_w_0, float& taps_w_1, int& taps_n_0, int& taps_n_1, float& ramp__0, float& ramp__1, float& ramp__2) {
+        float ramp_[3];
+        ramp_[0] = ramp__0;
+        ramp_[1] = ramp__1;
+        ramp_[2] = ramp__2;
         int taps_n[2];
         taps_n[0] = taps_n_0;
         taps_n[1] = taps_n_1;
@@ -74,7 +88,8 @@ local:
         halve(forma_copy0, hist[0], hist[1], hist[2], hist[3]); // an element passed to inout, by a function that reads it
         hist[2] = forma_copy0;
         tap(int(uv.x * 1.99f), uv.y, taps_w[0], taps_w[1], taps_n[0], taps_n[1]);
-        float r = hist[1] + hist[2] * 0.5f;
+        fill(uv.x * 0.2f, ramp_[0], ramp_[1], ramp_[2]);
+        float r = hist[1] + hist[2] * 0.5f + ramp_[2] * 0.5f - ramp_[0] * 0.2f;
         float g = trail[1].x + trail[0].y * 0.5f + last * 0.2f;
         float b = taps_w[0] * 0.4f + taps_w[1] * 0.3f + float(taps_n[0] + taps_n[1]) * 0.05f + hist[0] * 0.2f;
         float3 forma_result0 = float3(r, g, b);
@@ -88,6 +103,9 @@ local:
         taps_w_1 = taps_w[1];
         taps_n_0 = taps_n[0];
         taps_n_1 = taps_n[1];
+        ramp__0 = ramp_[0];
+        ramp__1 = ramp_[1];
+        ramp__2 = ramp_[2];
         return forma_result0;
     }
 
@@ -109,7 +127,11 @@ local:
         int taps_n[2];
         taps_n[0] = 1;
         taps_n[1] = 2;
-        float3 c = plate(uv, hist[0], hist[1], hist[2], hist[3], trail[0], trail[1], taps_w[0], taps_w[1], taps_n[0], taps_n[1]);
+        float ramp_[3];
+        ramp_[0] = 0.3f;
+        ramp_[1] = 0.2f;
+        ramp_[2] = 0.1f;
+        float3 c = plate(uv, hist[0], hist[1], hist[2], hist[3], trail[0], trail[1], taps_w[0], taps_w[1], taps_n[0], taps_n[1], ramp_[0], ramp_[1], ramp_[2]);
         dst() = float4(c.x, c.y, c.z, 1.0f);
     }
 };

@@ -9,7 +9,7 @@ from td import op, baseCOMP, glslTOP, outTOP  # TouchDesigner's own module
 
 WHERE = '/project1'  # the COMP to build in
 PIXEL = """// FORMA — PL. 966 · FILE-SCOPE ARRAYS THAT FUNCTIONS WRITE — FORMA test plate
-// a float array, a vec2 array and a struct array at file scope, written by functions, an element passed to inout of a function that reads the array, and a function returning a value whose call writes it; each pixel starts from the initialisers
+// a float array, a vec2 array and a struct array at file scope, written by functions, an element passed to inout of a function that reads the array, a function returning a value whose call writes it, and one written in a loop; each pixel starts from the initialisers
 // TouchDesigner port — paste into a GLSL TOP's pixel shader. Set the
 // resolution on the TOP's Common page. As pasted it renders the published
 // constants; this plate does not read time, so it is a still frame.
@@ -30,12 +30,16 @@ struct Tap {
 float hist[4] = float[4](0.1, 0.2, 0.3, 0.4);
 vec2 trail[2] = vec2[2](vec2(0.0), vec2(0.5));
 Tap taps[2] = Tap[2](Tap(0.2, 1), Tap(0.6, 2));
+float ramp_[3] = float[3](0.3, 0.2, 0.1);
 
 void put(int i, float v) { hist[i] = hist[i] * 0.5 + v; }
 // returns a value whose computation writes the array (the write-back comes after)
 float push(vec2 p) { trail[1] = trail[0]; trail[0] = p; put(3, p.y * p_gain); return hist[3]; }
 void halve(inout float x) { x *= 0.5; hist[0] += 0.05; }
 void tap(int k, float by) { taps[k].w += by; taps[k].n++; }
+void fill(float by) {
+    for (int i = 0; i < 3; i++) ramp_[i] += float(i) * by;
+}
 
 vec3 plate(vec2 uv) {
     put(1, uv.x * p_gain);
@@ -43,7 +47,8 @@ vec3 plate(vec2 uv) {
     float last = push(uv);
     halve(hist[2]); // an element passed to inout, by a function that reads it
     tap(int(uv.x * 1.99), uv.y);
-    float r = hist[1] + hist[2] * 0.5;
+    fill(uv.x * 0.2);
+    float r = hist[1] + hist[2] * 0.5 + ramp_[2] * 0.5 - ramp_[0] * 0.2;
     float g = trail[1].x + trail[0].y * 0.5 + last * 0.2;
     float b = taps[0].w * 0.4 + taps[1].w * 0.3 + float(taps[0].n + taps[1].n) * 0.05 + hist[0] * 0.2;
     return vec3(r, g, b);

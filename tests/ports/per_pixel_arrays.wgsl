@@ -1,5 +1,5 @@
 // FORMA — PL. 966 · FILE-SCOPE ARRAYS THAT FUNCTIONS WRITE — FORMA test plate
-// a float array, a vec2 array and a struct array at file scope, written by functions, an element passed to inout of a function that reads the array, and a function returning a value whose call writes it; each pixel starts from the initialisers
+// a float array, a vec2 array and a struct array at file scope, written by functions, an element passed to inout of a function that reads the array, a function returning a value whose call writes it, and one written in a loop; each pixel starts from the initialisers
 // WebGPU port — a WGSL shader module. Create a render pipeline with vs_main and
 // fs_main (no vertex buffers: draw 3 vertices) and bind a uniform buffer holding
 // Params at group 0, binding 0: u_res (two f32) at byte 0, then each member below
@@ -30,6 +30,7 @@ struct Tap {
 var<private> hist: array<f32, 4> = array<f32, 4>(0.1, 0.2, 0.3, 0.4);
 var<private> trail: array<vec2<f32>, 2> = array<vec2<f32>, 2>(vec2<f32>(0.0), vec2<f32>(0.5));
 var<private> taps: array<Tap, 2> = array<Tap, 2>(Tap(0.2, 1), Tap(0.6, 2));
+var<private> ramp_: array<f32, 3> = array<f32, 3>(0.3, 0.2, 0.1);
 
 fn put(i: i32, v: f32) {
     hist[i] = hist[i] * 0.5 + v;
@@ -49,6 +50,11 @@ fn tap(k: i32, by: f32) {
     taps[k].w += by;
     taps[k].n++;
 }
+fn fill(by: f32) {
+    for (var i: i32 = 0; i < 3; i++) {
+        ramp_[i] += f32(i) * by;
+    }
+}
 
 fn plate(uv: vec2<f32>) -> vec3<f32> {
     put(1, uv.x * params.p_gain);
@@ -58,7 +64,8 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     halve(&forma_p0); // an element passed to inout, by a function that reads it
     hist[2] = forma_p0;
     tap(i32(uv.x * 1.99), uv.y);
-    let r: f32 = hist[1] + hist[2] * 0.5;
+    fill(uv.x * 0.2);
+    let r: f32 = hist[1] + hist[2] * 0.5 + ramp_[2] * 0.5 - ramp_[0] * 0.2;
     let g: f32 = trail[1].x + trail[0].y * 0.5 + last * 0.2;
     let b: f32 = taps[0].w * 0.4 + taps[1].w * 0.3 + f32(taps[0].n + taps[1].n) * 0.05 + hist[0] * 0.2;
     return vec3<f32>(r, g, b);

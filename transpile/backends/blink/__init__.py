@@ -179,11 +179,18 @@ def pixel_array(w, d, x) -> list:
     """A written file-scope array, a pixel's own: declared, each element set from the
     array constructor (C++ has none); what plate() is passed, its elements."""
     t = x.sym.type
-    if not (isinstance(x.init, A.Call) and x.init.array_ctor is not None):
+    if x.init is None:
         zero_value(d, x)  # refused: no value to start from
+    if isinstance(x.init, A.Call) and x.init.array_ctor is not None:
+        values = [w.expr(a) for a in x.init.args]
+    elif isinstance(x.init, A.Ident):  # another array (a constant): element by element
+        values = [f"{w.expr(x.init)}[{k}]" for k in range(t.array)]
+    else:
+        raise FormaError(f"'{x.name}' starts from an array expression Blink has no value for "
+                         "(write its elements, or an array constructor)", pos=x.pos)
     w.emit(f"{w.type_name(A.TypeSpec(t.element.name))} {x.name}[{t.array}];")
-    for k, a in enumerate(x.init.args):
-        w.emit(f"{x.name}[{k}] = {w.expr(a)};")
+    for k, v in enumerate(values):
+        w.emit(f"{x.name}[{k}] = {v};")
     return [f"{x.name}[{k}]" for k in range(t.array)]
 
 
