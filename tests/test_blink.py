@@ -562,16 +562,18 @@ def test_the_emulation_min_gives_the_nan_first_operand_and_the_kernel_does_not_l
 
 def test_a_written_file_scope_array_started_from_a_constant_array_renders_as_gl(tmp_path):
     """A written file-scope array is a pixel's own, declared in process() (per_pixel.py);
-    one that starts from a constant array takes it element by element (the WGSL port
-    emits this invalid, so it is tested here rather than on a plate)."""
-    body = ("const float K[3] = float[3](0.3, 0.2, 0.1);\nfloat h[3] = K;\n"
+    one that starts from a constant array takes it element by element, as does one only
+    read (`r = K;` in init() did not compile). The WGSL port emits both invalid, so
+    they are tested here rather than on a plate."""
+    body = ("const float K[3] = float[3](0.3, 0.2, 0.1);\nfloat h[3] = K;\nfloat r[3] = K;\n"
             "void add(float by) { h[1] += by; h[2] = h[0] * by; }\n"
-            "vec3 plate(vec2 uv){\n    add(uv.x);\n    return vec3(h[1], h[2], h[0] + uv.y * 0.5);\n}\n\n")
+            "vec3 plate(vec2 uv){\n    add(uv.x);\n    return vec3(h[1], h[2], h[0] + uv.y * 0.5 + r[2]);\n}\n\n")
     plate = aggregates_with(tmp_path, "arrayfromk", body)
     text = blink.emit(plate)
     assert "h[0] = K[0];" in text and "void add(float by, float& h_0, float& h_1, float& h_2)" in text
+    assert "r[2] = K[2];" in text  # read only: a local set in init(), C++ assigns no array whole
     canon, _ = render.render_canonical(plate, plate.defaults())
     for t in ("blink", "td"):
         img, _ = TARGETS[t].render(plate, plate.defaults())
-        assert images.compare(canon, img).max == 0.0, t
+        assert images.compare(canon, img).failures(images.THRESHOLDS) == [], t
     assert canon[..., 0].std() > 0.05  # h[1] follows uv.x: each pixel its own

@@ -181,17 +181,20 @@ def pixel_array(w, d, x) -> list:
     t = x.sym.type
     if x.init is None:
         zero_value(d, x)  # refused: no value to start from
-    if isinstance(x.init, A.Call) and x.init.array_ctor is not None:
-        values = [w.expr(a) for a in x.init.args]
-    elif isinstance(x.init, A.Ident):  # another array (a constant): element by element
-        values = [f"{w.expr(x.init)}[{k}]" for k in range(t.array)]
-    else:
-        raise FormaError(f"'{x.name}' starts from an array expression Blink has no value for "
-                         "(write its elements, or an array constructor)", pos=x.pos)
+    values = array_values(w, x) if not (isinstance(x.init, A.Call) and x.init.array_ctor
+                                        is not None) else [w.expr(a) for a in x.init.args]
     w.emit(f"{w.type_name(A.TypeSpec(t.element.name))} {x.name}[{t.array}];")
     for k, v in enumerate(values):
         w.emit(f"{x.name}[{k}] = {v};")
     return [f"{x.name}[{k}]" for k in range(t.array)]
+
+
+def array_values(w, x) -> list:
+    """The elements of another array an array starts from (C++ assigns no array whole)."""
+    if isinstance(x.init, A.Ident):
+        return [f"{w.expr(x.init)}[{k}]" for k in range(x.init.ty.array)]
+    raise FormaError(f"'{x.name}' starts from an array expression Blink has no value for "
+                     "(write its elements, or an array constructor)", pos=x.pos)
 
 
 def knobs(w, plate, prep, options, timed):
@@ -258,6 +261,9 @@ def locals_(w, plate, prep, decls):
                         w.emit_commented(line, " ".join(plate_comment(c.text) for c in a.after))
                     else:
                         w.emit(line)
+            elif x.init.ty is not None and x.init.ty.array is not None:
+                for k, v in enumerate(array_values(w, x)):
+                    w.emit(f"{x.name}[{k}] = {v};")
             else:
                 w.emit_wrapped(w.with_trailing(f"{x.name} = {w.expr(x.init)};", d))
     for f in prep.features:
