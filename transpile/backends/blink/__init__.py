@@ -4,8 +4,9 @@ The plate's reached declarations are copied and lowered by passes, each doing on
 thing: the target-neutral ones of transpile/passes/ driven by this folder's table
 (split declarations, expand swizzles and constructors, map builtins to Blink's or to
 forma_ helpers, rename), and Blink's own in lowering/ (fix the order of evaluation C++
-leaves open, structs and matrices as their members, uint as int, single exit, a vector
-expression passed to an overload set constructed first). Then
+leaves open, structs and matrices as their members, GLSL's integer forms and min/max/clamp
+a component at a time, a float's geometric builtins written out, uint as int, single
+exit, a vector expression passed to an overload set constructed first). Then
 the kernel is laid out as the published port is: knobs (`param:`), locals set in
 init(), the helpers the port uses, the plate's functions, process().
 """
