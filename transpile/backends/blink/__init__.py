@@ -4,8 +4,9 @@ The plate's reached declarations are copied and lowered by passes, each doing on
 thing: the target-neutral ones of transpile/passes/ driven by this folder's table
 (split declarations, expand swizzles and constructors, map builtins to Blink's or to
 forma_ helpers, rename), and Blink's own in lowering/ (fix the order of evaluation C++
-leaves open, structs and matrices as their members, uint as int, single exit, a vector
-expression passed to an overload set constructed first). Then
+leaves open, structs and matrices as their members, GLSL's integer forms and min/max/clamp
+a component at a time, a float's geometric builtins written out, uint as int, single
+exit, a vector expression passed to an overload set constructed first). Then
 the kernel is laid out as the published port is: knobs (`param:`), locals set in
 init(), the helpers the port uses, the plate's functions, process().
 """
@@ -23,8 +24,9 @@ from ... import valid
 from ..target import Backend
 from . import table
 from .rules import RULES
-from .lowering import (aggregates, booleans, comparisons, constants, images, matrices,
-                       members, order, overloads, per_pixel, single_exit, uint)
+from .lowering import (aggregates, booleans, comparisons, constants, images, integers,
+                       matrices, members, order, overloads, per_pixel, scalars, single_exit,
+                       uint)
 from .writer import BlinkWriter
 
 HOW = [
@@ -80,6 +82,8 @@ def lower(prep: Prepared) -> tuple[list, set, list]:
         decls = p.run(decls, namer)
     aggregates.run(decls, namer)
     mats = matrices.run(decls, namer)
+    decls = integers.run(decls, namer)
+    decls = scalars.run(decls, namer)
     decls = swizzle.run(decls, namer, table)
     decls = uint.run(decls, namer)
     used = builtins.run(decls, table) | base.with_dependencies(mats, matrices.HELPERS)
@@ -160,6 +164,9 @@ def process(w, pixel_vars: list):
         w.emit(line_comment(PER_PIXEL))
     for d in pixel_vars:
         for x in d.declarators:
+            if x.sym.type.array is not None:
+                names += pixel_array(w, d, x)
+                continue
             value = w.expr(x.init) if x.init is not None else zero_value(d, x)
             w.emit(f"{w.type_name(d.type)} {x.name} = {value};")
             names.append(x.name)
@@ -167,6 +174,28 @@ def process(w, pixel_vars: list):
     w.depth = 1
     for line in PROCESS_TAIL:
         w.emit(line)
+
+
+def pixel_array(w, d, x) -> list:
+    """A written file-scope array, a pixel's own: declared, each element set from the
+    array constructor (C++ has none); what plate() is passed, its elements."""
+    t = x.sym.type
+    if x.init is None:
+        zero_value(d, x)  # refused: no value to start from
+    values = array_values(w, x) if not (isinstance(x.init, A.Call) and x.init.array_ctor
+                                        is not None) else [w.expr(a) for a in x.init.args]
+    w.emit(f"{w.type_name(A.TypeSpec(t.element.name))} {x.name}[{t.array}];")
+    for k, v in enumerate(values):
+        w.emit(f"{x.name}[{k}] = {v};")
+    return [f"{x.name}[{k}]" for k in range(t.array)]
+
+
+def array_values(w, x) -> list:
+    """The elements of another array an array starts from (C++ assigns no array whole)."""
+    if isinstance(x.init, A.Ident):
+        return [f"{w.expr(x.init)}[{k}]" for k in range(x.init.ty.array)]
+    raise FormaError(f"'{x.name}' starts from an array expression Blink has no value for "
+                     "(write its elements, or an array constructor)", pos=x.pos)
 
 
 def knobs(w, plate, prep, options, timed):
@@ -233,6 +262,9 @@ def locals_(w, plate, prep, decls):
                         w.emit_commented(line, " ".join(plate_comment(c.text) for c in a.after))
                     else:
                         w.emit(line)
+            elif x.init.ty is not None and x.init.ty.array is not None:
+                for k, v in enumerate(array_values(w, x)):
+                    w.emit(f"{x.name}[{k}] = {v};")
             else:
                 w.emit_wrapped(w.with_trailing(f"{x.name} = {w.expr(x.init)};", d))
     for f in prep.features:
