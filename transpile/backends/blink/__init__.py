@@ -72,7 +72,9 @@ def image_members(prep: Prepared) -> dict:
 def lower(prep: Prepared) -> tuple[list, set, list]:
     """The prepared declarations, lowered for Blink (on a copy: the passes rewrite it);
     the helpers they use; the file-scope variables process() declares a pixel at a time."""
-    decls = constants.run(prototypes.run(base.lowered_copy(body_decls(prep))))
+    decls = base.lowered_copy(body_decls(prep))
+    rename.helper_names(decls, base.Namer(decls))
+    decls = constants.run(prototypes.run(decls))
     reads = images.run(decls, image_members(prep))
     decls = steps.run(decls, table.STEPLESS)
     namer = base.Namer(decls)

@@ -9,8 +9,11 @@ from __future__ import annotations
 
 from ...encode import line_comment
 from ...parser import parse
+from ...passes import rename
+from ...passes.base import Namer, lowered_copy
 from ..target import Backend
 from ...plate import Plate
+from . import table
 from ..common import (Options, PortWriter, baked_line, body_decls, fmt_float, fmt_range,
                      header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
                      reached_params, reads_time, wrapped, input_list)
@@ -121,12 +124,24 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     for f in prep.features:
         w.emit_commented(f"const bool {f.name} = {'true' if f.default else 'false'};",
                          line_comment(f"{f.label} · false switches it off"))
-    for d in body_decls(prep):
+    for d in renamed(body_decls(prep)):
         w.decl(d)
     w.blank()
     for d in parse(TABLE["entry"]).decls:
         w.decl(d)
     return w.text()
+
+
+def renamed(decls: list) -> list:
+    """The declarations as written, but for a name GLSL 4.60, Vulkan or TouchDesigner
+    keeps (table.py): on a copy, renamed consistently."""
+    reserved = rename.Reserved(table.RESERVED, table.TD_PREFIXES)
+    if not any(isinstance(getattr(n, "name", None), str) and n.name in reserved
+               for d in decls for n in d.walk()):
+        return decls  # the plate's own tree, printed as written
+    decls = lowered_copy(decls)
+    rename.run(decls, reserved, Namer(decls))
+    return decls
 
 
 def declare_kit(w: TDWriter, plate: Plate, reach):

@@ -98,7 +98,9 @@ def lower(prep: Prepared, images: dict | None = None) -> tuple[list, dict, dict,
     """The prepared declarations lowered for WGSL (on a copy); the helpers they use;
     for each `in` parameter the body writes, the name its value arrives as; and the
     variables the functions write (the rest are `let`)."""
-    decls = prototypes.run(base.lowered_copy(body_decls(prep)))
+    decls = base.lowered_copy(body_decls(prep))
+    rename.helper_names(decls, base.Namer(decls))
+    decls = prototypes.run(decls)
     namer = base.Namer(decls)
     for tex, smp in (images or {}).values():
         namer.taken |= {tex, smp}
