@@ -9,7 +9,7 @@ import signal
 import sys
 from pathlib import Path
 
-from transpile.errors import FormaError
+from transpile.errors import FormaError, InternalError
 from transpile.files import write_set, write_text
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -610,8 +610,9 @@ def _terminated(signum, frame):
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Exit 0 done, 1 a check failed, 2 bad input (one located line), 130 interrupted,
-    3 a bug in forma (one line; FORMA_TRACEBACK=1 shows the traceback)."""
+    """Exit 0 done, 1 a check failed, 2 bad input or usage (one located line), 130
+    interrupted, 3 a bug in forma: an InternalError (located) or any other exception
+    (one line; FORMA_TRACEBACK=1 shows the traceback)."""
     args = build_parser().parse_args(argv)
     signal.signal(signal.SIGTERM, _terminated)
     # the front end, passes and writers recurse a few frames a level of nesting: room for
@@ -619,6 +620,9 @@ def main(argv: list[str] | None = None) -> int:
     sys.setrecursionlimit(max(sys.getrecursionlimit(), 20000))
     try:
         return args.fn(args)
+    except InternalError as e:  # located, but forma's fault: not the input's exit 2
+        print(e.render(), file=sys.stderr)
+        return 3
     except FormaError as e:
         print(e.render(), file=sys.stderr)
         return 2

@@ -45,6 +45,13 @@ CASES = {
                   "kit stamp differs"),
     "unknown-header-key": (edit('"PHASE": 0.3758,', '"PHASE": 0.3758, "COLOUR": 1,'),
                            '"COLOUR"', "header: unknown key 'COLOUR'"),
+    # GLSL ES 3.00 §6.1: no redefinition nor overload of a builtin (it was glslang's
+    # column-less line, and an internal error through forma import)
+    "builtin-redefined": (edit("vec3 plate(vec2 uv){", "float sign(float x) { return x; }\n"
+                               "vec3 plate(vec2 uv){"), "float sign(float x)",
+                          "'sign' is a builtin function"),
+    "builtin-overloaded": (edit("vec3 plate(vec2 uv){", "vec2 fract(vec2 x, float k) { return x; }"
+                                "\nvec3 plate(vec2 uv){"), "vec2 fract(", "'fract' is a builtin"),
 }
 
 
@@ -106,3 +113,31 @@ def test_check_json(tmp_path):
     import json
     rows = json.loads(r.stdout)
     assert all(row["verdict"] == "ok" for row in rows) and len(rows) >= 21
+
+
+def test_import_of_a_builtin_redefinition_is_located_in_the_shader(tmp_path):
+    src = tmp_path / "toy.glsl"
+    src.write_text("float sign(float x) { return x; }\n"
+                   "void mainImage(out vec4 fragColor, in vec2 fragCoord) {\n"
+                   "    fragColor = vec4(sign(fragCoord.x), 0.0, 0.0, 1.0);\n}\n", encoding="utf-8")
+    r = forma("import", "shadertoy", str(src), "-o", str(tmp_path / "toy_plate.glsl"))
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"{src}:1:7: error: 'sign' is a builtin function"), r.stderr
+    assert not (tmp_path / "toy_plate.glsl").exists()
+
+
+@pytest.mark.parametrize("error", ["internal", "unexpected"])
+def test_a_bug_in_forma_is_exit_3(error, monkeypatch, capsys):
+    """Exit 3 for forma's own fault, located (InternalError) or not; 2 is the input's."""
+    import forma.cli as cli
+    from transpile.errors import InternalError, Pos
+
+    def broken(args):
+        if error == "internal":
+            raise InternalError("internal error: a lowered tree broke a rule", "p.glsl", Pos(3, 4))
+        raise KeyError("oops")
+    monkeypatch.setattr(cli, "cmd_port", broken)
+    assert cli.main(["port", "mandelbulb"]) == 3
+    err = capsys.readouterr().err
+    assert err.startswith("p.glsl:3:4: error: internal error" if error == "internal"
+                          else "forma: internal error"), err

@@ -53,3 +53,9 @@ class FormaError(Exception):
 
     def __str__(self) -> str:
         return self.headline()
+
+
+class InternalError(FormaError):
+    """A bug in forma found at a place in the input (a lowered tree that breaks its
+    target's rules, an import that does not load back): located like any error, but
+    the CLI's exit 3, not 2 — the input is not what is wrong."""

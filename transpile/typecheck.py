@@ -174,6 +174,9 @@ class Checker:
         self.current = None
 
     def find_overload(self, fn, ret, ptypes, pquals) -> FunctionInfo:
+        if is_builtin(fn.name):  # glslang's word for it named no column, and import crashed
+            raise _err(fn, f"'{fn.name}' is a builtin function: GLSL ES 3.00 refuses a "
+                       "redefinition or overload of one (§6.1); give yours another name")
         if self.lookup(fn.name) is not None and fn.name not in self.functions:
             raise _err(fn, f"'{fn.name}' is already declared as a variable")
         for info in self.functions.setdefault(fn.name, []):

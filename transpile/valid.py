@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import Callable, Iterable, Optional
 
 from . import ast as A
-from .errors import FormaError
+from .errors import InternalError
 
 Rule = Callable[[A.Node], Optional[str]]
 
@@ -32,6 +32,6 @@ def check(decls: list, rules: Iterable[Rule], target: str) -> list:
             for rule in rules:
                 why = rule(n)
                 if why is not None:
-                    raise FormaError(f"internal error: the tree lowered for {target} has {why} "
+                    raise InternalError(f"internal error: the tree lowered for {target} has {why} "
                                      "(a bug in forma's lowering; please report it)", pos=n.pos)
     return decls

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from .. import ast as A
 from ..encode import comment_text, header_json
-from ..errors import FormaError, Pos
+from ..errors import FormaError, InternalError, Pos
 from ..parser import parse
 from ..writer import write
 
@@ -85,7 +85,7 @@ def load_back(imp: Imported, out: Path):
         plate = load_plate(out, variant=text)
         glslang.check_es(text, str(out))
     except FormaError as e:
-        raise FormaError(f"internal error: the plate forma import made does not load "
+        raise InternalError(f"internal error: the plate forma import made does not load "
                          f"({e.headline()}); a bug in forma, please report it")
     return text, plate
 
