@@ -60,6 +60,10 @@ def reachable(unit: A.Unit, root: str = "plate") -> Reach:
                     n.sym.kind in ("uniform", "const", "global") and _is_global(unit, n.sym):
                 if n.sym not in reach.symbols:
                     reach.symbols.add(n.sym)
+                    if n.sym.type is not None and n.sym.type.is_struct:
+                        # its type too: `S arr[2];` with no initialiser names S nowhere
+                        # plate() walks, and the port lacked the struct (found by review)
+                        reach.structs.add(n.sym.type.name)
                     if n.sym.decl is not None and n.sym.decl.init is not None:
                         todo.append(n.sym.decl.init)
             elif isinstance(n, A.TypeSpec):
