@@ -117,3 +117,53 @@ def test_syntax_errors_are_located(src, message):
         parse(src)
     assert message in e.value.message
     assert e.value.pos.line >= 1
+
+
+# ---- what GLSL ES leaves undefined: a binary operator's order (transpile/unsequenced.py)
+TICK = "float g = 0.0; float tick() { g += 1.0; return g; } "
+
+
+@pytest.mark.parametrize("src, message", [
+    # Mesa calls tick() first; the Blink and WGSL ports read g first
+    (TICK + "void main() { bool b = g >= tick(); }", "'g' is read and written by tick()"),
+    (TICK + "float twice() { return tick() * 2.0; } void main() { float x = g + twice(); }",
+     "'g' is read and written by twice()"),
+    (TICK + "void main() { float x = tick() - tick(); }", "'g' is written twice by tick()"),
+    ("void main() { int i = 1; int j = i++ * i; }", "'i' is read and written in one"),
+    ("void put(inout float x) { x += 1.0; } float id(float x) { put(x); return x; } "
+     "void main() { float a = 1.0; float r = a + id(a); put(a); float s = a * (put(a), 1.0); }",
+     "'a' is read and written by put()"),
+    ("void main() { vec2 v = vec2(1.0); float i; float f = modf(v.x, i) + i; }",
+     "'i' is read and written by modf()"),
+])
+def test_an_order_glsl_leaves_undefined_is_refused_by_name(src, message):
+    with pytest.raises(FormaError) as e:
+        check(parse(src))
+    assert message in e.value.message and "non-portable" in e.value.message
+    assert "GLSL ES leaves undefined" in e.value.message
+    assert e.value.pos is not None and e.value.pos.line == 1 and e.value.pos.col > 0
+
+
+@pytest.mark.parametrize("src", [
+    TICK + "void main() { float t = tick(); bool b = g >= t; }",      # split: sequenced
+    TICK + "void main() { bool b = g > 1.0 && tick() > 0.0; }",       # && runs left first
+    TICK + "void main() { float x = g > 0.0 ? tick() : g; }",         # ?: likewise
+    TICK + "void main() { vec2 v = vec2(tick(), g); }",               # arguments: left to right
+    "float next(inout float s) { s += 1.0; return s; } "             # inout: in its turn
+    "void main() { float s = 0.0; vec2 v = vec2(next(s), next(s)); }",
+    # written on both sides but read nowhere: the order cannot matter
+    "float de(float p, out float t) { t = p; return p * 2.0; } "
+    "void main() { float tr; float d = de(1.0, tr) - de(2.0, tr); }",
+])
+def test_an_order_glsl_defines_passes(src):
+    check(parse(src))
+
+
+def test_a_read_before_a_later_arguments_write_is_refused():
+    """Arguments run left to right (§6.1.1), but Mesa read g after tick() in
+    `vec2(g, tick())` where the WGSL port read it first: no one right port."""
+    with pytest.raises(FormaError) as e:
+        check(parse(TICK + "void main() { vec2 v = vec2(g, tick()); }"))
+    assert "'g' is read in one argument of vec2() and written by tick() in a later one" \
+        in e.value.message
+    assert e.value.pos.col == len(TICK + "void main() { vec2 v = vec2(") + 1

@@ -237,7 +237,6 @@ def test_order_of_evaluation_is_fixed_where_cpp_leaves_it_open():
     float next(inout float s) { s = s * 3.0 + 1.0; return s; }
     vec2 f(float s) {
         vec2 a = vec2(next(s), next(s));
-        float b = next(s) - next(s);
         return vec2(next(s), s) + vec2(u);
     }""", order.run)
     assert "vec2(1.0, next(s))" in lowered("""
@@ -250,9 +249,10 @@ def test_order_of_evaluation_is_fixed_where_cpp_leaves_it_open():
     assert "return de(p + 1.0, tr) - de(p - 1.0, tr);" in kept
     lines = [l.strip() for l in out.split("vec2 f(float s) {\n")[1].splitlines()]
     assert lines[:2] == ["float forma_arg0 = next(s);", "vec2 a = vec2(forma_arg0, next(s));"]
-    assert lines[2:4] == ["float forma_arg1 = next(s);", "float b = forma_arg1 - next(s);"]
+    # (a binary operator's operands that interact, `next(s) - next(s)`, are refused by
+    # the front end: GLSL ES leaves their order undefined, transpile/unsequenced.py)
     # one effect, but s is read after it in GLSL: the effect goes first
-    assert lines[4:6] == ["float forma_arg2 = next(s);", "return vec2(forma_arg2, s) + vec2(u);"]
+    assert lines[2:4] == ["float forma_arg1 = next(s);", "return vec2(forma_arg1, s) + vec2(u);"]
 
 
 def run_blink_passes(src: str):

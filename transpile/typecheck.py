@@ -520,4 +520,7 @@ def _matrix_product(l: Type, r: Type) -> Optional[Type]:
 
 
 def check(unit: A.Unit) -> Checker:
-    return Checker().unit(unit)
+    checker = Checker().unit(unit)
+    from . import unsequenced  # a check on the typed tree (it reads the checker's symbols)
+    unsequenced.check(unit)
+    return checker
