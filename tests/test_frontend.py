@@ -167,3 +167,18 @@ def test_a_read_before_a_later_arguments_write_is_refused():
     assert "'g' is read in one argument of vec2() and written by tick() in a later one" \
         in e.value.message
     assert e.value.pos.col == len(TICK + "void main() { vec2 v = vec2(") + 1
+
+
+def test_td_keywords_are_names_in_es_and_words_in_vulkan_glsl():
+    """Each keyword the TD port renames (td/table.py) is a valid name in GLSL ES 3.00
+    and refused as one by GLSL 4.60 for Vulkan (glslang -V), as TouchDesigner compiles."""
+    from transpile import glslang
+    from transpile.backends.td import table
+    wrong = []
+    for w in sorted(table.GLSL460_KEYWORDS | table.VULKAN_KEYWORDS):
+        body = f"precision highp float;\nout vec4 o;\nfloat {w} = 1.0;\nvoid main() {{ o = vec4({w}); }}\n"
+        es = glslang.run(["-S", "frag"], "#version 300 es\n" + body).returncode == 0
+        vk = glslang.run(["-S", "frag", "-V", "-R", "-o", "/dev/null"], "#version 460\n" + body)
+        if not es or vk.returncode == 0:
+            wrong.append(w)
+    assert wrong == [], f"not ES names refused by Vulkan GLSL: {wrong}"

@@ -59,8 +59,10 @@ vec3 plate(vec2 uv) {
     float c = clamp(uv.y, 0.2, 0.8);
     textureCube var = texture2D[1];
     var.sampler += local;
-    return vec3(forma_mod(local, c) * 0.5, float(forma_f2bits(uv.y) + hi) * 0.1 + sampler,
-                precise(forma_clamp(uv.x, 0.1, 0.0), var) + p_gain * 0.1 + TDDither(var.sampler));
+    float r = forma_mod(local, c) * 0.5;
+    float g = float(forma_f2bits(uv.y) + hi) * 0.1 + sampler;
+    float b = precise(forma_clamp(uv.x, 0.1, 0.0), var) + p_gain * 0.1 + TDDither(var.sampler);
+    return vec3(r, g, b);
 }
 
 // @kit main — shaders/kit/main.glsl, shared by every plate; `forma kit` restamps it

@@ -111,7 +111,10 @@ local:
         float var_sampler = texture2D_sampler[1];
         float var_loop = texture2D_loop[1];
         var_sampler += local_;
-        return float3(plate_forma_mod(local_, c) * 0.5f, float(plate_forma_f2bits(uv.y) + hi) * 0.1f + sampler, precise(plate_forma_clamp(uv.x, 0.1f, 0.0f), var_sampler, var_loop) + p_gain * 0.1f + TDDither(var_sampler));
+        float r = plate_forma_mod(local_, c) * 0.5f;
+        float g = float(plate_forma_f2bits(uv.y) + hi) * 0.1f + sampler;
+        float b = precise(plate_forma_clamp(uv.x, 0.1f, 0.0f), var_sampler, var_loop) + p_gain * 0.1f + TDDither(var_sampler);
+        return float3(r, g, b);
     }
 
     void process(int2 pos) {

@@ -38,7 +38,10 @@ vec3 plate(vec2 uv) {
     float c = clamp(uv.y, 0.2, 0.8);
     textureCube_ var = texture2D_[1];
     var.sampler_ += local;
-    return vec3(forma_mod(local, c) * 0.5, float(forma_f2bits(uv.y) + hi) * 0.1 + sampler_, precise_(forma_clamp(uv.x, 0.1, 0.0), var) + p_gain * 0.1 + plate_TDDither(var.sampler_));
+    float r = forma_mod(local, c) * 0.5;
+    float g = float(forma_f2bits(uv.y) + hi) * 0.1 + sampler_;
+    float b = precise_(forma_clamp(uv.x, 0.1, 0.0), var) + p_gain * 0.1 + plate_TDDither(var.sampler_);
+    return vec3(r, g, b);
 }
 
 out vec4 fragColor;

@@ -52,7 +52,10 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let c: f32 = clamp(uv.y, 0.2, 0.8);
     var var_: textureCube = texture2D[1];
     var_.sampler_ += local;
-    return vec3<f32>(plate_forma_mod(local, c) * 0.5, f32(plate_forma_f2bits(uv.y) + hi) * 0.1 + sampler_, precise_(plate_forma_clamp(uv.x, 0.1, 0.0), var_) + params.p_gain * 0.1 + TDDither(var_.sampler_));
+    let r: f32 = plate_forma_mod(local, c) * 0.5;
+    let g: f32 = f32(plate_forma_f2bits(uv.y) + hi) * 0.1 + sampler_;
+    let b: f32 = precise_(plate_forma_clamp(uv.x, 0.1, 0.0), var_) + params.p_gain * 0.1 + TDDither(var_.sampler_);
+    return vec3<f32>(r, g, b);
 }
 
 // The pixel's colour, as the page's main() computes it. WebGPU's position has its

@@ -2,8 +2,8 @@
 GLSL 4.60 for Vulkan (targets.md), whose words are not GLSL ES 3.00's: a plate's name
 that is one gets a trailing underscore in the TD port (passes/rename.py). Words that
 GLSL ES 3.00 itself keeps (its §3.6: `filter`, `sample`, `dvec2`, `image2D`...) never
-reach a port: the front end refuses them. Each word below was also checked against
-glslang: valid as a name in `#version 300 es`, refused in `#version 460` with -V."""
+reach a port: the front end refuses them. Each keyword below is held by a test to glslang: valid as a
+name in `#version 300 es`, refused in `#version 460` with -V (tests/test_frontend.py)."""
 from __future__ import annotations
 
 NAME = "TouchDesigner"
@@ -11,15 +11,9 @@ NAME = "TouchDesigner"
 # GLSL 4.60 (Kessenich et al., rev. 8) §3.6 Keywords: keywords of 4.60 that ES 3.00
 # neither has nor reserves
 GLSL460_KEYWORDS = set("""
-precise buffer shared
+precise buffer
 imageCubeArray iimageCubeArray uimageCubeArray image2DMS iimage2DMS uimage2DMS
 image2DMSArray iimage2DMSArray uimage2DMSArray
-sampler1D sampler1DShadow sampler1DArray sampler1DArrayShadow isampler1D isampler1DArray
-usampler1D usampler1DArray sampler2DRect sampler2DRectShadow isampler2DRect
-usampler2DRect samplerBuffer isamplerBuffer usamplerBuffer sampler2DMS isampler2DMS
-usampler2DMS sampler2DMSArray isampler2DMSArray usampler2DMSArray samplerCubeArray
-samplerCubeArrayShadow isamplerCubeArray usamplerCubeArray
-dmat2 dmat3 dmat4 dmat2x2 dmat2x3 dmat2x4 dmat3x2 dmat3x3 dmat3x4 dmat4x2 dmat4x3 dmat4x4
 """.split())
 # GL_KHR_vulkan_glsl (which TouchDesigner's Vulkan compile takes, -V): its texture,
 # sampler and subpass types are keywords
