@@ -8,7 +8,7 @@ precision highp int;
   "CREDIT": "FORMA test plate",
   "STANDING": "A test of the transpiler, not a plate of the atlas.",
   "FORMULA": [
-    "functions named like the ports' forma_ helpers (forma_mod, forma_f2bits, forma_clamp) beside the builtins they lower, and names each target keeps: GLSL 4.60 and Vulkan (sampler, precise, texture2D, textureCube, samplerShadow), TouchDesigner (TDDither), WGSL (let, loop, var, fn), C++ and Blink (new, local), as a struct, its fields, globals, params and locals"
+    "functions named like the ports' forma_ helpers (forma_mod, forma_f2bits, forma_clamp) beside the builtins they lower, a forma_ struct, field and global, and names each target keeps: GLSL 4.60 and Vulkan (sampler, precise, texture2D, textureCube, samplerShadow), TouchDesigner (TDDither), WGSL (let, loop, var, fn), C++ and Blink (new, local), as a struct, its fields, globals, params and locals"
   ],
   "PALETTE": "GEOMETRY",
   "PHASE": 0.5,
@@ -52,6 +52,8 @@ float sampler = 0.25;
 textureCube texture2D[2] = textureCube[2](textureCube(0.1, 0.2), textureCube(0.3, 0.4));
 float precise(float samplerShadow, textureCube let) { return samplerShadow * 0.5 + let.loop; }
 float TDDither(float fn) { float new = fn * 0.5; return new; }
+struct forma_S { float forma_v; };
+forma_S forma_g = forma_S(0.3);
 
 vec3 plate(vec2 uv) {
     float local = mod(uv.x * 3.0, 1.0);
@@ -62,7 +64,8 @@ vec3 plate(vec2 uv) {
     float r = forma_mod(local, c) * 0.5;
     float g = float(forma_f2bits(uv.y) + hi) * 0.1 + sampler;
     float b = precise(forma_clamp(uv.x, 0.1, 0.0), var) + p_gain * 0.1 + TDDither(var.sampler);
-    return vec3(r, g, b);
+    forma_g.forma_v += r * 0.25;
+    return vec3(r, g + forma_g.forma_v * 0.1, b);
 }
 
 // @kit main — shaders/kit/main.glsl, shared by every plate; `forma kit` restamps it

@@ -12,7 +12,7 @@ import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_reserved_names'
 KERNEL = """// FORMA — PL. 970 · NAMES THE PORTS KEEP FOR THEMSELVES — FORMA test plate
-// functions named like the ports' forma_ helpers (forma_mod, forma_f2bits, forma_clamp) beside the builtins they lower, and names each target keeps: GLSL 4.60 and Vulkan (sampler, precise, texture2D, textureCube, samplerShadow), TouchDesigner (TDDither), WGSL (let, loop, var, fn), C++ and Blink (new, local), as a struct, its fields, globals, params and locals
+// functions named like the ports' forma_ helpers (forma_mod, forma_f2bits, forma_clamp) beside the builtins they lower, a forma_ struct, field and global, and names each target keeps: GLSL 4.60 and Vulkan (sampler, precise, texture2D, textureCube, samplerShadow), TouchDesigner (TDDither), WGSL (let, loop, var, fn), C++ and Blink (new, local), as a struct, its fields, globals, params and locals
 // Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
@@ -104,7 +104,7 @@ local:
     float precise(float samplerShadow, float let_sampler, float let_loop) { return samplerShadow * 0.5f + let_loop; }
     float TDDither(float fn) { float new_ = fn * 0.5f; return new_; }
 
-    float3 plate(float2 uv) {
+    float3 plate(float2 uv, float& plate_forma_g_forma_v) {
         float local_ = forma_mod(uv.x * 3.0f, 1.0f);
         int hi = forma_floatBitsToInt(uv.y) > 0 ? 1 : 0;
         float c = forma_clamp(uv.y, 0.2f, 0.8f);
@@ -114,13 +114,16 @@ local:
         float r = plate_forma_mod(local_, c) * 0.5f;
         float g = float(plate_forma_f2bits(uv.y) + hi) * 0.1f + sampler;
         float b = precise(plate_forma_clamp(uv.x, 0.1f, 0.0f), var_sampler, var_loop) + p_gain * 0.1f + TDDither(var_sampler);
-        return float3(r, g, b);
+        plate_forma_g_forma_v += r * 0.25f;
+        return float3(r, g + plate_forma_g_forma_v * 0.1f, b);
     }
 
     void process(int2 pos) {
         // FORMA's uv runs y-down like its canvas; Nuke's rows run up
         float2 uv = float2((float(pos.x) + 0.5f) / u_res.x, 1.0f - (float(pos.y) + 0.5f) / u_res.y);
-        float3 c = plate(uv);
+        // the file-scope variables the plate writes: a pixel's own, as in GLSL
+        float plate_forma_g_forma_v = 0.3f;
+        float3 c = plate(uv, plate_forma_g_forma_v);
         dst() = float4(c.x, c.y, c.z, 1.0f);
     }
 };

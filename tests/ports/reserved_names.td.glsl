@@ -1,5 +1,5 @@
 // FORMA — PL. 970 · NAMES THE PORTS KEEP FOR THEMSELVES — FORMA test plate
-// functions named like the ports' forma_ helpers (forma_mod, forma_f2bits, forma_clamp) beside the builtins they lower, and names each target keeps: GLSL 4.60 and Vulkan (sampler, precise, texture2D, textureCube, samplerShadow), TouchDesigner (TDDither), WGSL (let, loop, var, fn), C++ and Blink (new, local), as a struct, its fields, globals, params and locals
+// functions named like the ports' forma_ helpers (forma_mod, forma_f2bits, forma_clamp) beside the builtins they lower, a forma_ struct, field and global, and names each target keeps: GLSL 4.60 and Vulkan (sampler, precise, texture2D, textureCube, samplerShadow), TouchDesigner (TDDither), WGSL (let, loop, var, fn), C++ and Blink (new, local), as a struct, its fields, globals, params and locals
 // TouchDesigner port — paste into a GLSL TOP's pixel shader. Set the
 // resolution on the TOP's Common page. As pasted it renders the published
 // constants; this plate does not read time, so it is a still frame.
@@ -21,6 +21,10 @@ float sampler_ = 0.25;
 textureCube_ texture2D_[2] = textureCube_[2](textureCube_(0.1, 0.2), textureCube_(0.3, 0.4));
 float precise_(float samplerShadow_, textureCube_ let) { return samplerShadow_ * 0.5 + let.loop; }
 float plate_TDDither(float fn) { float new = fn * 0.5; return new; }
+struct forma_S {
+    float forma_v;
+};
+forma_S forma_g = forma_S(0.3);
 
 vec3 plate(vec2 uv) {
     float local = mod(uv.x * 3.0, 1.0);
@@ -31,7 +35,8 @@ vec3 plate(vec2 uv) {
     float r = forma_mod(local, c) * 0.5;
     float g = float(forma_f2bits(uv.y) + hi) * 0.1 + sampler_;
     float b = precise_(forma_clamp(uv.x, 0.1, 0.0), var) + p_gain * 0.1 + plate_TDDither(var.sampler_);
-    return vec3(r, g, b);
+    forma_g.forma_v += r * 0.25;
+    return vec3(r, g + forma_g.forma_v * 0.1, b);
 }
 
 out vec4 fragColor;

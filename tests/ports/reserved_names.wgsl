@@ -1,5 +1,5 @@
 // FORMA — PL. 970 · NAMES THE PORTS KEEP FOR THEMSELVES — FORMA test plate
-// functions named like the ports' forma_ helpers (forma_mod, forma_f2bits, forma_clamp) beside the builtins they lower, and names each target keeps: GLSL 4.60 and Vulkan (sampler, precise, texture2D, textureCube, samplerShadow), TouchDesigner (TDDither), WGSL (let, loop, var, fn), C++ and Blink (new, local), as a struct, its fields, globals, params and locals
+// functions named like the ports' forma_ helpers (forma_mod, forma_f2bits, forma_clamp) beside the builtins they lower, a forma_ struct, field and global, and names each target keeps: GLSL 4.60 and Vulkan (sampler, precise, texture2D, textureCube, samplerShadow), TouchDesigner (TDDither), WGSL (let, loop, var, fn), C++ and Blink (new, local), as a struct, its fields, globals, params and locals
 // WebGPU port — a WGSL shader module. Create a render pipeline with vs_main and
 // fs_main (no vertex buffers: draw 3 vertices) and bind a uniform buffer holding
 // Params at group 0, binding 0: u_res (two f32) at byte 0, then each member below
@@ -45,6 +45,10 @@ fn TDDither(fn_: f32) -> f32 {
     let new_: f32 = fn_ * 0.5;
     return new_;
 }
+struct forma_S {
+    forma_v: f32,
+}
+var<private> plate_forma_g: forma_S = forma_S(0.3);
 
 fn plate(uv: vec2<f32>) -> vec3<f32> {
     let local: f32 = forma_mod_f32(uv.x * 3.0, 1.0);
@@ -55,7 +59,8 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let r: f32 = plate_forma_mod(local, c) * 0.5;
     let g: f32 = f32(plate_forma_f2bits(uv.y) + hi) * 0.1 + sampler_;
     let b: f32 = precise_(plate_forma_clamp(uv.x, 0.1, 0.0), var_) + params.p_gain * 0.1 + TDDither(var_.sampler_);
-    return vec3<f32>(r, g, b);
+    plate_forma_g.forma_v += r * 0.25;
+    return vec3<f32>(r, g + plate_forma_g.forma_v * 0.1, b);
 }
 
 // The pixel's colour, as the page's main() computes it. WebGPU's position has its

@@ -37,12 +37,14 @@ class Reserved:
 def helper_names(decls: list, namer) -> dict:
     """Move a plate's forma_ names out of the helpers' family, before any pass makes a
     forma_ name of its own (found by review: a plate's forma_mod took every mod())."""
-    return run(decls, Reserved(prefixes=(HELPER_PREFIX,)), namer)
+    return run(decls, Reserved(prefixes=(HELPER_PREFIX,)), namer, structs_too=False)
 
 
-def run(decls: list, reserved, namer) -> dict:
+def run(decls: list, reserved, namer, structs_too: bool = True) -> dict:
     """Rename in place (`reserved`: a set of words, or a Reserved); returns {old name:
-    new name} for the record."""
+    new name} for the record. Struct names and fields are renamed in the tree only, not
+    in the types the passes read (`structs_too` is off before lowering: Blink's members
+    pass finds a field by its type's name; no helper is a struct, nor named like a field)."""
     renames: dict = {}   # id(Symbol or FunctionInfo) -> new name
     taken = set(namer.taken)
     done = {}
@@ -72,7 +74,8 @@ def run(decls: list, reserved, namer) -> dict:
             n.name = renames[id(n.info)]
         elif isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo) and id(n.fn) in renames:
             n.name = renames[id(n.fn)]
-    structs(nodes, reserved, new_name)
+    if structs_too:
+        structs(nodes, reserved, new_name)
     namer.taken |= set(done.values())
     return done
 

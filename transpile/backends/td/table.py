@@ -44,8 +44,10 @@ noise1 noise2 noise3 noise4 EmitVertex EndPrimitive
 """.split())
 # What the TD port declares itself, or TouchDesigner declares before it (D:
 # docs.derivative.ca/Write_a_GLSL_TOP; this folder's DECLARED and TABLE["entry"])
-TD_NAMES = {"vUV", "fragColor", "sTD2DInputs", "uTDOutputInfo", "TDTexInfo",
-            "TDOutputSwizzle", "TD_NUM_2D_INPUTS"}
+# (fragColor is the kit's main()'s too, so a plate declares it at file scope never; a
+# parameter of that name, as an imported mainImage's, only shadows it and stays)
+TD_NAMES = {"vUV", "sTD2DInputs", "uTDOutputInfo", "TDTexInfo", "TDOutputSwizzle",
+            "TD_NUM_2D_INPUTS"}
 # TouchDesigner's own functions, uniforms and samplers begin so (TDDither, uTDMats,
 # sTDNoiseMap, mTD...; D, "TouchDesigner specific Uniforms/Functions"): a plate's
 # name there is moved out (`plate_TDx`) rather than risk one of them
