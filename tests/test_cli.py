@@ -52,9 +52,9 @@ CASES = {
                           "'sign' is a builtin function"),
     # a param's name is its knob's and uniform's: refused, not renamed, when a port keeps it
     "param-named-like-a-helper": (BULB.replace("p_iter", "forma_iter"), "uniform float forma_iter;",
-                                  "param 'forma_iter': the name is one the ports' forma_ helpers"),
+                                  "param 'forma_iter' is a name Blink keeps"),
     "param-named-like-a-td-word": (BULB.replace("p_iter", "precise"), "uniform float precise;",
-                                   "param 'precise': the name is one TouchDesigner's GLSL 4.60"),
+                                   "param 'precise' is a name TouchDesigner keeps"),
     "builtin-overloaded": (edit("vec3 plate(vec2 uv){", "vec2 fract(vec2 x, float k) { return x; }"
                                 "\nvec3 plate(vec2 uv){"), "vec2 fract(", "'fract' is a builtin"),
 }

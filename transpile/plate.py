@@ -392,28 +392,6 @@ def check_names(plate: Plate, meta: Metadata):
                          "plate", "QUALITY", "DEPTH")
 
 
-def check_interface_names(plate: Plate) -> None:
-    """A param's, image's or feature's name is what a host shows and binds (the TD
-    uniform and Vectors page entry, the Blink knob, the WGSL Params member, the setup
-    scripts'), so a port does not rename it: one that a target keeps for itself is
-    refused where it is declared (a plate's other names are renamed in the port)."""
-    from .backends.blink.table import RESERVED as blink
-    from .backends.td.table import RESERVED as td, TD_PREFIXES
-    from .backends.wgsl.table import RESERVED as wgsl
-    kept = [("the ports' forma_ helpers", lambda n: n.startswith("forma_")),
-            ("TouchDesigner's GLSL 4.60", lambda n: n in td or n.startswith(TD_PREFIXES)),
-            ("Blink (C++)", lambda n: n in blink), ("WGSL", lambda n: n in wgsl)]
-    for what, items in (("param", plate.params), ("image", plate.images),
-                        ("feature", plate.features)):
-        for it in items:
-            for target, keeps in kept:
-                if keeps(it.name):
-                    x = it.decl.declarators[0]
-                    raise FormaError(f"{what} '{it.name}': the name is one {target} keeps, and "
-                                     f"a {what}'s name is what a host shows, so no port renames "
-                                     "it; give it another", pos=x.pos)
-
-
 def check_file_name(path: Path) -> None:
     """A plate's file name is its name in every port (kernel Forma_<name>, the GLSL TOP
     <name>, knobs Forma_<name>_<param>), so it must be an identifier there."""
@@ -459,7 +437,6 @@ def load_plate(path: Path | str, variant: str | None = None) -> Plate:
                 f = feature_of(d)
                 if f is not None:
                     plate.features.append(f)
-        check_interface_names(plate)
         if variant is None:  # a variant may bake some params away
             check_names(plate, meta)
         return plate

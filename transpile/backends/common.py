@@ -77,6 +77,22 @@ def prepare(plate: Plate, options: Options, default_mode: str) -> Prepared:
     return Prepared(decls, reach, modes, baked, features, sorted(options.off), list(plate.images))
 
 
+def check_interface_names(plate: Plate, reserved, target: str, images: bool = True) -> None:
+    """A param's, image's or feature's name is what a host shows and binds (the TD
+    uniform and Vectors page entry, the Blink knob, the WGSL Params member, the setup
+    scripts'), so a port does not rename it: one the target keeps for itself
+    (`reserved`, its table's) is refused where it is declared. A plate's other names
+    are renamed in the port, and so are images where the port names them itself
+    (`images` False)."""
+    for what, items in (("param", plate.params), ("image", plate.images if images else []),
+                        ("feature", plate.features)):
+        for it in items:
+            if it.name in reserved:
+                raise FormaError(f"{what} '{it.name}' is a name {target} keeps; a {what}'s name "
+                                 "is what a host shows, so no port renames it: give it another",
+                                 pos=it.decl.declarators[0].pos)
+
+
 def fmt_range(p) -> str:
     lo, hi = (fmt_num(p.min), fmt_num(p.max))
     return f"{p.label} · live {lo} .. {hi}"

@@ -16,7 +16,8 @@ from ...encode import cpp_string, line_comment, plate_comment
 from ...errors import FormaError
 from ...passes import base, builtins, prototypes, rename, split_decls, steps, swizzle
 from ...plate import Plate
-from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
+from ..common import (Options, Prepared, baked_line, body_decls, check_interface_names,
+                      fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
                       reached_params, reads_time, wrapped, input_list)
 from ... import valid
@@ -119,6 +120,9 @@ def blink_value(value, ty: str) -> str:
 
 def emit(plate: Plate, options: Options | None = None) -> str:
     options = options or Options()
+    # its image inputs it names itself (a member, a texture): only params and features
+    check_interface_names(plate, rename.Reserved(table.RESERVED, (rename.HELPER_PREFIX,)),
+                          table.NAME, images=False)
     prep = prepare(plate, options, BACKEND.default_mode)
     reach = prep.reach
     members = image_members(prep)

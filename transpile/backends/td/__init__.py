@@ -14,7 +14,8 @@ from ...passes.base import Namer, lowered_copy
 from ..target import Backend
 from ...plate import Plate
 from . import table
-from ..common import (Options, PortWriter, baked_line, body_decls, fmt_float, fmt_range,
+from ..common import (Options, PortWriter, baked_line, body_decls, check_interface_names,
+                     fmt_float, fmt_range,
                      header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
                      reached_params, reads_time, wrapped, input_list)
 
@@ -98,6 +99,7 @@ HOW_LIVE = ("Live params are uniforms: give each a value on the GLSL TOP's Vecto
 
 def emit(plate: Plate, options: Options | None = None) -> str:
     options = options or Options()
+    check_interface_names(plate, RESERVED, table.NAME)
     prep = prepare(plate, options, BACKEND.default_mode)
     reach = prep.reach
     timed = reads_time(reach)
@@ -132,10 +134,13 @@ def emit(plate: Plate, options: Options | None = None) -> str:
     return w.text()
 
 
+RESERVED = rename.Reserved(table.RESERVED, table.TD_PREFIXES)
+
+
 def renamed(decls: list) -> list:
     """The declarations as written, but for a name GLSL 4.60, Vulkan or TouchDesigner
     keeps (table.py): on a copy, renamed consistently."""
-    reserved = rename.Reserved(table.RESERVED, table.TD_PREFIXES)
+    reserved = RESERVED
     if not any(isinstance(getattr(n, "name", None), str) and n.name in reserved
                for d in decls for n in d.walk()):
         return decls  # the plate's own tree, printed as written

@@ -19,7 +19,8 @@ from ...errors import FormaError, Pos
 from ...passes import base, prototypes, rename, split_decls, swizzle
 from ...plate import Plate
 from ..target import Backend
-from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
+from ..common import (Options, Prepared, baked_line, body_decls, check_interface_names,
+                      fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
                       reached_params, reads_time, wrapped, input_list)
 from ... import valid
@@ -130,6 +131,9 @@ def arriving_name(name: str, namer) -> str:
 
 def emit(plate: Plate, options: Options | None = None) -> str:
     options = options or Options()
+    # its image inputs it names itself (a texture, a sampler): only params and features
+    check_interface_names(plate, rename.Reserved(table.RESERVED, (rename.HELPER_PREFIX,)),
+                          table.NAME, images=False)
     prep = prepare(plate, options, BACKEND.default_mode)
     names = image_names(plate)
     decls, helpers, copies, changed = lower(prep, names)
