@@ -19,7 +19,8 @@ from ...errors import FormaError, Pos
 from ...passes import base, prototypes, rename, sequence, split_decls, swizzle
 from ...plate import Plate
 from ..target import Backend
-from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
+from ..common import (Options, Prepared, baked_line, body_decls, check_interface_names,
+                      fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
                       reached_params, reads_time, wrapped, input_list)
 from ... import valid
@@ -99,7 +100,9 @@ def lower(prep: Prepared, images: dict | None = None) -> tuple[list, dict, dict,
     """The prepared declarations lowered for WGSL (on a copy); the helpers they use;
     for each `in` parameter the body writes, the name its value arrives as; and the
     variables the functions write (the rest are `let`)."""
-    decls = prototypes.run(base.lowered_copy(body_decls(prep)))
+    decls = base.lowered_copy(body_decls(prep))
+    rename.helper_names(decls, base.Namer(decls))
+    decls = prototypes.run(decls)
     namer = base.Namer(decls)
     for tex, smp in (images or {}).values():
         namer.taken |= {tex, smp}
@@ -131,6 +134,9 @@ def arriving_name(name: str, namer) -> str:
 
 def emit(plate: Plate, options: Options | None = None) -> str:
     options = options or Options()
+    # its image inputs it names itself (a texture, a sampler): only params and features
+    check_interface_names(plate, rename.Reserved(table.RESERVED, (rename.HELPER_PREFIX,)),
+                          table.NAME, images=False)
     prep = prepare(plate, options, BACKEND.default_mode)
     names = image_names(plate)
     decls, helpers, copies, changed = lower(prep, names)
