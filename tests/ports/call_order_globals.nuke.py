@@ -61,11 +61,11 @@ local:
         cnt = uv.x;
         float forma_arg0 = next(cnt);
         float2 v = float2(forma_arg0, next(cnt));
-        float forma_arg1 = via(cnt);
-        float d = forma_arg1 - next(cnt);
+        float d = via(cnt);
+        d -= next(cnt);
         float p = pair(next(cnt), uv.y);
-        float forma_arg2 = pair(uv.y, next(cnt));
-        float q = forma_arg2 + cnt;
+        float q = pair(uv.y, next(cnt));
+        q += cnt;
         return float3(v.y - v.x + d * 0.3f, forma_fract(p), forma_fract(q * 0.5f));
     }
 

@@ -10,8 +10,10 @@
 #define u_res (uTDOutputInfo.res.zw)
 const float p_gain = 0.25; // step of each call · live 0.05 .. 0.5
 
-// next() advances a global, not a parameter: GLSL evaluates operands left to right,
-// where C++ leaves the order open (g++ goes right to left), so each call is taken first.
+// next() advances a global, not a parameter: GLSL evaluates a call's arguments left to
+// right (GLSL ES 3.00 6.1.1), where C++ leaves the order open (g++ goes right to left),
+// so each call is taken first. A binary operator's operands have no order in GLSL ES
+// (5.9), so the front end refuses `via() - next()`; those calls stand one a statement.
 float cnt = 0.0;
 float next() { cnt += p_gain; return cnt; }
 float via() { return next() * 2.0; } // a global written through another call
@@ -20,9 +22,11 @@ float pair(float a, float b) { return a * 0.5 + b; }
 vec3 plate(vec2 uv) {
     cnt = uv.x;
     vec2 v = vec2(next(), next());
-    float d = via() - next();
+    float d = via();
+    d -= next();
     float p = pair(next(), uv.y);
-    float q = pair(uv.y, next()) + cnt;
+    float q = pair(uv.y, next());
+    q += cnt;
     return vec3(v.y - v.x + d * 0.3, fract(p), fract(q * 0.5));
 }
 

@@ -21,8 +21,10 @@ struct Params {
 }
 @group(0) @binding(0) var<uniform> params: Params;
 
-// next() advances a global, not a parameter: GLSL evaluates operands left to right,
-// where C++ leaves the order open (g++ goes right to left), so each call is taken first.
+// next() advances a global, not a parameter: GLSL evaluates a call's arguments left to
+// right (GLSL ES 3.00 6.1.1), where C++ leaves the order open (g++ goes right to left),
+// so each call is taken first. A binary operator's operands have no order in GLSL ES
+// (5.9), so the front end refuses `via() - next()`; those calls stand one a statement.
 var<private> cnt: f32 = 0.0;
 fn next() -> f32 {
     cnt += params.p_gain;
@@ -38,9 +40,11 @@ fn pair(a: f32, b: f32) -> f32 {
 fn plate(uv: vec2<f32>) -> vec3<f32> {
     cnt = uv.x;
     let v: vec2<f32> = vec2<f32>(next(), next());
-    let d: f32 = via() - next();
+    var d: f32 = via();
+    d -= next();
     let p: f32 = pair(next(), uv.y);
-    let q: f32 = pair(uv.y, next()) + cnt;
+    var q: f32 = pair(uv.y, next());
+    q += cnt;
     return vec3<f32>(v.y - v.x + d * 0.3, fract(p), fract(q * 0.5));
 }
 
