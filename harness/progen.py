@@ -277,7 +277,7 @@ class Program(Gen):
             self.indent += 1
             self.stmt(0, decl=False)
             last = j == len(labels) - 1
-            if last or self.chance(0.7):
+            if last or self.chance(0.85):
                 self.emit("break;")
             else:
                 self.uses.add("fall-through")

@@ -489,7 +489,10 @@ class Gen:
 
     def i_minmax(self, ty, d, pure):
         a, b = self.sub2(ty, d, pure)
-        fn = self.rnd.choice(["min", "max", "abs", "clamp", "sign"])
+        fns = ["min", "max", "abs", "clamp", "sign"]
+        if KIND[ty][1] > 1 and self.chance(0.8):
+            fns = ["abs", "sign"]  # Blink refuses int vector clamp/min/max: rarely, not always
+        fn = self.rnd.choice(fns)
         self.uses.add(fn + "(int)")
         if fn in ("abs", "sign"):
             return E(f"{fn}({a.t})", ty, a.mag, 0, True, a.reads, a.writes)
@@ -746,7 +749,7 @@ class Gen:
                 t = f"clamp({t}, {flit(-FLOAT_MAG)}, {flit(FLOAT_MAG)})"
             return t
         if k == "i" and e.mag > INT_MAG:
-            if self.chance(0.5):
+            if self.chance(0.5) or KIND[e.ty][1] > 1:
                 return f"({e.t}) & {self.cast(e.ty, str(INT_MAG - 1))}"
             lo, hi = self.cast(e.ty, str(-INT_MAG)), self.cast(e.ty, str(INT_MAG))
             return f"clamp({e.t}, {lo}, {hi})"

@@ -1,0 +1,80 @@
+"""The long differential run: N generated programs through every port.
+
+    .venv/bin/python scripts/difftest.py N [--seed S] [--size 8] [--targets td,blink,wgsl]
+                                           [--start K] [--out DIR] [--reduce]
+
+Prints the table (harness/difftest.py: per target the counts of ok / refused / invalid /
+differs / crash, the refusal reasons, median seconds per stage) and, with --reduce, writes
+each bug's reduced plate into DIR (one per target, variant, class and reason). Exits 1 on
+any bug class.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from harness import difftest  # noqa: E402
+from harness.reduce import Reducer, text_of  # noqa: E402
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("n", type=int)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--start", type=int, default=0)
+    ap.add_argument("--size", type=int, default=8)
+    ap.add_argument("--targets", default=",".join(difftest.RENDERED))
+    ap.add_argument("--variants", default="rotate",
+                    help="comma-separated of plain,bake,live,off; rotate (the default): plain "
+                         "and one specialised variant in turn")
+    ap.add_argument("--out", type=Path, default=Path("difftest-found"))
+    ap.add_argument("--reduce", action="store_true")
+    ap.add_argument("--budget", type=int, default=300, help="tries per reduction")
+    a = ap.parse_args(argv)
+    size = (a.size, a.size)
+    targets = a.targets.split(",")
+    variants = a.variants if a.variants == "rotate" else a.variants.split(",")
+    start = time.time()
+    seen: set = set()
+
+    def progress(k, run):
+        bugs = [b for b in run.bugs() if b.k == k]
+        print(f"#{k} {time.time() - start:.0f}s " + (" ".join(
+            f"{b.target}/{b.variant}:{b.outcome.cls}" for b in bugs) or "ok"), flush=True)
+        for b in bugs:
+            key = (b.target, b.variant, b.outcome.cls, difftest.short(b.outcome.reason)[:60])
+            if a.reduce and key not in seen:
+                seen.add(key)
+                write_reduced(a, b, size)
+    run = difftest.run(a.n, a.seed, targets, variants, size, a.start, progress)
+    print(difftest.table(run))
+    return 1 if run.bugs() else 0
+
+
+def write_reduced(a, bug, size):
+    import tempfile
+    from harness.progen import program
+    plate = difftest.load_text(program(a.seed, bug.k), f"gen_{a.seed}_{bug.k}",
+                               Path(tempfile.mkdtemp()))
+
+    def fails(p):
+        out = difftest.judge(p, bug.target, bug.variant, size)
+        return out is not None and out.cls == bug.outcome.cls
+    small = Reducer(fails, a.budget).reduce(plate)
+    a.out.mkdir(parents=True, exist_ok=True)
+    name = f"s{a.seed}_k{bug.k}_{bug.target}_{bug.variant}_{bug.outcome.cls}"
+    (a.out / f"{name}.glsl").write_text(text_of(small), encoding="utf-8")
+    final = difftest.judge(small, bug.target, bug.variant, size)
+    (a.out / f"{name}.txt").write_text(
+        f"seed {a.seed} program {bug.k}: {bug.target} / {bug.variant}: {bug.outcome.cls}\n"
+        f"original: {bug.outcome.reason}\nreduced: {final.cls if final else '-'}: "
+        f"{final.reason if final else ''}\n", encoding="utf-8")
+    print(f"  reduced to {a.out / (name + '.glsl')}", flush=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
