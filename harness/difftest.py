@@ -190,19 +190,17 @@ def run_program(run: Run, seed: int, k: int, targets, variants, size, folder: Pa
         run.frontend.append((k, e.headline()))
         return
     t2 = time.perf_counter()
-    refs = {}
-    base = canonical(plate, plate.defaults(), size)
-    if images.compare(base, canonical(plate, plate.defaults(), size, nudge=True)).failures(
-            thresholds(plate)):
-        run.unstable.append(k)
-        return
     if variants == "rotate":  # plain, and one specialised variant in turn: a third the cost
         variants = ("plain", VARIANTS[1 + k % 3])
-    for variant in variants:
-        spec = variant_of(plate, variant)
-        if spec is not None:
-            refs[variant] = canonical(plate, spec[1], size, spec[2])
+    try:
+        refs = references(plate, variants, size)
+    except FormaError as e:  # the canonical source itself would not render: ours, not a port's
+        run.frontend.append((k, "canonical render: " + e.headline()))
+        return
     costs["render"] += time.perf_counter() - t2
+    if refs is None:
+        run.unstable.append(k)
+        return
     for target in targets:
         for variant in refs:
             out = judge(plate, target, variant, size, costs, refs[variant])
@@ -210,6 +208,20 @@ def run_program(run: Run, seed: int, k: int, targets, variants, size, folder: Pa
     for stage, s in costs.items():
         run.costs[stage].append(s)
     run.costs["program"].append(sum(costs.values()))
+
+
+def references(plate: Plate, variants, size) -> dict | None:
+    """The canonical render of each variant; None if an ulp's nudge of uv changes it."""
+    base = canonical(plate, plate.defaults(), size)
+    if images.compare(base, canonical(plate, plate.defaults(), size, nudge=True)).failures(
+            thresholds(plate)):
+        return None
+    refs = {}
+    for variant in variants:
+        spec = variant_of(plate, variant)
+        if spec is not None:
+            refs[variant] = canonical(plate, spec[1], size, spec[2])
+    return refs
 
 
 def run(n: int, seed: int = 0, targets=RENDERED, variants=VARIANTS, size=(8, 8),

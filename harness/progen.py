@@ -413,6 +413,11 @@ def file_scope(g: Program) -> list[str]:
 
 def program(seed: int, k: int, number: int = 999) -> str:
     """Program k of seed `seed`: a whole plate, always the same text."""
+    return generate(seed, k, number)[0]
+
+
+def generate(seed: int, k: int, number: int = 999) -> tuple[str, set]:
+    """Program k of seed `seed`, and the names of the constructs it exercises."""
     g = Program(random.Random(f"progen:{seed}:{k}"))
     g.scopes.append([])
     g.indent = 0
@@ -437,7 +442,7 @@ def program(seed: int, k: int, number: int = 999) -> str:
     parts = ["#version 300 es", "precision highp float;", "precision highp int;",
              header(seed, k, number), "", kit_text("head").rstrip("\n"), "", *top, "",
              *funcs, "vec3 plate(vec2 uv) {", *body, "}", "", kit_text("main").rstrip("\n")]
-    return "\n".join(parts) + "\n"
+    return "\n".join(parts) + "\n", g.uses
 
 
 def _observe(self, v: Var):

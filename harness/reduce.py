@@ -37,7 +37,10 @@ class Reducer:
 
     # ---- a candidate ---------------------------------------------------------------
     def load(self, unit: A.Unit) -> Plate | None:
-        text = restamp(Writer().unit(unit))
+        try:
+            text = restamp(Writer().unit(unit))
+        except (KeyError, FormaError):  # a tree no writer prints (a case label let loose)
+            return None
         path = self.folder / "reduced.glsl"
         path.write_text(text, encoding="utf-8")
         try:
@@ -94,7 +97,7 @@ class Reducer:
                 body, stmt = slots_of(unit, plate)[i]
                 inner = getattr(stmt, pick, None) if not isinstance(stmt, A.Block) else (
                     stmt if pick == "body" else None)
-                if inner is None or isinstance(stmt, (A.While, A.DoWhile, A.For)):
+                if inner is None or isinstance(stmt, (A.While, A.DoWhile, A.For, A.Switch)):
                     continue
                 at = body.index(stmt)
                 body[at:at + 1] = inner.stmts if isinstance(inner, A.Block) else [inner]

@@ -49,7 +49,10 @@ def main(argv=None) -> int:
             key = (b.target, b.variant, b.outcome.cls, difftest.short(b.outcome.reason)[:60])
             if a.reduce and key not in seen:
                 seen.add(key)
-                write_reduced(a, b, size)
+                try:
+                    write_reduced(a, b, size)
+                except Exception as e:  # noqa: BLE001 - a failed reduction leaves the run going
+                    print(f"  reduction failed: {type(e).__name__}: {e}", flush=True)
     run = difftest.run(a.n, a.seed, targets, variants, size, a.start, progress)
     print(difftest.table(run))
     return 1 if run.bugs() else 0

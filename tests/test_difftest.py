@@ -1,0 +1,88 @@
+"""The program generator (harness/progen.py), the differential runner
+(harness/difftest.py) and the reducer (harness/reduce.py). scripts/difftest.py runs
+thousands; these are a few, fast."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from harness import difftest, reduce
+from harness.progen import generate, program
+from transpile import glslang
+from transpile.backends import td
+from transpile.plate import load_plate
+
+SEED = 5
+
+
+def test_a_seed_and_index_are_always_the_same_program():
+    texts = [program(SEED, k) for k in range(4)]
+    assert texts == [program(SEED, k) for k in range(4)]
+    assert len(set(texts)) == 4  # and programs of one seed differ
+
+
+@pytest.mark.parametrize("k", range(12))
+def test_every_generated_program_is_valid_glsl_and_passes_our_front_end(tmp_path, k):
+    text = program(SEED, k)
+    path = tmp_path / f"gen_{k}.glsl"
+    path.write_text(text, encoding="utf-8")
+    glslang.check_es(text, str(path))
+    plate = load_plate(path)
+    assert plate.function("plate") is not None
+
+
+def test_the_generator_covers_the_language():
+    seen = set()
+    for k in range(40):
+        seen |= generate(SEED, k)[1]
+    wanted = {"for", "while", "do-while", "switch", "fall-through", "break", "continue",
+              "?:", "struct", "local array", "const array", "call", "aliased args",
+              "++/-- in expr", "compound assignment", "shift", "bitop", "int/", "int%",
+              "mat*vec", "swizzle", "call in loop condition", "&&", "||", "dynamic index",
+              "sin", "floor", "fract", "int(float)", "floatBitsToUint", "early return"}
+    assert wanted <= seen, sorted(wanted - seen)
+
+
+def test_a_switched_off_feature_is_one_literal_changed_on_the_tree(tmp_path):
+    k = next(k for k in range(60) if "const bool F_" in program(SEED, k))
+    plate = difftest.load_text(program(SEED, k), "gen", tmp_path)
+    off = difftest.source_without(plate, frozenset(f.key for f in plate.features))
+    assert "= true;" not in off.split("// @kit end")[1].split("vec3 plate")[0]
+    assert off.count("= false;") >= len(plate.features)
+
+
+def miscompile_plus(monkeypatch):
+    """TD's writer prints one `+` of each sum as `-`: a silent miscompile to find."""
+    real = td.TDWriter.expr_Binary
+
+    def wrong(self, e):
+        text = real(self, e)
+        return text.replace(" + ", " - ", 1) if e.op == "+" else text
+    monkeypatch.setattr(td.TDWriter, "expr_Binary", wrong)
+
+
+def test_the_runner_and_reducer_catch_and_shrink_an_injected_miscompile(monkeypatch, tmp_path):
+    miscompile_plus(monkeypatch)
+    plates = (difftest.load_text(program(SEED, k), f"gen_{k}", tmp_path) for k in range(8))
+    plate = next(p for p in plates if difftest.judge(p, "td", "plain").cls == "differs")
+
+    def fails(p):
+        return difftest.judge(p, "td", "plain").cls == "differs"
+    small = reduce.Reducer(fails, budget=250).reduce(plate)
+    assert fails(small)
+    body = reduce.text_of(small).split("vec3 plate(vec2 uv) {")[1].split("\n}")[0]
+    assert len([line for line in body.splitlines() if line.strip()]) <= 4, body
+    assert reduce.size(small) < reduce.size(plate) / 4
+    monkeypatch.undo()
+    assert difftest.judge(small, "td", "plain").cls == "ok"  # the back end's, not the plate's
+
+
+def test_a_short_differential_run_finds_no_bug():
+    """Every port of a few dozen programs is right or refused by name."""
+    runs = [difftest.run(16, SEED, targets=("td",), variants="rotate"),
+            difftest.run(2, SEED, start=16, targets=("blink", "wgsl"), variants="rotate")]
+    bugs = [b for r in runs for b in r.bugs()]
+    assert sum(r.programs for r in runs) == 18
+    assert not bugs, "\n".join(f"seed {SEED} program {b.k}: {b.target}/{b.variant} "
+                               f"{b.outcome.cls}: {b.outcome.reason[:200]}" for b in bugs)
