@@ -201,9 +201,15 @@ class Gen:
             bumped = set(self.bumped)
             e = self.try_expr(ty, d, pure)
             if e is not None and (not pure or not e.writes):
+                self.note_globals(e.writes)
                 return e
             self.bumped = bumped  # a discarded attempt's ++ is not in the program
         return self.literal(ty)
+
+    def note_globals(self, names):
+        """A function being made writes the globals its expressions write."""
+        if self.in_fn is not None:
+            self.fn_writes |= {v.name for v in self.vars() if v.glob and v.name in names}
 
     def try_expr(self, ty: str, d: int, pure: bool):
         if ty in MATS:
@@ -715,8 +721,8 @@ class Gen:
         ins = [a for a, (q, _, _) in zip(args, fn.params) if q == "in"]
         if clash(ins) or any(a.writes & set(outs) for a in ins):
             return None
-        if fn.writes & frozenset().union(*(a.reads for a in ins)):
-            return None
+        if fn.writes & (frozenset().union(*(a.reads for a in ins)) | set(outs)):
+            return None  # copy-out and the callee's own write of one global: no order
         self.uses.add("call")
         mag, frac = (INT_READ, 0) if KIND.get(ty, ("", 0))[0] == "i" else (FLOAT_MAG, FRAC)
         return E(f"{fn.name}({', '.join(a.t for a in args)})", ty, mag, frac, True,

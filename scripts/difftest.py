@@ -33,7 +33,7 @@ def main(argv=None) -> int:
                          "and one specialised variant in turn")
     ap.add_argument("--out", type=Path, default=Path("difftest-found"))
     ap.add_argument("--reduce", action="store_true")
-    ap.add_argument("--budget", type=int, default=300, help="tries per reduction")
+    ap.add_argument("--budget", type=int, default=150, help="tries per reduction")
     a = ap.parse_args(argv)
     size = (a.size, a.size)
     targets = a.targets.split(",")
@@ -64,9 +64,10 @@ def write_reduced(a, bug, size):
     plate = difftest.load_text(program(a.seed, bug.k), f"gen_{a.seed}_{bug.k}",
                                Path(tempfile.mkdtemp()))
 
-    def fails(p):
+    def fails(p):  # the same class; for a failed validation or a crash, the same message
         out = difftest.judge(p, bug.target, bug.variant, size)
-        return out is not None and out.cls == bug.outcome.cls
+        return out is not None and out.cls == bug.outcome.cls and (
+            out.cls == "differs" or difftest.short(out.reason) == difftest.short(bug.outcome.reason))
     small = Reducer(fails, a.budget).reduce(plate)
     a.out.mkdir(parents=True, exist_ok=True)
     name = f"s{a.seed}_k{bug.k}_{bug.target}_{bug.variant}_{bug.outcome.cls}"
