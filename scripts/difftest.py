@@ -46,6 +46,9 @@ def main(argv=None) -> int:
         print(f"#{k} {time.time() - start:.0f}s " + (" ".join(
             f"{b.target}/{b.variant}:{b.outcome.cls}" for b in bugs) or "ok"), flush=True)
         for b in bugs:
+            print(f"    {b.target}/{b.variant} {b.outcome.cls}: {difftest.short(b.outcome.reason)}",
+                  flush=True)
+        for b in bugs:
             key = (b.target, b.variant, b.outcome.cls, difftest.short(b.outcome.reason)[:60])
             if a.reduce and key not in seen:
                 seen.add(key)
