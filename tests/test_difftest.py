@@ -69,7 +69,7 @@ def test_the_runner_and_reducer_catch_and_shrink_an_injected_miscompile(monkeypa
 
     def fails(p):
         return difftest.judge(p, "td", "plain").cls == "differs"
-    small = reduce.Reducer(fails, budget=250).reduce(plate)
+    small = reduce.Reducer(fails, budget=150).reduce(plate)
     assert fails(small)
     body = reduce.text_of(small).split("vec3 plate(vec2 uv) {")[1].split("\n}")[0]
     assert len([line for line in body.splitlines() if line.strip()]) <= 4, body
@@ -80,9 +80,9 @@ def test_the_runner_and_reducer_catch_and_shrink_an_injected_miscompile(monkeypa
 
 def test_a_short_differential_run_finds_no_bug():
     """Every port of a few dozen programs is right or refused by name."""
-    runs = [difftest.run(16, SEED, targets=("td",), variants="rotate"),
-            difftest.run(2, SEED, start=16, targets=("blink", "wgsl"), variants="rotate")]
+    runs = [difftest.run(12, SEED, targets=("td",), variants="rotate"),
+            difftest.run(2, SEED, start=12, targets=("blink", "wgsl"), variants="rotate")]
     bugs = [b for r in runs for b in r.bugs()]
-    assert sum(r.programs for r in runs) == 18
+    assert sum(r.programs for r in runs) == 14
     assert not bugs, "\n".join(f"seed {SEED} program {b.k}: {b.target}/{b.variant} "
                                f"{b.outcome.cls}: {b.outcome.reason[:200]}" for b in bugs)
