@@ -110,22 +110,19 @@ class Reducer:
         return plate
 
     def drop_decls(self, plate: Plate) -> Plate:
-        i = 0
-        while i < len(plate.unit.decls):
+        """Last first: a declaration's users come after it (a struct in the next one)."""
+        i = len(plate.unit.decls) - 1
+        while i >= 0:
             d = plate.unit.decls[i]
+            i -= 1
             if plate.is_kit(d) or (isinstance(d, A.FunctionDef) and d.name in ("plate", "main")):
-                i += 1
                 continue
             unit = copy.deepcopy(plate.unit)
-            keep_comments = unit.decls[i].comments
-            del unit.decls[i]
-            if i < len(unit.decls) and keep_comments:  # the header stays with the file
-                unit.decls[i].comments = keep_comments + unit.decls[i].comments
-            got = self.keep(unit)
-            if got is not None:
-                plate = got
-            else:
-                i += 1
+            keep_comments = unit.decls[i + 1].comments
+            del unit.decls[i + 1]
+            if i + 1 < len(unit.decls) and keep_comments:  # the header stays with the file
+                unit.decls[i + 1].comments = keep_comments + unit.decls[i + 1].comments
+            plate = self.keep(unit) or plate
         return plate
 
     def simplify_exprs(self, plate: Plate) -> Plate:

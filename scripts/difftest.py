@@ -49,7 +49,9 @@ def main(argv=None) -> int:
             print(f"    {b.target}/{b.variant} {b.outcome.cls}: {difftest.short(b.outcome.reason)}",
                   flush=True)
         for b in bugs:
-            key = (b.target, b.variant, b.outcome.cls, difftest.short(b.outcome.reason)[:60])
+            # one reduction per message (a miscompile's numbers differ each time: per variant)
+            key = (b.target, b.outcome.cls, b.variant if b.outcome.cls == "differs"
+                   else difftest.short(b.outcome.reason)[:60])
             if a.reduce and key not in seen:
                 seen.add(key)
                 try:
