@@ -39,7 +39,7 @@ def main(argv=None) -> int:
     targets = a.targets.split(",")
     variants = a.variants if a.variants == "rotate" else a.variants.split(",")
     start = time.time()
-    seen: set = set()
+    seen = already_reduced(a.out) if a.reduce else set()
 
     def progress(k, run):
         bugs = [b for b in run.bugs() if b.k == k]
@@ -50,8 +50,7 @@ def main(argv=None) -> int:
                   flush=True)
         for b in bugs:
             # one reduction per message (a miscompile's numbers differ each time: per variant)
-            key = (b.target, b.outcome.cls, b.variant if b.outcome.cls == "differs"
-                   else difftest.short(b.outcome.reason)[:60])
+            key = bug_key(b.target, b.variant, b.outcome.cls, b.outcome.reason)
             if a.reduce and key not in seen:
                 seen.add(key)
                 try:
@@ -61,6 +60,21 @@ def main(argv=None) -> int:
     run = difftest.run(a.n, a.seed, targets, variants, size, a.start, progress)
     print(difftest.table(run))
     return 1 if run.bugs() else 0
+
+
+def bug_key(target, variant, cls, reason) -> tuple:
+    return (target, cls, variant if cls == "differs" else difftest.short(reason)[:60])
+
+
+def already_reduced(out: Path) -> set:
+    """The bugs an earlier run reduced into `out` (its .txt notes): not again."""
+    seen = set()
+    for note in sorted(out.glob("*.txt")) if out.is_dir() else []:
+        lines = note.read_text(encoding="utf-8").splitlines()
+        what, _, cls = lines[0].partition(": ")[2].rpartition(": ")
+        target, _, variant = what.partition(" / ")
+        seen.add(bug_key(target, variant, cls, lines[1].partition("original: ")[2]))
+    return seen
 
 
 def write_reduced(a, bug, size):
