@@ -502,6 +502,12 @@ class Gen:
         self.uses.add(fn + "(int)")
         if fn in ("abs", "sign"):
             return E(f"{fn}({a.t})", ty, a.mag, 0, True, a.reads, a.writes)
+        if self.chance(0.15) and KIND[ty][1] == 1:  # an exact float's bits, shifted down
+            f = self.expr("float", d, pure)
+            if f.exact:
+                self.uses.add("floatBitsToInt")
+                return E(f"(floatBitsToInt(abs({f.t})) >> 20)", ty, 2048.0, 0, True, f.reads,
+                         f.writes)
         if fn == "clamp":
             return E(f"clamp({a.t}, -20, 300)" if KIND[ty][1] == 1 else
                      f"clamp({a.t}, {ty}(-20), {ty}(300))", ty, 300.0, 0, True, a.reads, a.writes)
@@ -623,7 +629,7 @@ class Gen:
         a, b = self.sub2(VEC[(k, n)], d, pure)
         fn = self.rnd.choice(["lessThan", "greaterThan"] if k == "f" else
                              ["lessThan", "greaterThan", "equal", "notEqual",
-                              "lessThanEqual"])
+                              "lessThanEqual", "greaterThanEqual"])
         self.uses.add(fn)
         if k == "f":
             if not (a.exact and b.exact):
@@ -681,7 +687,10 @@ class Gen:
             f"atan({x})", f"atan({x}, abs({x}) + 0.5)", f"tanh(clamp({x}, -3.0, 3.0))",
             f"sinh(clamp({x}, -2.0, 2.0))", f"cosh(clamp({x}, -2.0, 2.0))",
             f"smoothstep(-1.0, 2.0, {x})", f"radians({x})", f"degrees({x}) * 0.01",
-            f"mix({x}, {x} * 0.5, 0.3)"])
+            f"mix({x}, {x} * 0.5, 0.3)", f"asinh({x})", f"acosh(abs({x}) + 1.0)",
+            f"atanh(clamp({x}, -0.5, 0.5))",
+            f"intBitsToFloat((floatBitsToInt(abs({x})) & 8388607) | 1065353216)",
+            f"uintBitsToFloat((floatBitsToUint(abs({x})) >> 4u) | 1065353216u)"])
         self.uses.add(fn.split("(")[0])
         if ty == "float" and self.chance(0.3):
             v = self.expr("vec3", max(d - 1, 0), True)
