@@ -48,8 +48,9 @@ def test_a_switched_off_feature_is_one_literal_changed_on_the_tree(tmp_path):
     k = next(k for k in range(60) if "const bool F_" in program(SEED, k))
     plate = difftest.load_text(program(SEED, k), "gen", tmp_path)
     off = difftest.source_without(plate, frozenset(f.key for f in plate.features))
-    assert "= true;" not in off.split("// @kit end")[1].split("vec3 plate")[0]
-    assert off.count("= false;") >= len(plate.features)
+    for f in plate.features:
+        assert f"const bool {f.name} = false;" in off and f"const bool {f.name} = true;" not in off
+    assert off.count("true") == plate.source.count("true") - len(plate.features)
 
 
 def miscompile_plus(monkeypatch):
