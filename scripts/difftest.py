@@ -42,6 +42,9 @@ def main(argv=None) -> int:
     seen = already_reduced(a.out) if a.reduce else set()
 
     def progress(k, run):
+        if run.programs % 10 == 0:  # the table so far, for a run stopped before its end
+            a.out.mkdir(parents=True, exist_ok=True)
+            (a.out / f"table_seed{a.seed}.txt").write_text(difftest.table(run) + "\n")
         bugs = [b for b in run.bugs() if b.k == k]
         print(f"#{k} {time.time() - start:.0f}s " + (" ".join(
             f"{b.target}/{b.variant}:{b.outcome.cls}" for b in bugs) or "ok"), flush=True)
