@@ -96,7 +96,9 @@ def variant_of(plate: Plate, variant: str):
     if variant == "live":
         if not names:
             return None
-        live = frozenset(names[:1])
+        # a float param where there is one: TD's live int uniform is a known harness bug
+        floats = [p.name for p in plate.params if p.type.name == "float"]
+        live = frozenset((floats or names)[:1])
         values = dict(plate.defaults(), **{n: moved[n] for n in live})
         return Options(live=live), values, frozenset()
     if variant == "off":
@@ -176,10 +178,11 @@ def load_text(text: str, name: str, folder: Path) -> Plate:
     return load_plate(path)
 
 
-def run_program(run: Run, seed: int, k: int, targets, variants, size, folder: Path):
+def run_program(run: Run, seed: int, k: int, targets, variants, size, folder: Path,
+                avoid=frozenset()):
     costs: dict = defaultdict(float)
     t0 = time.perf_counter()
-    text = program(seed, k)
+    text = program(seed, k, avoid=avoid)
     costs["generate"] = time.perf_counter() - t0
     run.programs += 1
     try:
@@ -225,11 +228,11 @@ def references(plate: Plate, variants, size) -> dict | None:
 
 
 def run(n: int, seed: int = 0, targets=RENDERED, variants=VARIANTS, size=(8, 8),
-        start: int = 0, progress=None) -> Run:
+        start: int = 0, progress=None, avoid=frozenset()) -> Run:
     out = Run()
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(start, start + n):
-            run_program(out, seed, k, targets, variants, size, Path(tmp))
+            run_program(out, seed, k, targets, variants, size, Path(tmp), avoid)
             if progress:
                 progress(k, out)
     return out

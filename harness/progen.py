@@ -140,6 +140,8 @@ class Program(Gen):
             return self.emit(f"{text} = {self.fit(E(text, ty, 2 ** 24))};")
         op = self.rnd.choice(["+=", "-=", "*=", "&=", "|=", "^=", "<<=", ">>=", "/=", "%="])
         if op in ("<<=", ">>="):
+            if "uvec<<uvec" in self.avoid and KIND[ty][1] > 1:
+                return self.emit(f"{text} {op} ({self.expr('uint', 1).t}) & 31u;")
             return self.emit(f"{text} {op} ({e.t}) & {self.cast(ty, '31u')};")
         if op in ("/=", "%="):
             return self.emit(f"{text} {op} (({e.t}) & {self.cast(ty, '15u')}) + "
@@ -162,7 +164,8 @@ class Program(Gen):
         self.flush()
 
     def incdec(self):
-        cands = [p for p in self.paths(True) if p[1] == "int" and not p[3].glob]
+        cands = [p for p in self.paths(True) if p[1] == "int" and not p[3].glob
+                 and ("++ swizzle" not in self.avoid or "." not in p[0])]
         if not cands:
             return self.local()
         text = self.rnd.choice(cands)[0]
@@ -246,7 +249,12 @@ class Program(Gen):
         n = self.rnd.randint(1, 4)
         self.emit(f"int {k} = 0;")
         extra = ""
-        side = self.call("bool", 1, False) if self.chance(0.4) else None
+        side = None
+        for _ in range(3 if self.chance(0.7) else 0):
+            side = side or self.call("bool", 1, False)
+            made = None if side else self.call("int", 1, False)
+            side = side or (made and E(f"({made.t} > 2)", "bool", reads=made.reads,
+                                       writes=made.writes))
         if side is not None and not side.writes & {k}:
             self.note_fn_writes(side)
             extra = f" && {side.t}"
@@ -272,12 +280,17 @@ class Program(Gen):
         cases = sorted(self.rnd.sample(range(4), self.rnd.randint(1, 3)))
         labels = [f"case {c}{lab}:" for c in cases] + (["default:"] if self.chance(0.6) else [])
         for j, label in enumerate(labels):
-            self.emit(label)
+            braced = "case temps" in self.avoid
+            self.emit(label + (" {" if braced else ""))
             self.scopes.append([])
             self.indent += 1
             self.stmt(0, decl=False)
             last = j == len(labels) - 1
-            if last or self.chance(0.85):
+            if braced:
+                self.indent -= 1
+                self.emit("}")
+                self.indent += 1
+            if last or self.chance(0.85) or "fall-through" in self.avoid:
                 self.emit("break;")
             else:
                 self.uses.add("fall-through")
@@ -411,14 +424,16 @@ def file_scope(g: Program) -> list[str]:
     return lines, globs
 
 
-def program(seed: int, k: int, number: int = 999) -> str:
+def program(seed: int, k: int, number: int = 999, avoid=frozenset()) -> str:
     """Program k of seed `seed`: a whole plate, always the same text."""
-    return generate(seed, k, number)[0]
+    return generate(seed, k, number, avoid)[0]
 
 
-def generate(seed: int, k: int, number: int = 999) -> tuple[str, set]:
-    """Program k of seed `seed`, and the names of the constructs it exercises."""
-    g = Program(random.Random(f"progen:{seed}:{k}"))
+def generate(seed: int, k: int, number: int = 999, avoid=frozenset()) -> tuple[str, set]:
+    """Program k of seed `seed`, and the names of the constructs it exercises; `avoid`:
+    constructs (of progen_expr.KNOWN) it leaves out."""
+    salt = "" if not avoid else ":" + ",".join(sorted(avoid))
+    g = Program(random.Random(f"progen:{seed}:{k}{salt}"), avoid=frozenset(avoid))
     g.scopes.append([])
     g.indent = 0
     top = struct_decls(g)

@@ -98,6 +98,12 @@ def joined(parts) -> dict:
             "writes": frozenset().union(*(p.writes for p in parts))}
 
 
+# Constructs a back end has a known bug or refusal for, by name (--avoid-known skips them)
+KNOWN = frozenset({"^^", "~", "sign(int)", "ivec min/max/clamp/abs", "uvec<<uvec", "fall-through",
+                   "++ swizzle", "global out arg", "ternary side effects", "case temps",
+                   "live int"})
+
+
 @dataclass
 class Var:
     name: str
@@ -132,6 +138,8 @@ class Gen:
     uses: set = field(default_factory=set)       # what the program exercises, for coverage
     bumped: set = field(default_factory=set)     # ints ++/-- pushed past INT_MAG this statement
     fn_writes: set = field(default_factory=set)  # globals the function being made writes
+    # known bug classes to steer clear of (KNOWN), so a run can find new ones
+    avoid: frozenset = frozenset()
 
     # ---- names and scopes ------------------------------------------------------------
     def fresh(self, prefix: str) -> str:
@@ -331,7 +339,7 @@ class Gen:
 
     def f_ternary(self, ty, d, pure):
         c = self.expr("bool", d, pure)
-        a, b = self.sub2(ty, d, pure)
+        a, b = self.sub2(ty, d, pure or "ternary side effects" in self.avoid)
         self.uses.add("?:")
         if clash([a, c]) or clash([b, c]):
             return None
@@ -462,7 +470,7 @@ class Gen:
 
     def i_bits(self, ty, d, pure):
         a, b = self.sub2(ty, d, pure)
-        op = self.rnd.choice(["&", "|", "^", "~", "&m"])
+        op = self.rnd.choice(["&", "|", "^", "&m"] + ([] if "~" in self.avoid else ["~"]))
         self.uses.add("bitop")
         top = 2.0 ** math.ceil(math.log2(max(a.mag, b.mag) + 2))
         if op == "~":
@@ -498,6 +506,12 @@ class Gen:
         fns = ["min", "max", "abs", "clamp", "sign"]
         if KIND[ty][1] > 1 and self.chance(0.8):
             fns = ["abs", "sign"]  # Blink refuses int vector clamp/min/max: rarely, not always
+        if "sign(int)" in self.avoid:
+            fns = [f for f in fns if f != "sign"]
+        if KIND[ty][1] > 1 and "ivec min/max/clamp/abs" in self.avoid:
+            fns = ["sign"] if "sign(int)" not in self.avoid else []
+        if not fns:
+            return None
         fn = self.rnd.choice(fns)
         self.uses.add(fn + "(int)")
         if fn in ("abs", "sign"):
@@ -547,7 +561,7 @@ class Gen:
 
     def i_incdec(self, ty, d, pure):
         cands = [p for p in self.paths(True) if p[1] == "int" and "[" not in p[0]
-                 and not p[3].glob]
+                 and not p[3].glob and ("++ swizzle" not in self.avoid or "." not in p[0])]
         if not cands:
             return None
         text, _, root, v = self.rnd.choice(cands)
@@ -569,7 +583,7 @@ class Gen:
 
     def u_bits(self, ty, d, pure):
         a, b = self.sub2(ty, d, pure)
-        op = self.rnd.choice(["&", "|", "^", "~"])
+        op = self.rnd.choice(["&", "|", "^"] + ([] if "~" in self.avoid else ["~"]))
         self.uses.add("bitop")
         if op == "~":
             return E(f"(~{a.t})", ty, 0, 0, True, a.reads, a.writes)
@@ -582,6 +596,9 @@ class Gen:
         if self.chance(0.5):  # by an int
             si = self.expr(VEC[("i", KIND[ty][1])], d, pure)
             return self.combine(f"({a.t} {op} ({si.t} & {self.cast(si.ty, '31')}))", ty, [a, si])
+        if "uvec<<uvec" in self.avoid and KIND[ty][1] > 1:  # a vector by one count
+            s = self.expr("uint", d, pure)
+            return self.combine(f"({a.t} {op} ({s.t} & 31u))", ty, [a, s])
         return self.combine(f"({a.t} {op} ({s.t} & {self.cast(ty, '31u')}))", ty, [a, s])
 
     def u_div(self, ty, d, pure):
@@ -644,7 +661,7 @@ class Gen:
 
     def b_logic(self, ty, d, pure):
         a, b = self.sub2("bool", d, pure)
-        op = self.rnd.choice(["&&", "||", "^^", "!", "=="])
+        op = self.rnd.choice(["&&", "||", "!", "=="] + ([] if "^^" in self.avoid else ["^^"]))
         self.uses.add(op)
         if op == "!":
             return E(f"(!{a.t})", ty, 0, 0, True, a.reads, a.writes)
@@ -719,7 +736,8 @@ class Gen:
                 args.append(self.expr(pty, d, True))
                 continue
             # out/inout: a place; never two aliasing, but an `in` may read the same one
-            places = [p for p in self.paths(True) if p[1] == pty and p[2] not in outs]
+            places = [p for p in self.paths(True) if p[1] == pty and p[2] not in outs
+                      and not ("global out arg" in self.avoid and p[3].glob)]
             if not places:
                 return None
             text, _, root, v = self.rnd.choice(places)

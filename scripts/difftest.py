@@ -18,6 +18,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from harness import difftest  # noqa: E402
+from harness.progen_expr import KNOWN  # noqa: E402
 from harness.reduce import Reducer, text_of  # noqa: E402
 
 
@@ -33,6 +34,8 @@ def main(argv=None) -> int:
                          "and one specialised variant in turn")
     ap.add_argument("--out", type=Path, default=Path("difftest-found"))
     ap.add_argument("--reduce", action="store_true")
+    ap.add_argument("--avoid-known", action="store_true",
+                    help="leave out the constructs of known bug classes (progen_expr.KNOWN)")
     ap.add_argument("--budget", type=int, default=150, help="tries per reduction")
     a = ap.parse_args(argv)
     size = (a.size, a.size)
@@ -60,7 +63,8 @@ def main(argv=None) -> int:
                     write_reduced(a, b, size)
                 except Exception as e:  # noqa: BLE001 - a failed reduction leaves the run going
                     print(f"  reduction failed: {type(e).__name__}: {e}", flush=True)
-    run = difftest.run(a.n, a.seed, targets, variants, size, a.start, progress)
+    a.avoid = KNOWN if a.avoid_known else frozenset()
+    run = difftest.run(a.n, a.seed, targets, variants, size, a.start, progress, a.avoid)
     print(difftest.table(run))
     return 1 if run.bugs() else 0
 
@@ -83,7 +87,7 @@ def already_reduced(out: Path) -> set:
 def write_reduced(a, bug, size):
     import tempfile
     from harness.progen import program
-    plate = difftest.load_text(program(a.seed, bug.k), f"gen_{a.seed}_{bug.k}",
+    plate = difftest.load_text(program(a.seed, bug.k, avoid=a.avoid), f"gen_{a.seed}_{bug.k}",
                                Path(tempfile.mkdtemp()))
 
     def fails(p):  # the same class; for a failed validation or a crash, the same message
@@ -92,11 +96,12 @@ def write_reduced(a, bug, size):
             out.cls == "differs" or difftest.short(out.reason) == difftest.short(bug.outcome.reason))
     small = Reducer(fails, a.budget).reduce(plate)
     a.out.mkdir(parents=True, exist_ok=True)
-    name = f"s{a.seed}_k{bug.k}_{bug.target}_{bug.variant}_{bug.outcome.cls}"
+    name = f"s{a.seed}{'a' if a.avoid else ''}_k{bug.k}_{bug.target}_{bug.variant}_{bug.outcome.cls}"
     (a.out / f"{name}.glsl").write_text(text_of(small), encoding="utf-8")
     final = difftest.judge(small, bug.target, bug.variant, size)
     (a.out / f"{name}.txt").write_text(
-        f"seed {a.seed} program {bug.k}: {bug.target} / {bug.variant}: {bug.outcome.cls}\n"
+        f"seed {a.seed} program {bug.k}{' (avoid-known)' if a.avoid else ''}: "
+        f"{bug.target} / {bug.variant}: {bug.outcome.cls}\n"
         f"original: {bug.outcome.reason}\nreduced: {final.cls if final else '-'}: "
         f"{final.reason if final else ''}\n", encoding="utf-8")
     print(f"  reduced to {a.out / (name + '.glsl')}", flush=True)
