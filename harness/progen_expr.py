@@ -101,7 +101,10 @@ def joined(parts) -> dict:
 # Constructs a back end has a known bug or refusal for, by name (--avoid-known skips them)
 KNOWN = frozenset({"^^", "~", "sign(int)", "ivec min/max/clamp/abs", "uvec<<uvec", "fall-through",
                    "++ swizzle", "global out arg", "ternary side effects", "case temps",
-                   "live int"})
+                   "live int",
+                   # refusals, not bugs, that would hide the rest of a program from a port:
+                   "uint shift overflow",   # WGSL: a constant u32 << that shifts bits out
+                   "++ in expr"})           # WGSL: ++/-- as statements only
 
 
 @dataclass
@@ -455,7 +458,7 @@ class Gen:
         ops = [self.i_add, self.i_add, self.i_mul, self.i_bits, self.i_shift, self.i_div,
                self.i_minmax, self.i_from_f, self.i_ternary_any, self.i_ctor, self.call,
                self.i_swz]
-        if not pure and n == 1:
+        if not pure and n == 1 and "++ in expr" not in self.avoid:
             ops += [self.i_incdec, self.i_incdec]
         return ops
 
@@ -591,14 +594,18 @@ class Gen:
 
     def u_shift(self, ty, d, pure):
         a, s = self.sub2(ty, d, pure)
+        if "uint shift overflow" in self.avoid:  # 16 bits shifted by at most 15: no bit lost
+            a = E(f"({a.t} & {self.cast(ty, '65535u')})", ty, 0, 0, a.exact, a.reads, a.writes)
+            s = E(f"({s.t} & {self.cast(ty, '15u')})", ty, 0, 0, s.exact, s.reads, s.writes)
         op = self.rnd.choice(["<<", ">>"])
         self.uses.add("shift")
         if self.chance(0.5):  # by an int
             si = self.expr(VEC[("i", KIND[ty][1])], d, pure)
-            return self.combine(f"({a.t} {op} ({si.t} & {self.cast(si.ty, '31')}))", ty, [a, si])
+            most = "15" if "uint shift overflow" in self.avoid else "31"
+            return self.combine(f"({a.t} {op} ({si.t} & {self.cast(si.ty, most)}))", ty, [a, si])
         if "uvec<<uvec" in self.avoid and KIND[ty][1] > 1:  # a vector by one count
             s = self.expr("uint", d, pure)
-            return self.combine(f"({a.t} {op} ({s.t} & 31u))", ty, [a, s])
+            return self.combine(f"({a.t} {op} ({s.t} & 15u))", ty, [a, s])
         return self.combine(f"({a.t} {op} ({s.t} & {self.cast(ty, '31u')}))", ty, [a, s])
 
     def u_div(self, ty, d, pure):
