@@ -22,7 +22,6 @@ import copy
 import statistics
 import tempfile
 import time
-import traceback
 from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -269,7 +268,3 @@ def short(reason: str) -> str:
     words = reason.replace("\n", " ").split()
     keep = [w for w in words if "/tmp" not in w and not w.startswith("gen_")]
     return " ".join(keep)[:140]
-
-
-def format_exc() -> str:
-    return traceback.format_exc(limit=3)

@@ -13,8 +13,7 @@ import random
 
 from transpile.plate import kit_text
 
-from .progen_expr import (FLOAT_MAG, FRAC, INT_MAG, INT_READ, KIND, MATS, VEC, E, Fn, Gen, Var,
-                          flit)
+from .progen_expr import FLOAT_MAG, FRAC, INT_MAG, INT_READ, KIND, MATS, E, Fn, Gen, Var, flit
 
 SCALARS = ["float", "vec2", "vec3", "vec4", "int", "ivec2", "ivec3", "uint", "uvec2",
            "bool", "bvec2", "bvec3"]
@@ -196,17 +195,13 @@ class Program(Gen):
     def if_stmt(self, d: int):
         c = self.expr("bool", 2)
         self.note_fn_writes(c)
-        self.emit(f"if ({c.t}) {{")
-        self.track_bumps(c)
+        self.emit(f"if ({c.t}) {{")  # a ++ in c is put back in range after the whole if
         self.block(self.rnd.randint(1, 2), d - 1)
         if self.chance(0.5):
             self.emit("} else {")
             self.block(self.rnd.randint(1, 2), d - 1)
         self.emit("}")
         self.flush()
-
-    def track_bumps(self, e: E):
-        pass  # ++ in a condition: bumped was filled by i_incdec, flushed after the statement
 
     def loop_exit(self):
         if self.loop_depth and self.chance(0.3):

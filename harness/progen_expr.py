@@ -28,12 +28,9 @@ What keeps a program's meaning one meaning on every target (the rules, by value 
 """
 from __future__ import annotations
 
-import json
 import math
 import random
 from dataclasses import dataclass, field
-
-from transpile.plate import kit_text
 
 BITS = 20          # magnitude + fraction bits an exact float may use (float32 has 24)
 FLOAT_MAG, FRAC = 16.0, 6    # what a stored float holds

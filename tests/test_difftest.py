@@ -3,8 +3,6 @@
 thousands; these are a few, fast."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from harness import difftest, reduce
