@@ -85,3 +85,23 @@ def test_a_short_differential_run_finds_no_bug():
     assert sum(r.programs for r in runs) == 14
     assert not bugs, "\n".join(f"seed {SEED} program {b.k}: {b.target}/{b.variant} "
                                f"{b.outcome.cls}: {b.outcome.reason[:200]}" for b in bugs)
+
+
+def test_the_reducer_never_touches_what_keeps_a_program_defined(tmp_path):
+    """No loop may lose its counter step or condition, no divisor or index its guard."""
+    from transpile import ast as A
+    k = next(k for k in range(60) if "while (" in program(SEED, k) and " / ((" in program(SEED, k))
+    plate = difftest.load_text(program(SEED, k), "gen", tmp_path)
+    loops = [s for fn in reduce.own_functions(plate.unit, plate) for s in fn.walk()
+             if isinstance(s, (A.While, A.DoWhile))]
+    steps = {id(s.body.stmts[0]) for s in loops}
+    assert steps and not steps & {id(s) for _, s in reduce.slots(plate)}
+    replaceable = {id(e) for *_, e in reduce.exprs(plate.unit, plate)}
+    for n in plate.unit.walk():
+        if isinstance(n, (A.While, A.DoWhile)):
+            assert not {id(x) for x in n.cond.walk()} & replaceable
+            assert not {id(x) for x in n.body.stmts[0].walk()} & replaceable
+        if isinstance(n, A.Binary) and n.op in ("/", "%", "<<", ">>"):
+            assert not {id(x) for x in n.right.walk()} & replaceable
+        if isinstance(n, A.Index):
+            assert not {id(x) for x in n.index.walk()} & replaceable
