@@ -159,6 +159,8 @@ def judge(plate: Plate, target: str, variant: str, size=(8, 8), costs: dict | No
         return Outcome("crash", f"validate: {type(e).__name__}: {e}")
     t2 = time.perf_counter()
     costs["compile"] += t2 - t1
+    if tg.render is None:  # a file checked as text only (setup scripts, .nk): it validated
+        return Outcome("ok")
     try:
         ref = reference if reference is not None else canonical(plate, values, size, off)
         img, _ = tg.render(plate, values, size, 0.0, options=opts)
