@@ -8,7 +8,7 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import images, render
+from . import images, render, sensitivity
 from .targets import PORTS, Target
 from transpile import glslang
 from transpile.backends.common import Options
@@ -90,6 +90,7 @@ class Checker:
         self.stream = stream or sys.stdout  # looked up now: a caller may have replaced it
         self.quiet = quiet
         self.report = Report()
+        self.maps: dict = {}  # sensitivity maps of this run, by tuple
 
     def add(self, row: Row):
         self.report.rows.append(row)
@@ -145,7 +146,8 @@ class Checker:
         self.tuples(plate, f"page/{angle}", drawn, thresholds(plate, page=angle), None)
 
     def tuples(self, plate: Plate, name: str, draw, limits: dict, default_mode: str | None):
-        """Every tuple of the plate: the canonical render against `draw(values, t)`."""
+        """Every tuple of the plate: the canonical render against `draw(values, t)`, on
+        the pixels float32 holds still (harness/sensitivity.py)."""
         tuples = plate.tuples()
         for i, values in enumerate(tuples):
             t = values.pop("u_t", 0.0) if "u_t" in values else 0.0
@@ -153,17 +155,28 @@ class Checker:
                 values = self.specialised_values(plate, values, default_mode)
             canon, _ = render.render_canonical(plate, values, render.CARD, t,
                                                off=self.options.off, inputs=self.images(plate))
+            smap = self.sensitivity(plate, values, t, canon)
             other = draw(values, t)
-            agreement = images.compare(canon, other)
-            fails = agreement.failures(limits)
-            note = ""
-            if fails:
-                note = "; ".join(fails) + " — images in " + str(self.keep(plate, name, i, canon, other))
-            row = Row(plate.name, name, f"#{i + 1}/{len(tuples)}", values,
-                      agreement.as_dict(), "FAIL" if fails else "ok", note)
+            row = self.judged(plate, name, f"#{i + 1}/{len(tuples)}", values, canon, other,
+                              smap, limits)
+            if row.verdict == "FAIL":
+                row.note += " — images in " + str(self.keep(plate, name, i, canon, other, smap))
             if self.report_dir is not None:
-                row.images = self.thumbnails(plate, name, i, canon, other)
+                row.images = self.thumbnails(plate, name, i, canon, other, smap)
             self.add(row)
+
+    def sensitivity(self, plate: Plate, values: dict, t: float, canon) -> sensitivity.Map:
+        """The tuple's map, once for every target in a run (its renders are cached too)."""
+        key = (str(plate.path), plate.source, repr(sorted(values.items())), t,
+               repr(sorted(self.options.off)), repr(sorted(self.inputs)))
+        if key not in self.maps:
+            self.maps[key] = sensitivity.sensitivity(plate, values, render.CARD, t,
+                                                     self.options.off, self.images(plate), canon)
+        return self.maps[key]
+
+    def judged(self, plate: Plate, name: str, where: str, values: dict, canon, other,
+               smap: sensitivity.Map, limits: dict) -> Row:
+        return judge(plate.name, name, where, values, canon, other, smap, limits)
 
     def images(self, plate: Plate) -> list:
         """The images on the plate's inputs: --input where given, else each DEFAULT."""
@@ -179,17 +192,18 @@ class Checker:
         return {n: (self.options.bake.get(n, plate.param(n).default) if modes[n] == "baked" else v)
                 for n, v in values.items()}
 
-    def thumbnails(self, plate, name: str, i: int, canon, port) -> dict:
-        """The row's three PNGs in the report's folder; their paths relative to it."""
+    def thumbnails(self, plate, name: str, i: int, canon, port, smap) -> dict:
+        """The row's four PNGs in the report's folder; their paths relative to it."""
         rel = Path(plate.name) / _folder_name(name) / f"tuple-{i + 1}"
         out = {}
         for what, img in (("canonical", canon), ("port", port),
-                          ("diff", images.diff_image(canon, port))):
+                          ("diff", images.diff_image(canon, port)),
+                          ("map", sensitivity.map_image(canon, smap))):
             images.write_image(img, self.report_dir / rel / f"{what}.png")
             out[what] = (rel / f"{what}.png").as_posix()
         return out
 
-    def keep(self, plate, name: str, i, canon, port) -> Path:
+    def keep(self, plate, name: str, i, canon, port, smap=None) -> Path:
         """A failing render leaves canonical, port and diff images for a person to look at."""
         d = self.out_dir / plate.name / _folder_name(name) / f"tuple-{i + 1}"
         images.write_image(canon, d / "canonical.exr")
@@ -197,7 +211,39 @@ class Checker:
         images.write_image(port, d / "port.exr")
         images.write_image(port, d / "port.png")
         images.write_image(images.diff_image(canon, port), d / "diff.png")
+        if smap is not None:
+            images.write_image(sensitivity.map_image(canon, smap), d / "map.png")
         return d
+
+
+def judge(plate: str, name: str, where: str, values: dict, canon, other,
+          smap: sensitivity.Map, limits: dict) -> Row:
+    """The verdict on the stable pixels; the unstable share, and whether the port's
+    differences lie there, beside it."""
+    agreement = images.compare(canon, other, where=smap.stable)
+    fails = agreement.failures(limits)
+    if smap.share > sensitivity.MOST_UNSTABLE:
+        fails.append(f"float32 cannot hold {smap.share:.3g} % of the pixels still: too few "
+                     "stable ones to judge a port by")
+    metrics = dict(agreement.as_dict(), unstable=smap.share)
+    share = f"{smap.share:.2g} % of pixels unstable in float32"
+    if fails:
+        note = "; ".join(fails) + (f" on the stable pixels ({share})" if smap.share else "")
+    elif not smap.share:
+        note = ""
+    else:
+        note = share + _where_differences(images.differing(canon, other), smap.unstable)
+    return Row(plate, name, where, values, metrics, "FAIL" if fails else "ok", note)
+
+
+def _where_differences(differ, unstable) -> str:
+    """Where a passing port's differing pixels (any channel over 1 level) lie."""
+    there, elsewhere = int((differ & unstable).sum()), int((differ & ~unstable).sum())
+    if not there:
+        return ""
+    if not elsewhere:
+        return ", all differences there"
+    return f", {100.0 * there / (there + elsewhere):.0f} % of the differing pixels there"
 
 
 def _folder_name(target: str) -> str:

@@ -37,7 +37,8 @@ class Agreement:
         return asdict(self)
 
 
-def _rgb8(img: np.ndarray) -> np.ndarray:
+def rgb8(img: np.ndarray) -> np.ndarray:
+    """RGB in levels of 255, clamped, NaN as 0 and Inf as its end."""
     rgb = np.nan_to_num(img[..., :3].astype(np.float64), nan=0.0, posinf=1.0, neginf=0.0)
     return np.clip(rgb, 0.0, 1.0) * 255.0
 
@@ -49,16 +50,31 @@ def buf(img: np.ndarray) -> oiio.ImageBuf:
     return b
 
 
-def compare(a: np.ndarray, b: np.ndarray) -> Agreement:
-    bad = int(np.count_nonzero(~np.isfinite(a[..., :3])) + np.count_nonzero(~np.isfinite(b[..., :3])))
-    x, y = _rgb8(a), _rgb8(b)
-    d = np.abs(x - y)
+def compare(a: np.ndarray, b: np.ndarray, where: np.ndarray | None = None) -> Agreement:
+    """The metrics over every pixel, or over the pixels `where` is True (the stable ones
+    of a sensitivity map, harness/sensitivity.py); OpenImageIO's cross-check is always
+    over the whole image."""
+    x, y = rgb8(a), rgb8(b)
     res = oiio.ImageBufAlgo.compare(buf((x / 255.0).astype(np.float32)),
                                     buf((y / 255.0).astype(np.float32)), 1.0 / 255.0, 1.0 / 255.0)
+    if where is not None:
+        a, b, x, y = a[where], b[where], x[where], y[where]  # pixels x channels
+    else:
+        a, b, x, y = (v.reshape(-1, v.shape[-1]) for v in (a, b, x, y))
+    bad = int(np.count_nonzero(~np.isfinite(a[:, :3])) + np.count_nonzero(~np.isfinite(b[:, :3])))
+    d = np.abs(x - y)
+    if d.size == 0:  # no stable pixel at all: nothing to tell the port by
+        return Agreement(0.0, 0.0, 0.0, 0.0, bad, float(res.meanerror * 255.0),
+                         float(res.maxerror * 255.0))
     return Agreement(
         mean=float(d.mean()), ch1=float((d > 1.0).mean() * 100.0),
-        px16=float((d.max(axis=2) > 16.0).mean() * 100.0), max=float(d.max()),
+        px16=float((d.max(axis=1) > 16.0).mean() * 100.0), max=float(d.max()),
         nonfinite=bad, oiio_mean=float(res.meanerror * 255.0), oiio_max=float(res.maxerror * 255.0))
+
+
+def differing(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Pixels where any channel differs by more than 1 level (bool, H x W)."""
+    return np.abs(rgb8(a) - rgb8(b)).max(axis=2) > 1.0
 
 
 def write_image(img: np.ndarray, path: Path) -> None:
@@ -104,7 +120,7 @@ def check_writable(path: Path) -> None:
 
 def diff_image(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """|a - b| in RGB, scaled so one level of 255 shows as 16 (a visible tint)."""
-    d = np.abs(_rgb8(a) - _rgb8(b)) * (16.0 / 255.0)
+    d = np.abs(rgb8(a) - rgb8(b)) * (16.0 / 255.0)
     out = np.ones(a.shape[:2] + (4,), dtype=np.float32)
     out[..., :3] = np.clip(d, 0.0, 1.0)
     return out

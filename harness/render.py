@@ -98,3 +98,14 @@ def render_td(port_text: str, size=CARD, t: float = 0.0, repeat: int = 1, what="
 
 def nonfinite(img: np.ndarray) -> int:
     return int(np.count_nonzero(~np.isfinite(img[..., :3])))
+
+
+def render_perturbed(plate: Plate, uniforms: dict, size=CARD, off=frozenset(),
+                     inputs: list | None = None) -> np.ndarray:
+    """The canonical render with its uniforms as given (one-ulp nudges of what
+    canonical_uniforms sets, harness/sensitivity.py): the same source text, the same
+    vertex stage, so only the inputs move. Cached like every render."""
+    source = plate.source if not off else canonical_without(plate, off)
+    return context().render(ES_VERTEX, source, size, uniforms,
+                            what=f"canonical source {plate.path.name} (perturbed)",
+                            textures=canonical_textures(plate, inputs))[0]

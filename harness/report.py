@@ -1,7 +1,8 @@
 """`forma check --report DIR`: the check as a page a person looks at.
 
-Per plate, per target, per tuple: the canonical, port and diff images side by side
-(thumbnails that open full size), the metrics and the verdict, failures first; the
+Per plate, per target, per tuple: the canonical, port and diff images and the
+sensitivity map (magenta: pixels float32 cannot hold still, harness/sensitivity.py)
+side by side (thumbnails that open full size), the metrics and the verdict, failures first; the
 bench plot of a plate where `forma bench` left one. Plain HTML and CSS, no script and
 nothing fetched, so it opens from the folder anywhere. Every string in it goes through
 transpile.encode.html_text.
@@ -34,7 +35,7 @@ figcaption { font-size: 11px; color: #666; text-align: center; }
 .plot img { max-width: 720px; border: 1px solid #ccc; }
 """
 METRICS = (("mean", "mean"), ("ch1", "ch&gt;1 %"), ("px16", "px&gt;16 %"), ("max", "max"),
-           ("nonfinite", "nan"))
+           ("nonfinite", "nan"), ("unstable", "unstable %"))
 
 
 def ordered(rows: list[Row]) -> list[Row]:
@@ -62,7 +63,7 @@ def write_index(folder: Path, rows: list[Row], lines: list[str], bench: Path | N
 def _table(rows: list[Row]) -> str:
     head = "".join(f"<th>{x}</th>" for x in ("plate", "target", "tuple", "verdict")) + \
         "".join(f'<th class="num">{label}</th>' for _, label in METRICS) + \
-        "<th>images: canonical, port, diff</th><th>values and note</th>"
+        "<th>images: canonical, port, diff, sensitivity map</th><th>values and note</th>"
     body = [f"<tr>{head}</tr>"]
     for r in rows:
         nums = "".join(f'<td class="num">{_num(r.metrics.get(k))}</td>' for k, _ in METRICS)
@@ -82,7 +83,7 @@ def _num(v) -> str:
 
 def _figures(r: Row) -> str:
     out = []
-    for what in ("canonical", "port", "diff"):
+    for what in ("canonical", "port", "diff", "map"):
         if what in r.images:
             src = h(r.images[what])
             # the page's row compares the page, not a port, with the canonical render

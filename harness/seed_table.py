@@ -114,7 +114,7 @@ def framing(t: Table, plate: Plate, card, repeat: int, progress):
 
 def changed(ref: np.ndarray, img: np.ndarray, level: float = 1.0) -> float:
     """% of pixels whose largest channel difference exceeds `level` levels of 255."""
-    d = np.abs(images._rgb8(ref) - images._rgb8(img)).max(axis=2)
+    d = np.abs(images.rgb8(ref) - images.rgb8(img)).max(axis=2)
     return float((d > level).mean() * 100.0)
 
 

@@ -46,16 +46,6 @@ precision highp float;
         "WHY": "The same boundary pixels as the mean."
       }
     }
-  },
-  "THRESHOLDS": {
-    "px>16": {
-      "VALUE": 0.15,
-      "WHY": "The boundary is chaotic: a one-ulp difference in c (TD's interpolated vUV against gl_FragCoord, a const against a uniform) sends a filament pixel's orbit elsewhere. Measured 0.063-0.082 % of pixels over 16 levels at 2 of 11 tuples, all on filaments; the channel mean, which those few pixels dominate, stays at its default for the plain ports."
-    },
-    "mean": {
-      "VALUE": 0.08,
-      "WHY": "The same filament pixels: with the view baked into the code (forma port --live p_power), 0.098 % of pixels over 16 levels lift the mean to 0.0523 at 1 of 11 tuples."
-    }
   }
 }*/
 

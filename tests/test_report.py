@@ -57,9 +57,10 @@ def test_the_report_opens_in_chromium_with_every_image_and_failures_first(tmp_pa
     seen = open_in_browser(out / "index.html", shot)
     assert seen["errors"] == []
     assert seen["first verdict"] == "FAIL"
-    # worley: td's 11 tuples; both plates: 11 tuples on each of two angles; 3 images a row
+    # worley: td's 11 tuples; both plates: 11 tuples on each of two angles; 4 images a row
+    # (canonical, port, diff, sensitivity map)
     rendered = 11 + 2 * (11 + 11)
-    assert len(seen["widths"]) == 3 * rendered + 1  # and the bench plot
+    assert len(seen["widths"]) == 4 * rendered + 1  # and the bench plot
     assert all(w > 0 for w in seen["widths"])
     assert shot.stat().st_size > 10_000
     assert (out / "bench" / "mandelbrot.png").is_file()

@@ -1,0 +1,97 @@
+"""Where float32 itself is unstable, measured: the sensitivity map of one rendered tuple.
+
+The canonical source is rendered again with its inputs nudged by one ulp, up and
+down, and a pixel is unstable where any nudged render differs from the unnudged one
+beyond the default per-pixel tolerance (a channel more than 1 level of 255 apart, or
+a value finite in one and not the other). The source text and the vertex stage stay
+as the check renders them: only the uniforms move. The pixel centre moves through
+u_res (the kit's uv is gl_FragCoord / u_res, so a one-ulp u_res nudges every uv by
+about an ulp, as TD's interpolated vUV against gl_FragCoord does).
+
+A port is then judged on the stable pixels, at the default thresholds: a hash
+fract(sin(x) * 43758.5) or a fractal's filament that float32 cannot hold still is no
+evidence either way, and a difference anywhere else fails however chaotic the rest.
+
+Nudges: each float uniform alone would be 2 renders per uniform per tuple (some 30),
+far past the check's cost; a chaotic pixel moves under almost any nudge, so the map
+nudges the pixel centre alone (u_res up, down) and every other float uniform together
+(up, down): 4 renders a tuple, each cached like every render (harness/cache.py).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import render
+from .images import rgb8
+
+TOLERANCE = 1.0  # levels of 255: the default ch>1 threshold's per-channel tolerance
+# past this share of unstable pixels (%) a render says too little about a port: FAIL
+MOST_UNSTABLE = 50.0
+
+
+@dataclass
+class Map:
+    unstable: np.ndarray   # bool, H x W: True where float32 cannot hold the pixel still
+
+    @property
+    def share(self) -> float:
+        """% of pixels unstable."""
+        return float(self.unstable.mean() * 100.0)
+
+    @property
+    def stable(self) -> np.ndarray:
+        return ~self.unstable
+
+
+def nudge(value, direction: float):
+    """One float32 ulp towards `direction` (+inf or -inf), per component."""
+    v = np.nextafter(np.asarray(value, dtype=np.float32), np.float32(direction))
+    return tuple(float(x) for x in v) if v.ndim else float(v)
+
+
+def nudged_uniforms(uniforms: dict, floats: set) -> list[tuple[str, dict]]:
+    """(what was nudged, the uniforms) for each perturbation of the map."""
+    out = []
+    others = [n for n in uniforms if n in floats and n != "u_res"]
+    for label, direction in (("up", np.inf), ("down", -np.inf)):
+        out.append((f"pixel centre {label}",
+                    dict(uniforms, u_res=nudge(uniforms["u_res"], -direction))))
+        out.append((f"every float uniform {label}",
+                    dict(uniforms, **{n: nudge(uniforms[n], direction) for n in others})))
+    return out
+
+
+def float_uniforms(plate, uniforms: dict) -> set:
+    """The uniforms a float nudge applies to: the kit's and every float param."""
+    ints = {p.name for p in plate.params if p.type.name == "int"}
+    return {n for n in uniforms if n not in ints}
+
+
+def unstable(base: np.ndarray, other: np.ndarray) -> np.ndarray:
+    """Pixels where two renders of the same source differ beyond the tolerance."""
+    d = np.abs(rgb8(base) - rgb8(other)).max(axis=2) > TOLERANCE
+    finite = np.isfinite(base[..., :3]).all(axis=2) != np.isfinite(other[..., :3]).all(axis=2)
+    return d | finite
+
+
+def sensitivity(plate, values: dict, size=render.CARD, t: float = 0.0, off=frozenset(),
+                inputs: list | None = None, base: np.ndarray | None = None) -> Map:
+    """The map of one tuple; `base` is its canonical render, where the caller has it."""
+    uniforms = render.canonical_uniforms(plate, values, size, t)
+    if base is None:
+        base = render.render_perturbed(plate, uniforms, size, off, inputs)
+    mask = np.zeros(base.shape[:2], dtype=bool)
+    for _, nudged in nudged_uniforms(uniforms, float_uniforms(plate, uniforms)):
+        mask |= unstable(base, render.render_perturbed(plate, nudged, size, off, inputs))
+    return Map(mask)
+
+
+def map_image(canon: np.ndarray, m: Map) -> np.ndarray:
+    """The map to look at: the canonical render dimmed, unstable pixels in magenta."""
+    out = np.ones(canon.shape[:2] + (4,), dtype=np.float32)
+    grey = np.clip(np.nan_to_num(canon[..., :3]), 0.0, 1.0).mean(axis=2, keepdims=True)
+    out[..., :3] = 0.15 + 0.35 * grey
+    out[m.unstable, :3] = (1.0, 0.0, 1.0)
+    return out
