@@ -253,6 +253,25 @@ def check_lines(angles: list[str]) -> list[str]:
     return lines
 
 
+def check_mutants(checker, plate, chosen: list, args) -> None:
+    """--mutants N: how much of a wrong port the check catches, per target (to stderr
+    with --json, whose stdout is the rows)."""
+    from harness import mutants
+    from harness.check import thresholds
+    if checker.options.specialised:
+        raise FormaError("--mutants mutates the plain ports: leave out --live, --bake and --off")
+    out = sys.stderr if args.json else sys.stdout
+    seed = args.seed if args.seed is not None else plate.number
+    rendered = [t for t in chosen if t.render is not None]
+    tallies = mutants.run(checker, plate, rendered, args.mutants, seed, thresholds(plate))
+    print(f"mutants of {plate.name} ({args.mutants} asked, seed {seed}):", file=out)
+    for name, tally in tallies.items():
+        print("  " + tally.line(name), file=out)
+        for site in tally.survived:
+            print(f"    survived: {site}", file=out)
+    checker.mutants[plate.name] = tallies
+
+
 def cmd_check(args) -> int:
     from harness.check import HEAD, Checker, Row
     from harness.inputs import parse as parse_inputs
@@ -276,6 +295,8 @@ def cmd_check(args) -> int:
                 checker.plate(plate, chosen)
                 for angle in angles:
                     checker.page(plate, angle)
+                if args.mutants:
+                    check_mutants(checker, plate, chosen, args)
             except FormaError as e:
                 checker.add(Row(path.stem, "-", "load", {}, {}, "FAIL", e.headline()))
         if folder is not None:
@@ -544,6 +565,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--bench", default="bench-out", metavar="DIR",
                    help="--report: where forma bench left PLATE.png (default bench-out)")
     p.add_argument("--json", action="store_true", help="rows as JSON on stdout")
+    p.add_argument("--mutants", type=int, default=0, metavar="N",
+                   help="also N mutants of each plate's tree per target (an operator swapped, a "
+                        "constant nudged, a statement dropped, a swizzle permuted): the share "
+                        "the check catches")
+    p.add_argument("--seed", type=int, help="--mutants: which sites (default: the plate's number)")
     p.add_argument("--out", default="check-out", help="where failing renders leave their "
                    "images (the ports checked are --ports)")
     p.add_argument("--ports", type=Path, default=ports, metavar="DIR",

@@ -91,6 +91,7 @@ class Checker:
         self.quiet = quiet
         self.report = Report()
         self.maps: dict = {}  # sensitivity maps of this run, by tuple
+        self.mutants: dict = {}  # --mutants: plate -> {target: harness.mutants.Tally}
 
     def add(self, row: Row):
         self.report.rows.append(row)

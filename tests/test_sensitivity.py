@@ -1,0 +1,97 @@
+"""The sensitivity map (harness/sensitivity.py): a chaotic plate's right ports pass with
+no hand threshold, and a wrong one still fails, however chaotic the rest of the image.
+Every image here was really rendered."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import PLATES, PUBLIC_PLATES, ROOT, TEST_PLATES
+
+from harness import cache, images, mutants, render, sensitivity
+from harness.check import Checker, judge
+from harness.targets import TARGETS
+from transpile.plate import load_plate
+
+HASH = ROOT / "tests" / "plates" / "sine_hash.glsl"
+
+
+@pytest.fixture(scope="module")
+def hashed():
+    return load_plate(HASH)
+
+
+def tuple_of(plate, i=0):
+    values = plate.tuples()[i]
+    return values, values.pop("u_t", 0.0)
+
+
+def test_the_map_marks_the_hash_strip_and_nothing_of_the_ramp(hashed):
+    values, t = tuple_of(hashed)
+    m = sensitivity.sensitivity(hashed, values, render.CARD, t)
+    w = render.CARD[0]
+    edge = int(values["p_edge"] * w)
+    assert m.unstable[:, :edge - 1].mean() > 0.5  # the hash: float32 cannot hold it
+    assert not m.unstable[:, edge + 1:].any()     # the ramp: every pixel stable
+    assert 0 < m.share < sensitivity.MOST_UNSTABLE
+
+
+def test_the_perturbed_renders_are_cached(hashed, tmp_path, monkeypatch):
+    monkeypatch.setenv("FORMA_CACHE", str(tmp_path))
+    values, t = tuple_of(hashed, 1)
+    before = cache.COUNT["renders"]
+    first = sensitivity.sensitivity(hashed, values, render.CARD, t)
+    drawn = cache.COUNT["renders"] - before
+    assert drawn == 1 + 4  # the canonical render and its four nudges
+    again = sensitivity.sensitivity(hashed, values, render.CARD, t)
+    assert cache.COUNT["renders"] - before == drawn
+    assert np.array_equal(first.unstable, again.unstable)
+
+
+def test_right_ports_of_the_chaotic_plates_pass_with_no_hand_threshold(hashed, tmp_path):
+    """Blink's sinf is not llvmpipe's: over the whole image its port of the hash fails
+    the defaults; on the stable pixels it passes, and the row says where it differed."""
+    values, t = tuple_of(hashed)
+    canon, _ = render.render_canonical(hashed, values, render.CARD, t)
+    blink = TARGETS["blink"].render(hashed, values, render.CARD, t)[0]
+    assert images.compare(canon, blink).failures(images.THRESHOLDS)  # the old verdict
+    checker = Checker(tmp_path, ports=ROOT / "tests" / "ports", quiet=True)
+    checker.plate(hashed, list(TARGETS.values()))
+    rows = [r for r in checker.report.rows if r.tuple.startswith("#")]
+    assert rows and all(r.verdict == "ok" for r in rows), [r.note for r in rows]
+    assert any(r.target == "blink" and r.note.endswith("all differences there") for r in rows)
+    every = PLATES + TEST_PLATES + PUBLIC_PLATES + sorted((ROOT / "tests" / "imported").glob("*.glsl"))
+    assert not [p.name for p in every if "THRESHOLDS" in load_plate(p).header]
+
+
+def test_a_wrong_port_of_the_chaotic_plate_fails(hashed):
+    """One operator changed in the ramp (stable): the check sees it through the hash."""
+    ramp_line = 1 + hashed.source.splitlines().index("    float t = 0.6 * uv.x + 0.3 * uv.y;")
+    site = next(s for s in mutants.sites(hashed) if s.line == ramp_line and s.what == "+ -> -")
+    wrong = mutants.mutate(hashed, site)
+    values, t = tuple_of(hashed)
+    canon, _ = render.render_canonical(hashed, values, render.CARD, t)
+    smap = sensitivity.sensitivity(hashed, values, render.CARD, t, base=canon)
+    for name in ("td", "blink", "wgsl"):
+        port = TARGETS[name].render(wrong, values, render.CARD, t)[0]
+        row = judge(hashed.name, name, "#1", values, canon, port, smap, images.THRESHOLDS)
+        assert row.verdict == "FAIL" and "on the stable pixels" in row.note, (name, row.note)
+
+
+def test_a_difference_only_where_float32_is_unstable_passes_and_says_so():
+    canon = np.zeros((8, 8, 4), np.float32)
+    port = canon.copy()
+    port[:2, :, :3] = 1.0              # a quarter of the pixels, all unstable
+    unstable = np.zeros((8, 8), bool)
+    unstable[:2] = True
+    row = judge("p", "td", "#1", {}, canon, port, sensitivity.Map(unstable), images.THRESHOLDS)
+    assert row.verdict == "ok" and row.note == "25 % of pixels unstable in float32, all differences there"
+    port[5, 5, 0] = 0.1                # one stable pixel off by 25 levels: fails
+    row = judge("p", "td", "#1", {}, canon, port, sensitivity.Map(unstable), images.THRESHOLDS)
+    assert row.verdict == "FAIL" and row.note.startswith("mean") and "px>16" in row.note
+
+
+def test_a_render_mostly_unstable_says_nothing_and_fails():
+    canon = np.zeros((4, 4, 4), np.float32)
+    row = judge("p", "td", "#1", {}, canon, canon, sensitivity.Map(np.ones((4, 4), bool)),
+                images.THRESHOLDS)
+    assert row.verdict == "FAIL" and "too few stable ones" in row.note
