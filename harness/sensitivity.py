@@ -15,7 +15,7 @@ evidence either way, and a difference anywhere else fails however chaotic the re
 Nudges: each float uniform alone would be 2 renders per uniform per tuple (some 30),
 far past the check's cost; a chaotic pixel moves under almost any nudge, so the map
 nudges the pixel centre alone (u_res up, down) and every other float uniform together
-(up, down): 4 renders a tuple, each cached like every render (harness/cache.py).
+(up, down; a whole number away from zero only, see nudge): 4 renders a tuple, each cached like every render (harness/cache.py).
 """
 from __future__ import annotations
 
@@ -45,9 +45,17 @@ class Map:
         return ~self.unstable
 
 
-def nudge(value, direction: float):
-    """One float32 ulp towards `direction` (+inf or -inf), per component."""
-    v = np.nextafter(np.asarray(value, dtype=np.float32), np.float32(direction))
+def nudge(value, direction: float, whole_away: bool = False):
+    """One float32 ulp towards `direction` (+inf or -inf), per component; with
+    `whole_away`, a whole number only away from zero: every path is given it exactly
+    (a TD const, a knob, a uniform), and a seed or a count a shader truncates sits at
+    its knife edge there, which no port meets (gabor's p_seed 7 less an ulp is seed 6,
+    another image: 98.5 % of the pixels)."""
+    v = np.asarray(value, dtype=np.float32)
+    to = np.full(v.shape, direction, dtype=np.float32)
+    if whole_away:
+        to = np.where(v == np.round(v), np.where(v < 0, -np.inf, np.inf), to).astype(np.float32)
+    v = np.nextafter(v, to)
     return tuple(float(x) for x in v) if v.ndim else float(v)
 
 
@@ -59,7 +67,7 @@ def nudged_uniforms(uniforms: dict, floats: set) -> list[tuple[str, dict]]:
         out.append((f"pixel centre {label}",
                     dict(uniforms, u_res=nudge(uniforms["u_res"], -direction))))
         out.append((f"every float uniform {label}",
-                    dict(uniforms, **{n: nudge(uniforms[n], direction) for n in others})))
+                    dict(uniforms, **{n: nudge(uniforms[n], direction, True) for n in others})))
     return out
 
 
