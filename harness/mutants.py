@@ -208,12 +208,14 @@ def judge(checker, plate: Plate, target, site: Site, tuples: list, refs: list,
         return "validation"
     same = True
     for (values, t), (canon, smap) in zip(tuples, refs):
+        if smap.share > sensitivity.MOST_UNSTABLE:
+            continue  # a tuple that judges no port judges no mutant either
         try:
             img = _draw(checker, target, mutant, values, t)
         except FormaError:
             return "validation"
         agreement = images.compare(canon, img, where=smap.stable)
-        if agreement.failures(limits) or smap.share > sensitivity.MOST_UNSTABLE:
+        if agreement.failures(limits):
             return "caught"
         if same:
             port = _draw(checker, target, plate, values, t)
