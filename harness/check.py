@@ -156,8 +156,12 @@ class Checker:
                 values = self.specialised_values(plate, values, default_mode)
             canon, _ = render.render_canonical(plate, values, render.CARD, t,
                                                off=self.options.off, inputs=self.images(plate))
-            smap = self.sensitivity(plate, values, t, canon)
             other = draw(values, t)
+            # where no pixel differs beyond the tolerance the map cannot move the verdict:
+            # it is measured for the report only (a cold check's cost, README)
+            smap = (self.sensitivity(plate, values, t, canon)
+                    if self.report_dir is not None or sensitivity.unstable(canon, other).any()
+                    else None)
             row = self.judged(plate, name, f"#{i + 1}/{len(tuples)}", values, canon, other,
                               smap, limits)
             if row.verdict == "FAIL":
@@ -176,7 +180,7 @@ class Checker:
         return self.maps[key]
 
     def judged(self, plate: Plate, name: str, where: str, values: dict, canon, other,
-               smap: sensitivity.Map, limits: dict) -> Row:
+               smap: sensitivity.Map | None, limits: dict) -> Row:
         return judge(plate.name, name, where, values, canon, other, smap, limits)
 
     def images(self, plate: Plate) -> list:
@@ -218,9 +222,15 @@ class Checker:
 
 
 def judge(plate: str, name: str, where: str, values: dict, canon, other,
-          smap: sensitivity.Map, limits: dict) -> Row:
+          smap: sensitivity.Map | None, limits: dict) -> Row:
     """The verdict on the stable pixels; the unstable share, and whether the port's
-    differences lie there, beside it."""
+    differences lie there, beside it. No map (None): the port differs nowhere, and the
+    verdict is the whole image's."""
+    if smap is None:
+        agreement = images.compare(canon, other)
+        fails = agreement.failures(limits)
+        return Row(plate, name, where, values, dict(agreement.as_dict(), unstable=None),
+                   "FAIL" if fails else "ok", "; ".join(fails))
     agreement = images.compare(canon, other, where=smap.stable)
     fails = agreement.failures(limits)
     if smap.share > sensitivity.MOST_UNSTABLE:

@@ -15,7 +15,10 @@ evidence either way, and a difference anywhere else fails however chaotic the re
 Nudges: each float uniform alone would be 2 renders per uniform per tuple (some 30),
 far past the check's cost; a chaotic pixel moves under almost any nudge, so the map
 nudges the pixel centre alone (u_res up, down) and every other float uniform together
-(up, down; a whole number away from zero only, see nudge): 4 renders a tuple, each cached like every render (harness/cache.py).
+(up, down; a whole number away from zero only, see nudge): 4 renders a tuple, each
+cached like every render (harness/cache.py). The check measures a tuple's map only
+where some port differs from the canonical render beyond the tolerance (elsewhere it
+could not move a verdict), and for every row of --report.
 """
 from __future__ import annotations
 
