@@ -13,10 +13,10 @@ fract(sin(x) * 43758.5) or a fractal's filament that float32 cannot hold still i
 evidence either way, and a difference anywhere else fails however chaotic the rest.
 
 Nudges: each float uniform alone would be 2 renders per uniform per tuple (some 30),
-far past the check's cost; a chaotic pixel moves under almost any nudge, so the map
-nudges the pixel centre alone (u_res up, down) and every other float uniform together
-(up, down; a whole number away from zero only, see nudge): 4 renders a tuple, each
-cached like every render (harness/cache.py). The check measures a tuple's map only
+far past the check's cost (+30 % at most on a cold check); a chaotic pixel moves
+under almost any nudge, so the map nudges the pixel centre (u_res) and every other
+float uniform together, once up and once down (a whole number away from zero only,
+see nudge): 2 renders a tuple, each cached like every render (harness/cache.py). The check measures a tuple's map only
 where some port differs from the canonical render beyond the tolerance (elsewhere it
 could not move a verdict), and for every row of --report.
 """
@@ -67,10 +67,9 @@ def nudged_uniforms(uniforms: dict, floats: set) -> list[tuple[str, dict]]:
     out = []
     others = [n for n in uniforms if n in floats and n != "u_res"]
     for label, direction in (("up", np.inf), ("down", -np.inf)):
-        out.append((f"pixel centre {label}",
-                    dict(uniforms, u_res=nudge(uniforms["u_res"], -direction))))
-        out.append((f"every float uniform {label}",
-                    dict(uniforms, **{n: nudge(uniforms[n], direction, True) for n in others})))
+        out.append((f"pixel centre and every float uniform {label}",
+                    dict(uniforms, u_res=nudge(uniforms["u_res"], -direction),
+                         **{n: nudge(uniforms[n], direction, True) for n in others})))
     return out
 
 

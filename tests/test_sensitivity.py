@@ -41,7 +41,7 @@ def test_the_perturbed_renders_are_cached(hashed, tmp_path, monkeypatch):
     before = cache.COUNT["renders"]
     first = sensitivity.sensitivity(hashed, values, render.CARD, t)
     drawn = cache.COUNT["renders"] - before
-    assert drawn == 1 + 4  # the canonical render and its four nudges
+    assert drawn == 1 + 2  # the canonical render and its two nudges
     again = sensitivity.sensitivity(hashed, values, render.CARD, t)
     assert cache.COUNT["renders"] - before == drawn
     assert np.array_equal(first.unstable, again.unstable)
