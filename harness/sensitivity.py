@@ -32,6 +32,7 @@ from .images import rgb8
 TOLERANCE = 1.0  # levels of 255: the default ch>1 threshold's per-channel tolerance
 # past this share of unstable pixels (%) a render says too little about a port: FAIL
 MOST_UNSTABLE = 50.0
+NUDGES = (("up", np.inf), ("down", -np.inf))  # a render each, per tuple
 
 
 @dataclass
@@ -66,7 +67,7 @@ def nudged_uniforms(uniforms: dict, floats: set) -> list[tuple[str, dict]]:
     """(what was nudged, the uniforms) for each perturbation of the map."""
     out = []
     others = [n for n in uniforms if n in floats and n != "u_res"]
-    for label, direction in (("up", np.inf), ("down", -np.inf)):
+    for label, direction in NUDGES:
         out.append((f"pixel centre and every float uniform {label}",
                     dict(uniforms, u_res=nudge(uniforms["u_res"], -direction),
                          **{n: nudge(uniforms[n], direction, True) for n in others})))

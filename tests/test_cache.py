@@ -5,7 +5,7 @@ from __future__ import annotations
 from conftest import ROOT
 
 from harness.check import Checker
-from harness import cache
+from harness import cache, sensitivity
 from harness.targets import TARGETS
 from transpile.backends.common import Options
 from transpile.plate import load_plate
@@ -17,7 +17,12 @@ def check(plates, ports, tmp_path):
     for p in plates:
         checker.plate(p, list(TARGETS.values()))
     assert checker.report.ok
-    return {k: cache.COUNT[k] - before[k] for k in before}
+    out = {k: cache.COUNT[k] - before[k] for k in before}
+    # a tuple's sensitivity map, where some port differs: a render per nudge
+    out["maps"] = len(checker.maps) * len(sensitivity.NUDGES)
+    out["maps of the last"] = sum(k[0] == str(plates[-1].path) for k in checker.maps) * \
+        len(sensitivity.NUDGES)
+    return out
 
 
 def write_ports(plate, ports):
@@ -40,16 +45,21 @@ def test_warm_check_renders_nothing_and_a_change_renders_what_it_affects(tmp_pat
     n = len(a.tuples())
     cold = check([a, b], ports, tmp_path)
     paths = sum(1 for t in TARGETS.values() if t.render is not None) + 1  # and canonical
-    assert cold == {"renders": 2 * paths * n, "compiles": 2}  # 2 kernels
-    assert check([a, b], ports, tmp_path) == {"renders": 0, "compiles": 0}
+    assert cold["renders"] == 2 * paths * n + cold["maps"] and cold["compiles"] == 2  # 2 kernels
+    assert cold["maps"] <= 2 * n * len(sensitivity.NUDGES)
+    warm = check([a, b], ports, tmp_path)
+    assert (warm["renders"], warm["compiles"]) == (0, 0)
     # change b's plate: b renders again on every path, a renders nothing
     b_path.write_text(b_path.read_text(encoding="utf-8").replace("0.3)", "0.35)"), encoding="utf-8")
     b = load_plate(b_path)
     write_ports(b, ports)
-    assert check([a, b], ports, tmp_path) == {"renders": paths * n, "compiles": 1}
+    changed = check([a, b], ports, tmp_path)
+    # a's maps are as before, and cached
+    assert (changed["renders"], changed["compiles"]) == (paths * n + changed["maps of the last"], 1)
     # a change to the harness invalidates every render
     monkeypatch.setattr(cache, "harness_version", lambda: "another harness")
-    assert check([a, b], ports, tmp_path)["renders"] == 2 * paths * n
+    again = check([a, b], ports, tmp_path)
+    assert again["renders"] == 2 * paths * n + again["maps"]
 
 
 def test_a_transpiler_change_that_keeps_the_text_renders_nothing(tmp_path, monkeypatch):
