@@ -125,8 +125,13 @@ def test_the_image_warp_plate_reads_a_file_given_with_input(tmp_path, capsys):
 
 @pytest.mark.parametrize("decls, body, message", [
     ("", "sampler2D s = i_a; return vec3(0.0);", "a sampler2D is an image input"),
-    ("vec4 get(sampler2D s) { return texture(s, vec2(0.5)); }", "return get(i_a).rgb;",
-     "a sampler2D parameter is not carried"),
+    ("vec4 get(inout sampler2D s) { return texture(s, vec2(0.5)); }", "return get(i_a).rgb;",
+     "a sampler2D parameter cannot be inout"),
+    ("void get(out sampler2D s) { }", "return vec3(0.0);", "a sampler2D parameter cannot be out"),
+    ("vec4 get(sampler2D s[2]) { return texture(s[0], vec2(0.5)); }", "return vec3(0.0);",
+     "an array of sampler2D parameters is not carried"),
+    ("vec4 get(sampler2D s) { return texture(s, vec2(0.5)); }",
+     "return get(uv.x < 0.5 ? i_a : i_a).rgb;", "a sampler2D argument must name an image"),
     ('uniform sampler2D i_b;', "return texture(i_b, uv).rgb;", "image 'i_b' has no metadata"),
 ])
 def test_what_an_image_input_cannot_be_is_one_located_line(tmp_path, decls, body, message):
@@ -188,3 +193,39 @@ def test_a_missing_port_is_said_missing_with_the_command_that_makes_it(tmp_path)
     note = checker.report.rows[0].note
     assert note == (f"{tmp_path / 'none' / 'image_warp.td.glsl'} is missing (run 'forma port "
                     f"{plate.path} --out {tmp_path / 'none'}')")
+
+
+SAMPLERS = ROOT / "tests" / "plates" / "image_samplers.glsl"
+
+
+def test_a_sampler_parameter_becomes_one_function_per_image_on_every_path():
+    """image_samplers' helpers take a sampler2D, called with both inputs and through
+    another helper: each port reads each image where the canonical source does. The
+    inputs swapped draw another picture, so no copy reads the other's image."""
+    plate = load_plate(SAMPLERS)
+    a, b = inputs.noise((24, 20)), inputs.ramp((24, 20))
+    for given in ({0: a, 1: b}, {0: b, 1: a}):
+        got = every_path(plate, (24, 20), given)
+        for t in PATHS:
+            assert np.abs(got[t] - got["canonical"]).max() < 1e-5, t
+    assert np.abs(got["canonical"] - every_path(plate, (24, 20), {0: a, 1: b})["canonical"]).max() > 0.1
+    text = (ROOT / "tests" / "ports" / "image_samplers.td.glsl").read_text(encoding="utf-8")
+    assert "vec4 taps_i_src(vec2 p)" in text and "vec4 taps_i_over(vec2 p)" in text
+    assert "soft_i_src(st, 0.2)" in text and "return mix(taps_i_src(p), px, k);" in text
+    assert "sampler2D t" not in text and text.count("the image t is a parameter") == 2
+
+
+TAP = """vec4 tap(sampler2D t, vec2 uv) { return texture(t, uv); }
+void mainImage(out vec4 o, in vec2 f) { o = tap(iChannel0, f / iResolution.xy); }
+"""
+
+
+def test_the_shadertoy_sampler_parameter_reproducer_imports_and_draws_its_channel(tmp_path, capsys):
+    src, out = tmp_path / "tap.glsl", tmp_path / "tap_plate.glsl"
+    src.write_text(TAP, encoding="utf-8")
+    assert main(["import", "shadertoy", str(src), "-o", str(out)]) == 0, capsys.readouterr().err
+    plate = load_plate(out)
+    img = inputs.noise((32, 24))
+    got = every_path(plate, (32, 24), {0: img})
+    for name, pic in got.items():  # fragCoord / iResolution at each pixel centre: the image
+        assert np.abs(pic[..., :3] - img[..., :3]).max() < 1e-5, name

@@ -152,10 +152,9 @@ class Checker:
         ptypes, pquals = [], []
         for p in fn.params:
             ptypes.append(self.resolve_type(p.type, p.array))
-            if ptypes[-1].name == "sampler2D":
-                raise _err(p, "a sampler2D parameter is not carried: read the image where its "
-                           "uniform is declared, and pass coordinates or colours")
             pquals.append(next((q for q in ("out", "inout") if q in p.quals), "in"))
+            if ptypes[-1].name == "sampler2D":
+                sampler_param(p, ptypes[-1], pquals[-1])
         info = self.find_overload(fn, ret, ptypes, pquals)
         info.defs.append(fn)
         fn.info = info
@@ -404,6 +403,8 @@ class Checker:
                 for a, q in zip(e.args, info.param_quals):
                     if q != "in":
                         self.require_lvalue(a, f"an {q} argument")
+                    if a.ty.name == "sampler2D":
+                        sampler_argument(a)
                 e.fn = info
                 return info.ret
         raise _err(e, f"no overload of '{e.name}' takes {_fmt(args)}")
@@ -446,6 +447,29 @@ class Checker:
         if isinstance(e, A.Index):
             return self.require_lvalue(e.base, what)
         raise _err(e, f"this expression cannot be the target of {what}")
+
+
+def sampler_param(p: A.Param, t: Type, qual: str):
+    """A sampler2D parameter is carried as GLSL ES 3.00 has it, an `in` one (§6.1.1: an
+    opaque type is no out or inout); each function taking one is specialised per image
+    it is passed (passes/samplers.py), which an array of samplers could not be."""
+    if qual != "in":
+        raise _err(p, f"a sampler2D parameter cannot be {qual} (GLSL ES 3.00 passes an "
+                   "opaque type in only)")
+    if t.array is not None:
+        raise _err(p, "an array of sampler2D parameters is not carried: pass each image "
+                   "as its own sampler2D parameter")
+
+
+def sampler_argument(a: A.Expr):
+    """A sampler2D argument names an image uniform or a sampler2D parameter: the value a
+    port specialises the callee on."""
+    e = a
+    while isinstance(e, A.Paren):
+        e = e.inner
+    if not (isinstance(e, A.Ident) and e.sym.kind in ("uniform", "param")):
+        raise _err(a, "a sampler2D argument must name an image uniform or a sampler2D "
+                   "parameter")
 
 
 def int_literal_value(text: str) -> int:

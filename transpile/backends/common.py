@@ -10,7 +10,7 @@ from typing import Optional
 from .. import ast as A
 from ..encode import fmt_float, fmt_num, line_comment  # noqa: F401 (back ends take them from here)
 from ..errors import FormaError, did_you_mean
-from ..passes import specialise
+from ..passes import samplers, specialise
 from ..passes.base import lowered_copy
 from ..passes.reach import Reach, reachable
 from ..plate import KIT_UNIFORMS, Plate
@@ -73,6 +73,8 @@ def prepare(plate: Plate, options: Options, default_mode: str) -> Prepared:
     baked.update({keys[k].name: False for k in options.off})
     # only a specialised port changes the tree; the plain one prints the plate's own
     decls = specialise.run(lowered_copy(plate.unit.decls), baked) if baked else plate.unit.decls
+    if samplers.needed(decls):  # every target: a Blink kernel has no sampler values
+        decls = samplers.run(decls if baked else lowered_copy(decls))
     reach = reachable(A.Unit(decls))
     features = [f for f in plate.features if f.key not in options.off and reach.has_symbol(f.name)]
     return Prepared(decls, reach, modes, baked, features, sorted(options.off), list(plate.images))
