@@ -138,8 +138,7 @@ def render_page(plate, values: dict, size=None, t: float = 0.0, repeat: int = 1,
     the same file, the same values, another renderer."""
     from . import render
     size = size or render.CARD
-    source = plate.source if not off else render.canonical_without(plate, off)
-    return page(angle).render(source, size, render.canonical_uniforms(plate, values, size, t),
+    return page(angle).render(render.canonical_source(plate, off), size, render.canonical_uniforms(plate, values, size, t),
                               what=f"canonical source {plate.path.name}", repeat=repeat,
                               textures=render.canonical_textures(plate, inputs))
 

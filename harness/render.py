@@ -45,11 +45,12 @@ def canonical_uniforms(plate: Plate, values: dict, size: tuple[int, int], t: flo
 
 def render_canonical(plate: Plate, values: dict, size=CARD, t: float = 0.0, repeat: int = 1,
                      off=frozenset(), inputs: list | None = None):
-    """The canonical file unmodified, as #version 300 es; with features `off`, the
-    plate printed with those switched off (the reference for a port made without them).
-    `inputs`: an image per image input (default: each one's DEFAULT, harness/inputs.py)."""
-    source = plate.source if not off else canonical_without(plate, off)
-    return context().render(ES_VERTEX, source, size, canonical_uniforms(plate, values, size, t),
+    """The canonical file as #version 300 es (canonical_source); with features `off`,
+    the plate printed with those switched off (the reference for a port made without
+    them). `inputs`: an image per image input (default: each one's DEFAULT,
+    harness/inputs.py)."""
+    return context().render(ES_VERTEX, canonical_source(plate, off), size,
+                            canonical_uniforms(plate, values, size, t),
                             what=f"canonical source {plate.path.name}", repeat=repeat,
                             textures=canonical_textures(plate, inputs))
 
@@ -61,10 +62,50 @@ def canonical_textures(plate: Plate, inputs: list | None) -> list:
     return [(im.name, img, im.wrap) for im, img in zip(plate.images, images)]
 
 
+LOWER = ("mediump", "lowp")
+
+
+def canonical_source(plate: Plate, off=frozenset()) -> str:
+    """The source every reference render compiles (moderngl's and the page's): the
+    canonical file unmodified, unless features are `off` (canonical_without) or it asks
+    for mediump or lowp anywhere: the page's users' desktop GPUs run those as highp,
+    and so does every port, where llvmpipe (moderngl, ANGLE over Mesa) runs mediump in
+    half floats; so those are printed as highp (README, "mediump is highp")."""
+    if not off and not asks_lower_precision(plate):
+        return plate.source
+    return canonical_without(plate, off)
+
+
+def asks_lower_precision(plate: Plate) -> bool:
+    from transpile import ast as A
+    for n in plate.unit.walk():
+        if isinstance(n, (A.Precision, A.Field)) and n.precision in LOWER:
+            return True
+        if any(q in LOWER for q in [*(getattr(n, "quals", None) or []),
+                                    *(getattr(n, "ret_quals", None) or [])]):
+            return True
+    return False
+
+
+def as_highp(decls: list) -> None:
+    """Every precision statement and qualifier of mediump or lowp becomes highp, on the
+    tree (a sampler's lowp default is refused at load: plate.check_sampler_precision)."""
+    from transpile import ast as A
+    for d in decls:
+        for n in d.walk():
+            if isinstance(n, (A.Precision, A.Field)) and n.precision in LOWER:
+                n.precision = "highp"
+            for attr in ("quals", "ret_quals"):
+                qs = getattr(n, attr, None)
+                if isinstance(qs, list):
+                    setattr(n, attr, ["highp" if q in LOWER else q for q in qs])
+
+
 def canonical_without(plate: Plate, off) -> str:
     """The canonical source with each feature in `off` switched off by its own
     declaration: its `const bool` initialiser becomes `false` and nothing else changes
-    (no folding: the specialiser a port goes through is what this checks)."""
+    (no folding: the specialiser a port goes through is what this checks); mediump and
+    lowp as highp (canonical_source)."""
     from transpile import ast as A
     from transpile.passes.base import lowered_copy
     from transpile.types import BOOL
@@ -76,6 +117,7 @@ def canonical_without(plate: Plate, off) -> str:
             for x in d.declarators:
                 if x.name in names:
                     x.init = A.Literal("bool", "false", ty=BOOL, const=True, pos=x.init.pos)
+    as_highp(decls)
     return Writer().unit(A.Unit(decls, end_comments=plate.unit.end_comments))
 
 

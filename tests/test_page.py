@@ -163,3 +163,33 @@ def test_bench_page_prints_the_pages_cost_beside_moderngls_and_the_seeds():
         cells = row.split()
         assert float(cells[4]) == ms and len(cells) == 11  # seed, moderngl, page/gl
     assert [line.split()[0] for line in lines[-len(page.PROBES):]] == [n for n, _ in page.PROBES]
+
+
+MEDIUMP = ROOT / "tests" / "plates" / "mediump_float.glsl"
+
+
+def test_mediump_is_highp_on_every_path_as_on_the_page():
+    """`precision mediump float;`: the page's desktop GPUs and SwiftShader run it at full
+    precision, llvmpipe (moderngl, ANGLE over Mesa) in half floats. Every path draws the
+    page's picture: fract(1000 + x) keeps x's fraction (fp16 steps by 0.5 at 1000, so
+    half floats leave two values in the red)."""
+    from harness.gl import ES_VERTEX, context
+    from harness.targets import TARGETS
+    need_page()
+    plate = load_plate(MEDIUMP)
+    size = (64, 32)
+    page_img, _ = page.render_page(plate, plate.defaults(), size, angle="swiftshader")
+    got = {"canonical": render.render_canonical(plate, plate.defaults(), size)[0],
+           "page/gl": page.render_page(plate, plate.defaults(), size, angle="gl")[0]}
+    for t in ("td", "blink", "wgsl"):
+        got[t] = TARGETS[t].render(plate, plate.defaults(), size)[0]
+    u = ((np.arange(size[0]) + 0.5) / size[0]).astype(np.float32)
+    assert np.abs(page_img[..., 0] - np.mod(np.float32(1000.0) + u, np.float32(1.0))).max() < 1e-6
+    for name, img in got.items():
+        assert np.abs(img[..., :3] - page_img[..., :3]).max() < 1e-6, name
+    # the file as written, on llvmpipe: mediump honoured, which is why the harness
+    # compiles it as highp (harness/render.py canonical_source)
+    as_written, _ = context().render(ES_VERTEX, plate.source, size,
+                                     render.canonical_uniforms(plate, plate.defaults(), size),
+                                     what="mediump as written")
+    assert len(np.unique(as_written[..., 0])) <= 3
