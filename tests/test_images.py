@@ -229,3 +229,22 @@ def test_the_shadertoy_sampler_parameter_reproducer_imports_and_draws_its_channe
     got = every_path(plate, (32, 24), {0: img})
     for name, pic in got.items():  # fragCoord / iResolution at each pixel centre: the image
         assert np.abs(pic[..., :3] - img[..., :3]).max() < 1e-5, name
+
+
+def test_a_sampler_helpers_prototype_and_a_name_it_would_take_are_kept_apart(tmp_path):
+    """A prototype is copied with its definition; a copy's name the plate already has
+    (get_i_a) takes a suffix, and the plate's own get_i_a is still the one it calls."""
+    decls = """
+        vec4 get(sampler2D s, vec2 p);
+        vec4 get_i_a(vec2 p) { return vec4(p, 0.0, 1.0); }
+        vec4 get(sampler2D s, vec2 p) { return texture(s, p); }
+    """
+    plate = load_plate(image_plate(tmp_path, "return (get(i_a, uv) + get_i_a(uv)).rgb;", decls))
+    for t in PATHS:
+        text = TARGETS[t].emit(plate)
+        assert "get_i_a_1(uv) + get_i_a(uv)" in text and "sampler2D s" not in text, t
+    td_text = TARGETS["td"].emit(plate)
+    assert td_text.count("vec4 get_i_a_1(vec2 p)") == 2  # the prototype and the definition
+    got = every_path(plate, (20, 16), {0: inputs.noise((20, 16))})
+    for t in PATHS:
+        assert np.abs(got[t] - got["canonical"]).max() < 1e-5, t
