@@ -109,19 +109,19 @@ local:
     template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }
 
     // four taps about p, a texel apart times the spread: the image t is a parameter
-    float4 taps_i_over(float2 p) {
-        int2 forma_t0 = forma_size_i_over();
+    float4 taps_i_src(float2 p) {
+        int2 forma_t0 = forma_size_i_src();
         float2 d = p_spread / float2(float(forma_t0.x), float(forma_t0.y));
-        return 0.25f * (forma_texture_i_over(p + float2(d.x, 0.0f)) + forma_texture_i_over(p - float2(d.x, 0.0f))
-            + forma_texture_i_over(p + float2(0.0f, d.y)) + forma_texture_i_over(p - float2(0.0f, d.y)));
+        return 0.25f * (forma_texture_i_src(p + float2(d.x, 0.0f)) + forma_texture_i_src(p - float2(d.x, 0.0f))
+            + forma_texture_i_src(p + float2(0.0f, d.y)) + forma_texture_i_src(p - float2(0.0f, d.y)));
     }
 
     // four taps about p, a texel apart times the spread: the image t is a parameter
-    float4 taps_i_src(float2 p) {
-        int2 forma_t1 = forma_size_i_src();
+    float4 taps_i_over(float2 p) {
+        int2 forma_t1 = forma_size_i_over();
         float2 d = p_spread / float2(float(forma_t1.x), float(forma_t1.y));
-        return 0.25f * (forma_texture_i_src(p + float2(d.x, 0.0f)) + forma_texture_i_src(p - float2(d.x, 0.0f))
-            + forma_texture_i_src(p + float2(0.0f, d.y)) + forma_texture_i_src(p - float2(0.0f, d.y)));
+        return 0.25f * (forma_texture_i_over(p + float2(d.x, 0.0f)) + forma_texture_i_over(p - float2(d.x, 0.0f))
+            + forma_texture_i_over(p + float2(0.0f, d.y)) + forma_texture_i_over(p - float2(0.0f, d.y)));
     }
 
     // the blur mixed with one texel fetched where it stands (a nested sampler call)

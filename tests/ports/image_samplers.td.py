@@ -30,17 +30,17 @@ PIXEL = """// FORMA — PL. 915 · SAMPLER PARAMETERS — FORMA test plate
 const float p_spread = 1.5;    // spread of the taps, in texels · live 0 .. 4
 
 // four taps about p, a texel apart times the spread: the image t is a parameter
-vec4 taps_i_over(vec2 p) {
-    vec2 d = p_spread / vec2(textureSize(i_over, 0));
-    return 0.25 * (texture(i_over, p + vec2(d.x, 0.0)) + texture(i_over, p - vec2(d.x, 0.0))
-        + texture(i_over, p + vec2(0.0, d.y)) + texture(i_over, p - vec2(0.0, d.y)));
-}
-
-// four taps about p, a texel apart times the spread: the image t is a parameter
 vec4 taps_i_src(vec2 p) {
     vec2 d = p_spread / vec2(textureSize(i_src, 0));
     return 0.25 * (texture(i_src, p + vec2(d.x, 0.0)) + texture(i_src, p - vec2(d.x, 0.0))
         + texture(i_src, p + vec2(0.0, d.y)) + texture(i_src, p - vec2(0.0, d.y)));
+}
+
+// four taps about p, a texel apart times the spread: the image t is a parameter
+vec4 taps_i_over(vec2 p) {
+    vec2 d = p_spread / vec2(textureSize(i_over, 0));
+    return 0.25 * (texture(i_over, p + vec2(d.x, 0.0)) + texture(i_over, p - vec2(d.x, 0.0))
+        + texture(i_over, p + vec2(0.0, d.y)) + texture(i_over, p - vec2(0.0, d.y)));
 }
 
 // the blur mixed with one texel fetched where it stands (a nested sampler call)

@@ -29,17 +29,17 @@ struct Params {
 @group(0) @binding(4) var i_over_sampler: sampler;  // linear, clamped to the edge, as the page samples it
 
 // four taps about p, a texel apart times the spread: the image t is a parameter
-fn taps_i_over(p: vec2<f32>) -> vec4<f32> {
-    let d: vec2<f32> = params.p_spread / vec2<f32>(vec2<i32>(textureDimensions(i_over, 0)));
-    return 0.25 * (textureSampleLevel(i_over, i_over_sampler, p + vec2<f32>(d.x, 0.0), 0.0) + textureSampleLevel(i_over, i_over_sampler, p - vec2<f32>(d.x, 0.0), 0.0)
-        + textureSampleLevel(i_over, i_over_sampler, p + vec2<f32>(0.0, d.y), 0.0) + textureSampleLevel(i_over, i_over_sampler, p - vec2<f32>(0.0, d.y), 0.0));
-}
-
-// four taps about p, a texel apart times the spread: the image t is a parameter
 fn taps_i_src(p: vec2<f32>) -> vec4<f32> {
     let d: vec2<f32> = params.p_spread / vec2<f32>(vec2<i32>(textureDimensions(i_src, 0)));
     return 0.25 * (textureSampleLevel(i_src, i_src_sampler, p + vec2<f32>(d.x, 0.0), 0.0) + textureSampleLevel(i_src, i_src_sampler, p - vec2<f32>(d.x, 0.0), 0.0)
         + textureSampleLevel(i_src, i_src_sampler, p + vec2<f32>(0.0, d.y), 0.0) + textureSampleLevel(i_src, i_src_sampler, p - vec2<f32>(0.0, d.y), 0.0));
+}
+
+// four taps about p, a texel apart times the spread: the image t is a parameter
+fn taps_i_over(p: vec2<f32>) -> vec4<f32> {
+    let d: vec2<f32> = params.p_spread / vec2<f32>(vec2<i32>(textureDimensions(i_over, 0)));
+    return 0.25 * (textureSampleLevel(i_over, i_over_sampler, p + vec2<f32>(d.x, 0.0), 0.0) + textureSampleLevel(i_over, i_over_sampler, p - vec2<f32>(d.x, 0.0), 0.0)
+        + textureSampleLevel(i_over, i_over_sampler, p + vec2<f32>(0.0, d.y), 0.0) + textureSampleLevel(i_over, i_over_sampler, p - vec2<f32>(0.0, d.y), 0.0));
 }
 
 // the blur mixed with one texel fetched where it stands (a nested sampler call)

@@ -40,15 +40,20 @@ class Samplers:
         self.decls = decls
         self.namer = Namer(decls)
         self.copies: dict = {}       # (id(info), image names) -> the copy's FunctionInfo
-        self.made: dict = {}         # id(original def) -> [its copies, in order made]
-        # what a copy shares with the plate, not copies: file-scope names and functions
-        # (a copy's parameters and locals are its own)
+        self.made: dict = {}         # id(original def) -> [(image order, its copy)]
+        # a copy stands where its original stood, the copies in the order of their
+        # images' declarations (the host's input order)
+        self.order = {x.name: i for i, x in enumerate(
+            x for d in decls if isinstance(d, A.VarDecl) for x in d.declarators)}
+        # what a copy shares with the plate, not copies: file-scope and builtin names,
+        # and functions (a copy's parameters and locals, const ones too, are its own)
+        top = {id(x.sym) for d in decls if isinstance(d, A.VarDecl) for x in d.declarators}
         self.keep = {}
         for d in decls:
             for n in d.walk():
                 for v in (getattr(n, "sym", None), getattr(n, "fn", None), getattr(n, "info", None)):
-                    if isinstance(v, FunctionInfo) or (
-                            isinstance(v, Symbol) and v.kind not in ("local", "param")):
+                    if isinstance(v, FunctionInfo) or (isinstance(v, Symbol) and (
+                            id(v) in top or v.kind == "builtin")):
                         self.keep[id(v)] = v
 
     def run(self) -> list:
@@ -59,7 +64,7 @@ class Samplers:
         out = []
         for d in self.decls:
             if isinstance(d, A.FunctionDef) and takes_sampler(d.info):
-                out.extend(self.made.get(id(d), []))
+                out.extend(c for _, c in sorted(self.made.get(id(d), []), key=lambda m: m[0]))
             else:
                 out.append(d)
         return out
@@ -100,7 +105,8 @@ class Samplers:
             if c.body is not None:
                 self.read_images(c.body, images_of)
             new.defs.append(c)
-            self.made.setdefault(id(d), []).append(c)
+            self.made.setdefault(id(d), []).append(
+                (tuple(self.order.get(s.name, -1) for s in images), c))
             made.append(c)
         return new, made
 
