@@ -131,7 +131,9 @@ def test_the_image_warp_plate_reads_a_file_given_with_input(tmp_path, capsys):
     ("vec4 get(sampler2D s[2]) { return texture(s[0], vec2(0.5)); }", "return vec3(0.0);",
      "an array of sampler2D parameters is not carried"),
     ("vec4 get(sampler2D s) { return texture(s, vec2(0.5)); }",
-     "return get(uv.x < 0.5 ? i_a : i_a).rgb;", "a sampler2D argument must name an image"),
+     "return get(uv.x < 0.5 ? i_a : i_a).rgb;", "?: cannot choose between samplers"),
+    ('uniform sampler2D i_b; // {"LABEL": "b", "DEFAULT": "ramp"}',
+     "return texture(uv.x < 0.5 ? i_a : i_b, uv).rgb;", "?: cannot choose between samplers"),
     ('uniform sampler2D i_b;', "return texture(i_b, uv).rgb;", "image 'i_b' has no metadata"),
 ])
 def test_what_an_image_input_cannot_be_is_one_located_line(tmp_path, decls, body, message):

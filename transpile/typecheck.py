@@ -338,6 +338,9 @@ class Checker:
         a, b = self.expr(e.then), self.expr(e.other)
         if a != b:
             raise _err(e, f"the two sides of ?: differ: {a} and {b}")
+        if a.name == "sampler2D":  # ES 3.00 4.1.7: an opaque type is no operand but of [] . ()
+            raise _err(e, "?: cannot choose between samplers (GLSL ES 3.00 4.1.7: a sampler is "
+                          "no operand); choose between the texture() reads instead")
         e.const = e.cond.const and e.then.const and e.other.const
         return a
 
