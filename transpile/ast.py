@@ -237,8 +237,15 @@ class Stmt(Layout, Node):
 @dataclass
 class Block(Stmt):
     stmts: list
-    inline: bool = False                 # written on one line in the source
+    inline: bool = False                 # written on one line, and printable so (one_line)
     end_comments: list = field(default_factory=list)
+
+
+def one_line(stmts: list) -> bool:
+    """Statements a block can keep on one line: simple ones without comments. The parser
+    marks a block inline only then, so what it prints on several lines reparses the same."""
+    simple = (ExprStmt, DeclStmt, Return, Break, Continue, Discard, Empty)
+    return all(isinstance(s, simple) and not s.comments and not s.trailing for s in stmts)
 
 
 @dataclass

@@ -285,7 +285,7 @@ class Parser:
         close = self.peek()
         end_comments, close.comments = close.comments, []
         self.next()
-        return A.Block(stmts, inline=open_.pos.line == close.pos.line,
+        return A.Block(stmts, inline=open_.pos.line == close.pos.line and A.one_line(stmts),
                        end_comments=end_comments, pos=open_.pos)
 
     def _statement(self) -> A.Stmt:

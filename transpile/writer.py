@@ -176,9 +176,7 @@ class Writer:
 
     # ---- statements ------------------------------------------------------------------
     def inline_ok(self, b: A.Block) -> bool:
-        simple = (A.ExprStmt, A.DeclStmt, A.Return, A.Break, A.Continue, A.Discard, A.Empty)
-        return b.inline and not b.end_comments and all(
-            isinstance(s, simple) and not s.comments and not s.trailing for s in b.stmts)
+        return b.inline and not b.end_comments and A.one_line(b.stmts)
 
     def block_after(self, head: str, b: A.Block, owner, tail: str = ""):
         """`head {` ... `}`, or all on one line where the plate wrote it so."""
