@@ -240,7 +240,7 @@ local:
         float k = 1.0f;
         float t = 0.03f;
         int n = 0;
-        do {
+        while (true) {
             float forma_sdf_scene6_d;
             int forma_sdf_scene6_id;
             sdf_scene(p + l * t, forma_sdf_scene6_d, forma_sdf_scene6_id);
@@ -248,7 +248,8 @@ local:
             k = forma_min(k, 10.0f * d / t);
             t += forma_clamp(d, 0.02f, 0.4f);
             n++;
-        } while (n < 32 && t < 8.0f && k > 0.001f);
+            if (!(n < 32 && t < 8.0f && k > 0.001f)) break;
+        }
         return forma_clamp(k, 0.0f, 1.0f);
     }
 
@@ -269,19 +270,15 @@ local:
                 forma_ret1 = true;
                 break;
             }
-            switch (id) {
-            case 1:
+            if (id == 1) {
                 forma_r1 = SDF_TINTS[0];
                 forma_ret1 = true;
                 break;
-            case 2:
+            } else if (id == 2) {
                 forma_r1 = SDF_TINTS[1];
                 forma_ret1 = true;
                 break;
-            default:
-                break;
             }
-            if (forma_ret1) break;
             forma_r1 = ramp(0.55f + 0.25f * sin(p.x * 3.0f + p.z));
             forma_ret1 = true;
             break;

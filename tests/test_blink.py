@@ -577,3 +577,51 @@ def test_a_written_file_scope_array_started_from_a_constant_array_renders_as_gl(
         img, _ = TARGETS[t].render(plate, plate.defaults())
         assert images.compare(canon, img).failures(images.THRESHOLDS) == [], t
     assert canon[..., 0].std() > 0.05  # h[1] follows uv.x: each pixel its own
+
+
+CONTROL_WORDS = {"switch", "case", "default", "do"}  # table.EVIDENCE: no public kernel has one
+
+
+@pytest.mark.parametrize("path", ALL_PLATES, ids=lambda p: p.stem)
+def test_no_kernel_uses_switch_or_do(path):
+    """switch and do-while are lowered to ifs and while loops (lowering/control.py)."""
+    from harness import kernel_check
+    words = {t.text for t in kernel_check.tokens(blink.emit(load_plate(path))) if t.kind == "ident"}
+    assert not words & CONTROL_WORDS
+
+
+def test_a_switch_that_falls_through_breaks_inside_an_if_and_continues_renders_as_gl(tmp_path):
+    """Fall-through runs the next case's statements, default between cases falls into
+    the next, a break inside an if leaves, a continue in a switch continues the loop,
+    a return inside a case returns; WGSL refuses a fall-through by name, so this is
+    tested here rather than on a plate."""
+    body = ("float pick(int m, float x) {\n    float r = 0.0;\n    switch (m) {\n"
+            "    case 0: r += 0.1;\n    case 1: r += 0.2;\n        if (x > 0.5) break;\n"
+            "        r += 0.3;\n    default: r += 0.05;\n    case 4: r *= 2.0; break;\n"
+            "    case 5: return x;\n    }\n    return r;\n}\n"
+            "vec3 plate(vec2 uv){\n    float s = 0.0;\n    int i = 0;\n"
+            "    do {\n        i++;\n        switch (i % 3) {\n        case 0: if (uv.y > 0.5) continue;\n"
+            "        case 1: s += 0.05; break;\n        default: s += 0.02;\n        }\n"
+            "        s += 0.01;\n    } while (i < 9);\n"
+            "    int m = int(uv.x * 6.0);\n"
+            "    return vec3(pick(m, uv.y) * 0.5, s, pick(5 - m, uv.x) * 0.5);\n}\n\n")
+    plate = aggregates_with(tmp_path, "fallthrough", body)
+    from harness import kernel_check
+    words = {t.text for t in kernel_check.tokens(blink.emit(plate)) if t.kind == "ident"}
+    assert not words & CONTROL_WORDS
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    for t in ("blink", "td"):
+        img, _ = TARGETS[t].render(plate, plate.defaults())
+        assert images.compare(canon, img).max == 0.0, t
+    assert len(np.unique(canon[..., 0])) > 4 and canon[..., 1].std() > 0.01
+
+
+def test_a_variable_one_case_declares_and_a_later_case_reads_is_refused_by_name(tmp_path):
+    line = "    case 1: r = t; break;"
+    body = ("vec3 plate(vec2 uv){\n    float r = 0.0;\n    switch (int(uv.x * 2.0)) {\n"
+            "    case 0: float t = uv.y; r = t; break;\n" + line + "\n    }\n"
+            "    return vec3(r);\n}\n\n")
+    plate = aggregates_with(tmp_path, "casescope", body)
+    with pytest.raises(FormaError, match="declared in one case of a switch") as e:
+        blink.emit(plate)
+    assert e.value.pos.line == plate.source.splitlines().index(line) + 1

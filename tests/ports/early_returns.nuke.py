@@ -75,18 +75,13 @@ local:
         for (int forma_once1 = 0; forma_once1 < 1; forma_once1++) {
             if (v < 0.0f) { forma_r1 = 0.1f; forma_ret1 = true; break; }
             int k = int(v * 4.0f);
-            switch (k) {
-            case 0:
+            if (k == 0) {
                 forma_r1 = 0.3f;
                 forma_ret1 = true;
                 break;
-            case 1:
+            } else if (k == 1) {
                 if (v > 0.4f) { forma_r1 = 0.45f; forma_ret1 = true; break; }
-                break;
-            default:
-                break;
             }
-            if (forma_ret1) break;
             if (v > 0.9f) {
                 forma_r1 = 0.95f;
                 forma_ret1 = true;

@@ -24,7 +24,7 @@ from ... import valid
 from ..target import Backend
 from . import table
 from .rules import RULES
-from .lowering import (aggregates, booleans, comparisons, constants, images, integers,
+from .lowering import (aggregates, booleans, comparisons, constants, control, images, integers,
                        matrices, members, order, overloads, per_pixel, scalars, single_exit,
                        uint)
 from .writer import BlinkWriter
@@ -78,6 +78,7 @@ def lower(prep: Prepared) -> tuple[list, set, list]:
     reads = images.run(decls, image_members(prep))
     decls = steps.run(decls, table.STEPLESS)
     namer = base.Namer(decls)
+    decls = control.run(decls, namer)
     for p in (split_decls, order, comparisons, booleans):
         decls = p.run(decls, namer)
     aggregates.run(decls, namer)

@@ -82,7 +82,8 @@ EVIDENCE = {
     "const": "O aovs.h: const parameters",
     "template": "P: member templates (forma_ helpers)", "class": "P: template <class T>",
     # C++'s own statements, which Blink is based on (F 16.1: "based on C++", with a Flow
-    # Control section); no public kernel seen uses them
+    # Control section); no public kernel seen uses them, so no kernel is written with
+    # them: switch is an if-chain and do-while a while (lowering/control.py)
     **{w: UNVERIFIED for w in ("switch", "case", "default", "do")},
 }
 
