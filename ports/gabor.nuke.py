@@ -11,12 +11,12 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_gabor'
-KERNEL = """// FORMA — PL. 150 · GABOR NOISE — Ares Lagae, Sylvain Lefebvre, George Drettakis & Philip Dutré, 2009
-// n(x) = Σᵢ wᵢ g(x − xᵢ), impulses xᵢ at random in each cell, weights wᵢ ∈ [−1, 1]
-// g(x) = exp(−π a² |x|²) · cos(2π F₀ (x · ω₀)), ω₀ = (cos θ, sin θ)
-// cells of the kernel's radius r = √(−ln 0.05 / π) / a; each seeded by an exact uint32 hash
-// impulses from the paper's generator xₖ₊₁ = 3039177861 · xₖ mod 2³²
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+KERNEL = """// FORMA -- PL. 150 . GABOR NOISE -- Ares Lagae, Sylvain Lefebvre, George Drettakis & Philip Dutre, 2009
+// n(x) = Sigma_i w_i g(x - x_i), impulses x_i at random in each cell, weights w_i  in  [-1, 1]
+// g(x) = exp(-pi a^2 |x|^2) . cos(2pi F_0 (x . omega_0)), omega_0 = (cos theta, sin theta)
+// cells of the kernel's radius r = sqrt(-ln 0.05 / pi) / a; each seeded by an exact uint32 hash
+// impulses from the paper's generator x_k+1 = 3039177861 . x_k mod 2^32
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -36,11 +36,11 @@ kernel Forma_gabor : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_a;        // a — bandwidth of the Gaussian, per card width · live 4 .. 20
-    float p_freq;     // F₀ — frequency of the harmonic, per card width · live 4 .. 30
-    float p_angle;    // θ — orientation of the harmonic ° · live -90 .. 90
-    float p_density;  // impulses per cell · live 2 .. 24
-    float p_seed;     // seed · live 0 .. 1000
+    float p_a;        // a -- bandwidth of the Gaussian, per card width . live 4 .. 20
+    float p_freq;     // F_0 -- frequency of the harmonic, per card width . live 4 .. 30
+    float p_angle;    // theta -- orientation of the harmonic  deg . live -90 .. 90
+    float p_density;  // impulses per cell . live 2 .. 24
+    float p_seed;     // seed . live 0 .. 1000
 
     void define() {
         defineParam(p_a, \"p_a\", 9.0f);
@@ -79,24 +79,24 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_radians(T d){ return d * 0.017453292519943295f; }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }
     int forma_f2u(float f){ return f >= 2147483648.0f ? int(f - 4294967296.0f) : int(f); }
 
-    /* The order's ramp — the same cosine formulation the JS kit uses, so a
+    /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
         float3 forma_arg1 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));

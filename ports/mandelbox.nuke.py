@@ -11,12 +11,12 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_mandelbox'
-KERNEL = """// FORMA — PL. 149 · MANDELBOX — Tom Lowe, 2010
-// v → s·fold(v) + c; box fold: each coordinate beyond ±1 is reflected back
-// sphere fold: |v| < ½ → v·4; |v| < 1 → v / |v|²; dr → |s|·dr·(fold's factor) + 1
-// d = |v| / |dr| — a Lipschitz bound, since every factor is a similarity
-// sphere trace at full steps: t → t + d(o + t·û), n̂ = ∇d / |∇d|
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+KERNEL = """// FORMA -- PL. 149 . MANDELBOX -- Tom Lowe, 2010
+// v -> s.fold(v) + c; box fold: each coordinate beyond +-1 is reflected back
+// sphere fold: |v| < 1/2 -> v.4; |v| < 1 -> v / |v|^2; dr -> |s|.dr.(fold's factor) + 1
+// d = |v| / |dr| -- a Lipschitz bound, since every factor is a similarity
+// sphere trace at full steps: t -> t + d(o + t.u), n^ = nablad / |nablad|
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -36,12 +36,12 @@ kernel Forma_mandelbox : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_scale;    // s — scale of the map · live 1.8 .. 3
-    float p_elev;     // view elevation ° · live -60 .. 60
-    float p_az;       // view azimuth ° · live -180 .. 180
-    float p_lightaz;  // key light azimuth ° · live -180 .. 180
-    float p_iter;     // iteration ceiling · live 6 .. 14
-    float p_steps;    // march step budget · live 96 .. 192
+    float p_scale;    // s -- scale of the map . live 1.8 .. 3
+    float p_elev;     // view elevation  deg . live -60 .. 60
+    float p_az;       // view azimuth  deg . live -180 .. 180
+    float p_lightaz;  // key light azimuth  deg . live -180 .. 180
+    float p_iter;     // iteration ceiling . live 6 .. 14
+    float p_steps;    // march step budget . live 96 .. 192
 
     void define() {
         defineParam(p_scale, \"p_scale\", 2.0f);
@@ -68,8 +68,8 @@ local:
         u_pal_b = float3(0.5f, 0.151f, 0.2078f);
         u_pal_c = float3(1.0f, 1.0f, 1.0f);
         u_pal_d = float3(0.0f, 0.05f, 0.1f);
-        MBOX_SHADOW = true;      // soft shadow toward the key (Hart 1996, sec. 5) · false switches it off
-        MBOX_OBSCURANCE = true;  // ambient obscurance (Zhukov et al. 1998) · false switches it off
+        MBOX_SHADOW = true;      // soft shadow toward the key (Hart 1996, sec. 5) . false switches it off
+        MBOX_OBSCURANCE = true;  // ambient obscurance (Zhukov et al. 1998) . false switches it off
     }
 
     /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
@@ -82,7 +82,7 @@ local:
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
     float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
 
-    /* The order's ramp — the same cosine formulation the JS kit uses, so a
+    /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
         float3 forma_arg0 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));

@@ -11,15 +11,15 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_mandelbrot'
-KERNEL = """// FORMA — PL. 101 · MANDELBROT — Benoit Mandelbrot, 1980 · smooth dwell after Linas Vepstas, 1997
-// zₖ₊₁ = zₖᵈ + c, z₀ = 0, c ∈ ℂ, d = 2 the Mandelbrot set, d > 2 a multibrot
-// escape |z| > 16; smooth dwell ν = k + 1 − log(log|z|) / log d
+KERNEL = """// FORMA -- PL. 101 . MANDELBROT -- Benoit Mandelbrot, 1980 . smooth dwell after Linas Vepstas, 1997
+// z_k+1 = z_k^d + c, z_0 = 0, c  in  C, d = 2 the Mandelbrot set, d > 2 a multibrot
+// escape |z| > 16; smooth dwell nu = k + 1 - log(log|z|) / log d
 // the view breathes with pingpong(u_t) and the ramp turns with cycle(u_t)
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
-// u_t is a knob too — animate it with the expression frame/24; 0 is the still frame.
+// u_t is a knob too -- animate it with the expression frame/24; 0 is the still frame.
 // Transpiled from the shader this plate runs on the page (GLSL ES 3.00): vec ->
 // float2/3/4, swizzles expanded, GLSL builtins Blink lacks written out as
 // forma_ functions, float literals suffixed, uint carried as int, structs
@@ -36,12 +36,12 @@ kernel Forma_mandelbrot : ImageComputationKernel<ePixelWise>
 
 param:
     float u_t;       // seconds; 0 is the still frame
-    float p_power;   // d — degree of the map · live 2 .. 6
-    float p_cx;      // centre, real part · live -1.5 .. 0.5
-    float p_cy;      // centre, imaginary part · live -1 .. 1
-    float p_zoom;    // zoom, in halvings of the width · live 0 .. 8
-    float p_iter;    // iteration ceiling · live 32 .. 400
-    float p_period;  // seconds a colour cycle takes · live 2 .. 30
+    float p_power;   // d -- degree of the map . live 2 .. 6
+    float p_cx;      // centre, real part . live -1.5 .. 0.5
+    float p_cy;      // centre, imaginary part . live -1 .. 1
+    float p_zoom;    // zoom, in halvings of the width . live 0 .. 8
+    float p_iter;    // iteration ceiling . live 32 .. 400
+    float p_period;  // seconds a colour cycle takes . live 2 .. 30
 
     void define() {
         defineParam(u_t, \"u_t\", 0.0f);
@@ -84,7 +84,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }
@@ -97,7 +97,7 @@ local:
     template <class T> T forma_exp2(T x){ return pow(x * 0.0f + 2.0f, x); }
     float forma_exp2(float x){ return pow(2.0f, x); }
 
-    /* The order's ramp — the same cosine formulation the JS kit uses, so a
+    /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
         float3 forma_arg0 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));

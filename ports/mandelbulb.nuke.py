@@ -11,13 +11,13 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_mandelbulb'
-KERNEL = """// FORMA — PL. 148 · MANDELBULB — Daniel White & Paul Nylander, 2007–2009 · after Rudy Rucker, 1988
-// vₖ₊₁ = vₖⁿ + c, v₀ = 0, c ∈ ℝ³
-// vⁿ = rⁿ(cos nθ·cos nφ, sin nθ·cos nφ, −sin nφ), r = |v|
-// θ = atan2(y, x), φ = atan(z / √(x²+y²)), n = 8
-// dr → n·rⁿ⁻¹·dr + 1, d = r·ln r / (2·dr) — heuristic, not a bound
-// sphere trace: t → t + 0.75·d(o + t·û), n̂ = ∇d / |∇d|
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+KERNEL = """// FORMA -- PL. 148 . MANDELBULB -- Daniel White & Paul Nylander, 2007-2009 . after Rudy Rucker, 1988
+// v_k+1 = v_k^n + c, v_0 = 0, c  in  R^3
+// v^n = r^n(cos ntheta.cos nphi, sin ntheta.cos nphi, -sin nphi), r = |v|
+// theta = atan2(y, x), phi = atan(z / sqrt(x^2+y^2)), n = 8
+// dr -> n.r^n-1.dr + 1, d = r.ln r / (2.dr) -- heuristic, not a bound
+// sphere trace: t -> t + 0.75.d(o + t.u), n^ = nablad / |nablad|
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -37,13 +37,13 @@ kernel Forma_mandelbulb : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_power;    // n — power of the triplex map · live 2 .. 12
-    float p_elev;     // view elevation ° · live -75 .. 75
-    float p_az;       // view azimuth ° · live -180 .. 180
-    float p_lightaz;  // key light azimuth ° · live -180 .. 180
-    float p_iter;     // iteration ceiling · live 4 .. 16
-    float p_steps;    // march step budget · live 48 .. 192
-    float p_relax;    // relaxation: the share of each estimate a step takes · live 0.5 .. 1
+    float p_power;    // n -- power of the triplex map . live 2 .. 12
+    float p_elev;     // view elevation  deg . live -75 .. 75
+    float p_az;       // view azimuth  deg . live -180 .. 180
+    float p_lightaz;  // key light azimuth  deg . live -180 .. 180
+    float p_iter;     // iteration ceiling . live 4 .. 16
+    float p_steps;    // march step budget . live 48 .. 192
+    float p_relax;    // relaxation: the share of each estimate a step takes . live 0.5 .. 1
 
     void define() {
         defineParam(p_power, \"p_power\", 8.0f);
@@ -78,9 +78,9 @@ local:
         // the solid fills the frame with no air, at 3.2 it sits small; 2.9 reads whole with
         // ink around it. forma bench prices it against 2.6, 3.1 and 3.4, as the seed did.
         BULB_FRAMING = 2.9f;
-        BULB_SHADOW = true;      // soft shadow toward the key (Hart 1996, sec. 5) · false switches it off
-        BULB_OBSCURANCE = true;  // ambient obscurance (Zhukov et al. 1998) · false switches it off
-        BULB_SPECULAR = true;    // halfway-vector specular (Blinn 1977) · false switches it off
+        BULB_SHADOW = true;      // soft shadow toward the key (Hart 1996, sec. 5) . false switches it off
+        BULB_OBSCURANCE = true;  // ambient obscurance (Zhukov et al. 1998) . false switches it off
+        BULB_SPECULAR = true;    // halfway-vector specular (Blinn 1977) . false switches it off
     }
 
     /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
@@ -93,7 +93,7 @@ local:
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
     float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
 
-    /* The order's ramp — the same cosine formulation the JS kit uses, so a
+    /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
         float3 forma_arg0 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));

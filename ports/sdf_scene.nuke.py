@@ -11,11 +11,11 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_sdf_scene'
-KERNEL = """// FORMA — PL. 152 · SIGNED DISTANCE SCENE — John C. Hart, 1996 · after Hart, Sandin & Kauffman, 1989
+KERNEL = """// FORMA -- PL. 152 . SIGNED DISTANCE SCENE -- John C. Hart, 1996 . after Hart, Sandin & Kauffman, 1989
 // f(x) = min over the objects of their signed distances: a floor, a rounded box, a torus, three spheres
 // each a true distance, so the union is one and the march takes full steps
-// rotations are 2 x 2 and 3 x 3 matrices, column-major: M·v and v·M = Mᵀ·v both appear
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// rotations are 2 x 2 and 3 x 3 matrices, column-major: M.v and v.M = M^T.v both appear
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -35,12 +35,12 @@ kernel Forma_sdf_scene : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_spin;     // box turn about the vertical ° · live -180 .. 180
-    float p_tilt;     // torus tilt ° · live -90 .. 90
-    float p_elev;     // view elevation ° · live 5 .. 60
-    float p_az;       // view azimuth ° · live -180 .. 180
-    float p_lightaz;  // key light azimuth ° · live -180 .. 180
-    float p_steps;    // march step budget · live 64 .. 160
+    float p_spin;     // box turn about the vertical  deg . live -180 .. 180
+    float p_tilt;     // torus tilt  deg . live -90 .. 90
+    float p_elev;     // view elevation  deg . live 5 .. 60
+    float p_az;       // view azimuth  deg . live -180 .. 180
+    float p_lightaz;  // key light azimuth  deg . live -180 .. 180
+    float p_steps;    // march step budget . live 64 .. 160
 
     void define() {
         defineParam(p_spin, \"p_spin\", 30.0f);
@@ -80,8 +80,8 @@ local:
         SDF_TINTS[1] = float3(0.25f, 0.55f, 0.85f);
         SDF_TINTS[2] = float3(0.9f, 0.75f, 0.3f);
         SDF_TINTS[3] = float3(0.5f, 0.8f, 0.45f);
-        SDF_SHADOW = true;  // soft shadow toward the key (Hart 1996, sec. 5) · false switches it off
-        SDF_FOG = true;     // distance fog · false switches it off
+        SDF_SHADOW = true;  // soft shadow toward the key (Hart 1996, sec. 5) . false switches it off
+        SDF_FOG = true;     // distance fog . false switches it off
     }
 
     /* GLSL matrices are column-major and Blink has no 2x2, so a matrix travels as its
@@ -104,13 +104,13 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */
     template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }
 
-    /* The order's ramp — the same cosine formulation the JS kit uses, so a
+    /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
         float3 forma_arg0 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));

@@ -11,11 +11,11 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_worley'
-KERNEL = """// FORMA — PL. 151 · CELLULAR NOISE — Steven Worley, 1996
+KERNEL = """// FORMA -- PL. 151 . CELLULAR NOISE -- Steven Worley, 1996
 // one feature point at random in each unit cell of the plane
-// F₁(x), F₂(x): the distances to the nearest and second-nearest feature point
-// the cells' walls are F₂ − F₁ = 0; the plate tiles with period P cells
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// F_1(x), F_2(x): the distances to the nearest and second-nearest feature point
+// the cells' walls are F_2 - F_1 = 0; the plate tiles with period P cells
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -35,11 +35,11 @@ kernel Forma_worley : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_cells;   // cells across the card · live 3 .. 18
-    float p_period;  // P — the tiling period, in cells · live 2 .. 12
-    float p_jitter;  // how far a point strays from its cell's centre · live 0 .. 1
-    float p_wall;    // wall width, in F₂ − F₁ · live 0.01 .. 0.25
-    float p_ox;      // offset of the pattern, in cells · live -10 .. 10
+    float p_cells;   // cells across the card . live 3 .. 18
+    float p_period;  // P -- the tiling period, in cells . live 2 .. 12
+    float p_jitter;  // how far a point strays from its cell's centre . live 0 .. 1
+    float p_wall;    // wall width, in F_2 - F_1 . live 0.01 .. 0.25
+    float p_ox;      // offset of the pattern, in cells . live -10 .. 10
 
     void define() {
         defineParam(p_cells, \"p_cells\", 7.5f);
@@ -78,7 +78,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }
@@ -93,18 +93,18 @@ local:
         return t * t * (3.0f - 2.0f * t);
     }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }
 
-    /* The order's ramp — the same cosine formulation the JS kit uses, so a
+    /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
         float3 forma_arg0 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));

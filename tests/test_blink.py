@@ -25,12 +25,12 @@ ALL_PLATES = PLATES + TEST_PLATES
 def test_kernel_shape(bulb):
     text = blink.emit(bulb)
     lines = text.splitlines()
-    assert lines[0].startswith("// FORMA — PL. 148 · MANDELBULB")
+    assert lines[0].startswith("// FORMA -- PL. 148 . MANDELBULB")  # in ASCII (encode.ascii_text)
     assert any("Paste into a BlinkScript node's Kernel" in l for l in lines)
     assert any("press Recompile" in l for l in lines)
     assert "kernel Forma_mandelbulb : ImageComputationKernel<ePixelWise>" in lines
     assert "    Image<eWrite> dst;" in lines
-    assert "    float p_power;    // n — power of the triplex map · live 2 .. 12" in lines
+    assert "    float p_power;    // n -- power of the triplex map . live 2 .. 12" in lines
     assert '        defineParam(p_power, "p_power", 8.0f);' in lines
     assert '        defineParam(p_lightaz, "p_lightaz", -36.0f);' in lines
     assert "        u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));" in lines
@@ -625,3 +625,33 @@ def test_a_variable_one_case_declares_and_a_later_case_reads_is_refused_by_name(
     with pytest.raises(FormaError, match="declared in one case of a switch") as e:
         blink.emit(plate)
     assert e.value.pos.line == plate.source.splitlines().index(line) + 1
+
+
+KERNELS = sorted((ROOT / "ports").glob("*.blink")) + sorted((ROOT / "tests" / "ports").glob("*.blink")) \
+    + sorted((ROOT / "tests" / "imported" / "ports").glob("*.blink"))
+
+
+@pytest.mark.parametrize("path", KERNELS, ids=lambda p: f"{p.parent.name}-{p.stem}")
+def test_every_committed_kernel_is_printable_ascii(path):
+    """A kernel is pasted into a knob and saved in a .nk: its comments are transliterated
+    (encode.ascii_text), so every line is printable ASCII."""
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        assert all(" " <= c <= "~" for c in line), f"{path.name}:{n}: {line!r}"
+
+
+def test_ascii_comments_close_nothing_and_read_as_the_plate_wrote(tmp_path):
+    """A transliteration never makes `*/` or a line-continuing backslash out of what
+    stands beside it; a plate's own block comment keeps its text in ASCII."""
+    from transpile.encode import ascii_text
+    for c in "·—°→²₁θ½ℝ©\u0302\u4e2d\u2044":
+        for text in (f"*{c}/", f"{c}/", f"*{c}"):
+            out = ascii_text(text)
+            assert out.isascii() and "*/" not in out and not out.endswith("\\"), c
+            assert not (text.startswith("*") and out[1:].startswith("/")), c
+            assert not (text.endswith("/") and out[:-1].endswith("*")), c
+    assert ascii_text("vₖ₊₁ = vₖⁿ, θ·φ — 45°") == "v_k+1 = v_k^n, theta.phi -- 45 deg"
+    body = ("/* rotation by θ — in degrees° */\nvec3 plate(vec2 uv){\n"
+            "    return vec3(uv, 0.5);  // ½ · x²\n}\n\n")
+    text = blink.emit(aggregates_with(tmp_path, "unicode", body))
+    assert text.isascii()
+    assert "/* rotation by theta -- in degrees deg */" in text and "// 1/2 . x^2" in text

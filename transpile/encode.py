@@ -51,6 +51,56 @@ def block_comment_text(text: str) -> str:
 
 # ---- numbers (every target) -----------------------------------------------------------
 
+# ---- printable ASCII (the Blink kernel) -----------------------------------------------
+
+# What a character of a comment becomes in a kernel held to printable ASCII. No output
+# starts with "/" or ends with "*" or "\\", so none can close a block comment or
+# continue a line with what stands beside it.
+_ASCII = {"\u2014": "--", "\u2013": "-", "\u2212": "-", "\u00b7": ".", "\u2022": ".",
+          "\u00b0": " deg", "\u2192": "->", "\u2190": "<-", "\u2194": "<->", "\u21d2": "=>",
+          "\u00b1": "+-", "\u00d7": "x", "\u2208": " in ", "\u221a": "sqrt", "\u2207": "nabla",
+          "\u221e": "inf", "\u2248": "~", "\u2264": "<=", "\u2265": ">=", "\u2260": "!=",
+          "\u00a9": "(c)", "\u2026": "...", "\u2018": "'", "\u2019": "'", "\u201c": '"',
+          "\u201d": '"', "\u00a0": " ", "\u2032": "'", "\u2033": "''", "\u00bd": "1/2",
+          "\u00bc": "1/4", "\u00be": "3/4"}
+
+
+def _ascii(c: str) -> str:
+    if " " <= c <= "~" or c == "\t":
+        return c
+    if c in _ASCII:
+        return _ASCII[c]
+    name = unicodedata.name(c, "")
+    folded = "".join(k if k.isascii() else _ASCII.get(k, "\x00") for k in
+                     unicodedata.normalize("NFKD", c) if not unicodedata.combining(k))
+    if name.startswith("GREEK ") and " LETTER " in name:
+        word = name.split(" LETTER ")[-1].split()[0]
+        return word.lower() if "SMALL" in name else word.title()
+    if folded and folded.isascii() and folded.isprintable():
+        if "SUPERSCRIPT" in name or name.startswith("MODIFIER LETTER"):
+            return "^" + folded
+        if "SUBSCRIPT" in name:
+            return "_" + folded
+        return folded  # an accented letter, a fraction (1/2), a double-struck R
+    if unicodedata.combining(c):  # an accent over the letter before it: n-hat is n^
+        return "^" if "CIRCUMFLEX" in name else "~" if "TILDE" in name else "'"
+    return _escape(c)
+
+
+def ascii_text(text: str) -> str:
+    """`text`, already safe for its comment, in printable ASCII: a letter without its
+    accent, a Greek letter by name, a dash or arrow as ASCII punctuation, anything else
+    as a visible escape. A BlinkScript kernel is held to it: Foundry documents no
+    source encoding, and a kernel is pasted into a knob and saved inside a .nk."""
+    out, prev = [], ""
+    for c in text:
+        a = _ascii(c)
+        mark = a[:1] if a[:1] in "^_" and len(a) > 1 and not c.isascii() else ""
+        out.append(a[1:] if mark and mark == prev else a)  # vₖ₊₁ is v_k+1, rⁿ⁻¹ r^n-1
+        prev = mark
+    return "".join(out)
+
+
 def fmt_float(v: float) -> str:
     """Shortest text that reads back as the same float, always with a point (the same
     digits in GLSL, C++, WGSL and Python)."""

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_array_calls'
-KERNEL = """// FORMA — PL. 913 · ARRAYS ACROSS CALLS — FORMA test plate
+KERNEL = """// FORMA -- PL. 913 . ARRAYS ACROSS CALLS -- FORMA test plate
 // arrays passed in, out and inout, returned, assigned whole and compared; an array constructor as an argument; arrays of matrices and structs built whole
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_array_calls : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_mix; // how far the weights turn · live 0 .. 1
+    float p_mix; // how far the weights turn . live 0 .. 1
 
     void define() {
         defineParam(p_mix, \"p_mix\", 0.35f);

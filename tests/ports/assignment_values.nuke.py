@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_assignment_values'
-KERNEL = """// FORMA — PL. 954 · ASSIGNMENTS USED AS VALUES — FORMA test plate
+KERNEL = """// FORMA -- PL. 954 . ASSIGNMENTS USED AS VALUES -- FORMA test plate
 // a = b = c, an initialiser that assigns, += and -- inside expressions, an assignment on the right of || and && and on one side of ?:, assignments in loop tests and the comma operator: in GLSL's order, short circuits kept
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_assignment_values : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // gain · live 0 .. 1
+    float p_gain; // gain . live 0 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.4f);

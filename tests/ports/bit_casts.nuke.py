@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_bit_casts'
-KERNEL = """// FORMA — PL. 931 · BIT CASTS — FORMA test plate
-// floatBitsToUint, floatBitsToInt, uintBitsToFloat, intBitsToFloat on ±0 and normal values from 2^-115 to 2^107, a hash of their bits
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+KERNEL = """// FORMA -- PL. 931 . BIT CASTS -- FORMA test plate
+// floatBitsToUint, floatBitsToInt, uintBitsToFloat, intBitsToFloat on +-0 and normal values from 2^-115 to 2^107, a hash of their bits
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -32,7 +32,7 @@ kernel Forma_bit_casts : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_scale; // exponent scale · live 0 .. 30
+    float p_scale; // exponent scale . live 0 .. 30
 
     void define() {
         defineParam(p_scale, \"p_scale\", 24.0f);
@@ -48,19 +48,19 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_exp2(T x){ return pow(x * 0.0f + 2.0f, x); }
     float forma_exp2(float x){ return pow(2.0f, x); }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }
@@ -129,7 +129,7 @@ local:
     }
 
     float3 plate(float2 uv) {
-        // values through ±0 to 2^±107, one a pixel, each made exactly (a whole power of two
+        // values through +-0 to 2^+-107, one a pixel, each made exactly (a whole power of two
         // times a pixel's row), so every path has the same floats and any difference is the
         // casts'. No a * b + c: a compiler may fuse it, rounding once where another rounds
         // twice. No subnormal: llvmpipe flushes them to zero, which GLSL ES allows.

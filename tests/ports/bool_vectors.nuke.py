@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_bool_vectors'
-KERNEL = """// FORMA — PL. 911 · BOOLEAN VECTORS — FORMA test plate
+KERNEL = """// FORMA -- PL. 911 . BOOLEAN VECTORS -- FORMA test plate
 // bvecN kept as values: lessThan stored, isnan of a vector, not, any, all, mix by a bvec, bvec parameters and returns
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_bool_vectors : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_edge; // where the halves meet · live 0.1 .. 0.9
+    float p_edge; // where the halves meet . live 0.1 .. 0.9
 
     void define() {
         defineParam(p_edge, \"p_edge\", 0.45f);
@@ -49,7 +49,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     bool forma_isnan(float x){ return x != x; }

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_call_order_globals'
-KERNEL = """// FORMA — PL. 967 · CALLS THAT ADVANCE A GLOBAL, IN GLSL'S ORDER — FORMA test plate
+KERNEL = """// FORMA -- PL. 967 . CALLS THAT ADVANCE A GLOBAL, IN GLSL'S ORDER -- FORMA test plate
 // vec2(next(), next()), via() - next() and a call's arguments, where next() advances a file-scope variable (directly or through another call): left to right, as GLSL evaluates them
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_call_order_globals : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // step of each call · live 0.05 .. 0.5
+    float p_gain; // step of each call . live 0.05 .. 0.5
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.25f);
@@ -49,7 +49,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }

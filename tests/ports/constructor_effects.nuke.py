@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_constructor_effects'
-KERNEL = """// FORMA — PL. 960 · CONSTRUCTOR ARGUMENTS THAT ARE NOT READ — FORMA test plate
+KERNEL = """// FORMA -- PL. 960 . CONSTRUCTOR ARGUMENTS THAT ARE NOT READ -- FORMA test plate
 // a column of a matrix constructor and a member of a struct constructor, read constant or at run time, whose other arguments call a function that counts: every argument still runs, in order
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_constructor_effects : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // how far each call counts · live 0.1 .. 1
+    float p_gain; // how far each call counts . live 0.1 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.5f);

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_early_returns'
-KERNEL = """// FORMA — PL. 901 · EARLY RETURNS — FORMA test plate
+KERNEL = """// FORMA -- PL. 901 . EARLY RETURNS -- FORMA test plate
 // returns inside nested loops, a switch, a chain of ifs, a void function
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_early_returns : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_scale; // scale of the grid · live 0.5 .. 2
+    float p_scale; // scale of the grid . live 0.5 .. 2
 
     void define() {
         defineParam(p_scale, \"p_scale\", 1.0f);

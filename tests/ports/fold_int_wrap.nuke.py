@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_fold_int_wrap'
-KERNEL = """// FORMA — PL. 941 · INT AND UINT ARITHMETIC AS THE GPU WRAPS IT — FORMA test plate
+KERNEL = """// FORMA -- PL. 941 . INT AND UINT ARITHMETIC AS THE GPU WRAPS IT -- FORMA test plate
 // int and uint products, sums and shifts past 32 bits, wrapping in two's complement, and an int division truncating toward zero, each tested in a condition the folder sees as constant
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,8 +33,8 @@ kernel Forma_fold_int_wrap : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    int p_k;       // multiplier · live 1 .. 3
-    float p_lift;  // lift · live 0 .. 0.2
+    int p_k;       // multiplier . live 1 .. 3
+    float p_lift;  // lift . live 0 .. 0.2
 
     void define() {
         defineParam(p_k, \"p_k\", 1);
@@ -47,12 +47,12 @@ local:
 
     void init() {
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
-        WRAP_TINT = true; // a blue tint by the uint tests · false switches it off
+        WRAP_TINT = true; // a blue tint by the uint tests . false switches it off
     }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }

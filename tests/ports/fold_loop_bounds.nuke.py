@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_fold_loop_bounds'
-KERNEL = """// FORMA — PL. 943 · LOOP BOUNDS FROM BELOW ZERO — FORMA test plate
+KERNEL = """// FORMA -- PL. 943 . LOOP BOUNDS FROM BELOW ZERO -- FORMA test plate
 // the loop idiom if (float(i) >= K) break; starting below zero, with >, and with the counter written in the body, K baked
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,8 +33,8 @@ kernel Forma_fold_loop_bounds : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_stop;  // where the loops stop · live -3 .. 6
-    float p_far;   // where the striding loop stops · live 1 .. 7
+    float p_stop;  // where the loops stop . live -3 .. 6
+    float p_far;   // where the striding loop stops . live 1 .. 7
 
     void define() {
         defineParam(p_stop, \"p_stop\", -1.5f);
@@ -47,7 +47,7 @@ local:
 
     void init() {
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
-        LOOP_SHADE = true; // a shade across x · false switches it off
+        LOOP_SHADE = true; // a shade across x . false switches it off
     }
 
     // The plate's loop idiom from below zero, with >, and with i written in the body: the

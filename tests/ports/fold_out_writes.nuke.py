@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_fold_out_writes'
-KERNEL = """// FORMA — PL. 942 · LOCALS A CALL OR A SWIZZLE WRITES — FORMA test plate
+KERNEL = """// FORMA -- PL. 942 . LOCALS A CALL OR A SWIZZLE WRITES -- FORMA test plate
 // locals written only through a user function's out parameter and a swizzle, read in conditions after
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_fold_out_writes : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_x; // x · live 0.5 .. 0.9
+    float p_x; // x . live 0.5 .. 0.9
 
     void define() {
         defineParam(p_x, \"p_x\", 0.75f);
@@ -45,13 +45,13 @@ local:
 
     void init() {
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
-        OUTS_GLOW = true; // a green glow by the fraction · false switches it off
+        OUTS_GLOW = true; // a green glow by the fraction . false switches it off
     }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }

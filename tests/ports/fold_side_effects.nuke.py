@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_fold_side_effects'
-KERNEL = """// FORMA — PL. 940 · CALLS THE FOLDER MUST KEEP — FORMA test plate
+KERNEL = """// FORMA -- PL. 940 . CALLS THE FOLDER MUST KEEP -- FORMA test plate
 // a global call counter incremented by a function left of && and || whose right side is a feature switched off, and in a ternary's condition
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_fold_side_effects : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_mix; // how much the call count shows · live 0.4 .. 1
+    float p_mix; // how much the call count shows . live 0.4 .. 1
 
     void define() {
         defineParam(p_mix, \"p_mix\", 0.8f);
@@ -46,8 +46,8 @@ local:
 
     void init() {
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
-        SFX_BAND = true;  // a red band behind the first test · false switches it off
-        SFX_RING = true;  // a green ring behind the second test · false switches it off
+        SFX_BAND = true;  // a red band behind the first test . false switches it off
+        SFX_RING = true;  // a green ring behind the second test . false switches it off
     }
     bool sfx_bump(float x, int& sfx_calls) { sfx_calls += 1; return x > 0.5f; }
 

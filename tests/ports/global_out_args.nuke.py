@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_global_out_args'
-KERNEL = """// FORMA — PL. 955 · GLOBALS AS OUT ARGUMENTS — FORMA test plate
+KERNEL = """// FORMA -- PL. 955 . GLOBALS AS OUT ARGUMENTS -- FORMA test plate
 // a file-scope variable and a component of one passed to out and inout parameters, one to a function that also reads it: copied in and back, as GLSL passes them
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_global_out_args : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // gain · live 0 .. 1
+    float p_gain; // gain . live 0 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.4f);

@@ -12,9 +12,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_image_warp'
-KERNEL = """// FORMA — PL. 930 · IMAGE WARP — FORMA test plate
+KERNEL = """// FORMA -- PL. 930 . IMAGE WARP -- FORMA test plate
 // a swirl about the centre, a fetched pixel, and a read past the edge
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -38,8 +38,8 @@ kernel Forma_image_warp : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_swirl;  // swirl, radians at the centre · live -6 .. 6
-    float p_zoom;   // zoom out past the edge · live 0.5 .. 2
+    float p_swirl;  // swirl, radians at the centre . live -6 .. 6
+    float p_zoom;   // zoom out past the edge . live 0.5 .. 2
 
     void define() {
         defineParam(p_swirl, \"p_swirl\", 2.5f);
@@ -103,7 +103,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_integer_bounds'
-KERNEL = """// FORMA — PL. 962 · MIN, MAX AND CLAMP OF INT AND UINT VECTORS — FORMA test plate
+KERNEL = """// FORMA -- PL. 962 . MIN, MAX AND CLAMP OF INT AND UINT VECTORS -- FORMA test plate
 // clamp, min and max of ivecN and uvecN, with scalar and vector bounds, uint values past 2^31 compared unsigned
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_integer_bounds : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // scale of the integer grid · live 4 .. 20
+    float p_gain; // scale of the integer grid . live 4 .. 20
 
     void define() {
         defineParam(p_gain, \"p_gain\", 10.0f);
@@ -55,15 +55,15 @@ local:
     int forma_max(int a, int b){ return max(a, b); }
     int forma_clamp(int v, int lo, int hi){ return clamp(v, lo, hi); }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
     /* unsigned a < b: flipping both sign bits turns unsigned order into signed order */
     bool forma_ult(int a, int b){ return (a ^ (-2147483647 - 1)) < (b ^ (-2147483647 - 1)); }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_macros'
-KERNEL = """// FORMA — PL. 907 · MACROS — FORMA test plate
+KERNEL = """// FORMA -- PL. 907 . MACROS -- FORMA test plate
 // #define constants and function-like macros, #if / #ifdef resolved at port time
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_macros : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_r; // ring radius · live 0.1 .. 0.45
+    float p_r; // ring radius . live 0.1 .. 0.45
 
     void define() {
         defineParam(p_r, \"p_r\", 0.3f);
@@ -63,7 +63,7 @@ local:
         TAU = 6.28318530718f; // a full turn
         RINGS = 5;
         INK = float3(0.08f, 0.09f, 0.12f);
-        HALO = true; // a soft halo round the rings · false switches it off
+        HALO = true; // a soft halo round the rings . false switches it off
     }
 
     /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
@@ -79,7 +79,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */
@@ -89,7 +89,7 @@ local:
         return t * t * (3.0f - 2.0f * t);
     }
 
-    /* The order's ramp — the same cosine formulation the JS kit uses, so a
+    /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
         float3 forma_arg0 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));

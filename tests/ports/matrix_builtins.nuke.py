@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_matrix_builtins'
-KERNEL = """// FORMA — PL. 910 · MATRIX BUILTINS — FORMA test plate
+KERNEL = """// FORMA -- PL. 910 . MATRIX BUILTINS -- FORMA test plate
 // transpose, determinant, inverse, matrixCompMult, outerProduct, m * s, on mat2 and mat3
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_matrix_builtins : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_turn; // turn ° · live -180 .. 180
+    float p_turn; // turn  deg . live -180 .. 180
 
     void define() {
         defineParam(p_turn, \"p_turn\", 30.0f);
@@ -74,7 +74,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_radians(T d){ return d * 0.017453292519943295f; }

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_matrix_shapes'
-KERNEL = """// FORMA — PL. 912 · MATRICES OF EVERY SHAPE — FORMA test plate
+KERNEL = """// FORMA -- PL. 912 . MATRICES OF EVERY SHAPE -- FORMA test plate
 // mat2x3, mat3x2 and mat4x3 built, multiplied both ways, transposed, scaled, added; outerProduct of unequal vectors; a column read and written at run time; == of matrices; a mat4's inverse and determinant, *= and += in place; negation, division and scalars component-wise; resizing constructors
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_matrix_shapes : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_turn; // turn of the affine map · live -3 .. 3
+    float p_turn; // turn of the affine map . live -3 .. 3
 
     void define() {
         defineParam(p_turn, \"p_turn\", 0.6f);
@@ -64,7 +64,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }

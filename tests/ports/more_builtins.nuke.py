@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_more_builtins'
-KERNEL = """// FORMA — PL. 908 · MORE BUILTINS — FORMA test plate
+KERNEL = """// FORMA -- PL. 908 . MORE BUILTINS -- FORMA test plate
 // sign, modf, roundEven, trunc, round, min / max / clamp of uint, whole uvec2 arithmetic
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_more_builtins : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_shift; // shift of the pattern · live -2 .. 2
+    float p_shift; // shift of the pattern . live -2 .. 2
 
     void define() {
         defineParam(p_shift, \"p_shift\", 0.37f);
@@ -49,7 +49,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_trunc(T x){ return sign(x) * floor(fabs(x)); }
@@ -61,9 +61,9 @@ local:
     template <class T> T forma_faceforward(T n, T i, T nref){ T r = n; if (!(dot(nref, i) < 0.0f)) r = -n; return r; }
     template <class T, class U, class S> T forma_refract(T i, U n, S eta){ float d = dot(n, i); float k = 1.0f - eta * eta * (1.0f - d * d); T r = i * 0.0f; if (k >= 0.0f) r = i * eta - n * (eta * d + sqrt(k)); return r; }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
@@ -77,7 +77,7 @@ local:
         return q + (forma_ult(a - q * b, b) ? 0 : 1);
     }
     int forma_umod(int a, int b){ return a - forma_udiv(a, b) * b; }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }

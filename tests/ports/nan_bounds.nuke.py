@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_nan_bounds'
-KERNEL = """// FORMA — PL. 964 · MIN, MAX AND CLAMP WITH A NAN OPERAND — FORMA test plate
+KERNEL = """// FORMA -- PL. 964 . MIN, MAX AND CLAMP WITH A NAN OPERAND -- FORMA test plate
 // a slab test whose x bounds are 0/0 on the left half: min and max return the operand that is not NaN, as IEEE minNum/maxNum; clamp of NaN is its low bound
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_nan_bounds : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // box height · live 0.2 .. 1
+    float p_gain; // box height . live 0.2 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.6f);

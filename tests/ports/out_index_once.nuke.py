@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_out_index_once'
-KERNEL = """// FORMA — PL. 951 · OUT ARGUMENTS INDEXED ONCE — FORMA test plate
+KERNEL = """// FORMA -- PL. 951 . OUT ARGUMENTS INDEXED ONCE -- FORMA test plate
 // an array element passed to inout and out parameters with an index that calls a function or steps a variable: the index evaluated once, the element copied in and back
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_out_index_once : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // gain · live 0 .. 1
+    float p_gain; // gain . live 0 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.4f);

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_packing'
-KERNEL = """// FORMA — PL. 932 · PACKING — FORMA test plate
+KERNEL = """// FORMA -- PL. 932 . PACKING -- FORMA test plate
 // packUnorm2x16, packSnorm2x16, packHalf2x16 and their unpacks, on values past their ranges
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -32,7 +32,7 @@ kernel Forma_packing : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_a; // the half floats' scale · live 0.25 .. 1
+    float p_a; // the half floats' scale . live 0.25 .. 1
 
     void define() {
         defineParam(p_a, \"p_a\", 0.5f);
@@ -45,13 +45,13 @@ local:
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
     }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }

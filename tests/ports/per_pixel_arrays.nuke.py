@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_per_pixel_arrays'
-KERNEL = """// FORMA — PL. 966 · FILE-SCOPE ARRAYS THAT FUNCTIONS WRITE — FORMA test plate
+KERNEL = """// FORMA -- PL. 966 . FILE-SCOPE ARRAYS THAT FUNCTIONS WRITE -- FORMA test plate
 // a float array, a vec2 array and a struct array at file scope, written by functions, an element passed to inout of a function that reads the array, a function returning a value whose call writes it, and one written in a loop; each pixel starts from the initialisers
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_per_pixel_arrays : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // how much each write adds · live 0 .. 1
+    float p_gain; // how much each write adds . live 0 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.3f);

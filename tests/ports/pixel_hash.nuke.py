@@ -11,10 +11,10 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_pixel_hash'
-KERNEL = """// FORMA — PL. 905 · PIXEL HASH — FORMA test plate
+KERNEL = """// FORMA -- PL. 905 . PIXEL HASH -- FORMA test plate
 // colour = hash(pixel index): any path that samples another pixel, or a pixel edge,
 // shows as a whole wrong pixel, not as a rounding error
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -34,7 +34,7 @@ kernel Forma_pixel_hash : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_salt; // salt of the hash · live 0 .. 100
+    float p_salt; // salt of the hash . live 0 .. 100
 
     void define() {
         defineParam(p_salt, \"p_salt\", 7.0f);
@@ -47,13 +47,13 @@ local:
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
     }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_prototypes'
-KERNEL = """// FORMA — PL. 906 · PROTOTYPES — FORMA test plate
+KERNEL = """// FORMA -- PL. 906 . PROTOTYPES -- FORMA test plate
 // function prototypes (forward declarations) before the functions they declare
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,8 +33,8 @@ kernel Forma_prototypes : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_k;   // ripple count · live 1 .. 12
-    int p_tone;  // tint: 0 blue-gold, 1 grey, 2 inverted, 3 red · live 0 .. 3
+    float p_k;   // ripple count . live 1 .. 12
+    int p_tone;  // tint: 0 blue-gold, 1 grey, 2 inverted, 3 red . live 0 .. 3
 
     void define() {
         defineParam(p_k, \"p_k\", 6.0f);
@@ -51,7 +51,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_scalar_geometry'
-KERNEL = """// FORMA — PL. 963 · GEOMETRIC BUILTINS OF A FLOAT — FORMA test plate
+KERNEL = """// FORMA -- PL. 963 . GEOMETRIC BUILTINS OF A FLOAT -- FORMA test plate
 // length and distance of floats (genType includes float): |x| and |a - b|
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_scalar_geometry : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // ring radius · live 0.1 .. 0.5
+    float p_gain; // ring radius . live 0.1 .. 0.5
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.3f);

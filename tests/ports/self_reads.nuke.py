@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_self_reads'
-KERNEL = """// FORMA — PL. 914 · VALUES THAT READ WHAT THEY WRITE — FORMA test plate
+KERNEL = """// FORMA -- PL. 914 . VALUES THAT READ WHAT THEY WRITE -- FORMA test plate
 // a swizzle permuted in place, a global a function changes, a struct call assigned into the global it reads, a struct array element chosen by its own array, a struct holding a bvec, members and elements bound to inout parameters, globals named like a local or shadowed, an initialiser reading the name it shadows
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_self_reads : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // gain · live 0 .. 1
+    float p_gain; // gain . live 0 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.4f);

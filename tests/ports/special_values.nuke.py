@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_special_values'
-KERNEL = """// FORMA — PL. 909 · SPECIAL VALUES — FORMA test plate
+KERNEL = """// FORMA -- PL. 909 . SPECIAL VALUES -- FORMA test plate
 // clamp, min, max, smoothstep, step, sign at -inf, -huge, -1.5, -0, 0, a denormal, 0.5, 1, huge, inf
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_special_values : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_big; // a large float; ten times it is infinite · live 99999999999999997748809823456034029568 .. 300000000000000012135895401846682943488
+    float p_big; // a large float; ten times it is infinite . live 99999999999999997748809823456034029568 .. 300000000000000012135895401846682943488
 
     void define() {
         defineParam(p_big, \"p_big\", 3e+38f);
@@ -59,7 +59,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* GLSL step(edge, x) is 1 where x >= edge; floor(sign(x - e) * 0.5 + 1) is

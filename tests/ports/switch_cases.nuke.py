@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_switch_cases'
-KERNEL = """// FORMA — PL. 920 · SWITCHES AND DO-WHILES — FORMA test plate
+KERNEL = """// FORMA -- PL. 920 . SWITCHES AND DO-WHILES -- FORMA test plate
 // a switch on an int param and on a computed value: case lists, default first or between cases, a case with a builtin lowered through a temporary and no braces, a switch in a loop that continues and breaks; do-whiles with and without a continue
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_switch_cases : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    int p_mode; // mode · live 0 .. 4
+    int p_mode; // mode . live 0 .. 4
 
     void define() {
         defineParam(p_mode, \"p_mode\", 1);

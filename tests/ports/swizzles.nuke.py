@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_swizzles'
-KERNEL = """// FORMA — PL. 903 · SWIZZLES AND BUILTINS — FORMA test plate
+KERNEL = """// FORMA -- PL. 903 . SWIZZLES AND BUILTINS -- FORMA test plate
 // swizzle reads and writes, out params, builtins Blink lacks, reserved names
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_swizzles : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_mix; // blend · live 0 .. 1
+    float p_mix; // blend . live 0 .. 1
 
     void define() {
         defineParam(p_mix, \"p_mix\", 0.4f);
@@ -61,7 +61,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }

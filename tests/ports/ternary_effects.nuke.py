@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_ternary_effects'
-KERNEL = """// FORMA — PL. 950 · ?: WITH SIDE EFFECTS — FORMA test plate
+KERNEL = """// FORMA -- PL. 950 . ?: WITH SIDE EFFECTS -- FORMA test plate
 // a ?: whose condition calls a function writing the global a side reads, a side that calls one, a side counting with ++, a side writing through modf: the condition first, then one side
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_ternary_effects : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // gain · live 0 .. 1
+    float p_gain; // gain . live 0 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.4f);
@@ -49,7 +49,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_trunc(T x){ return sign(x) * floor(fabs(x)); }

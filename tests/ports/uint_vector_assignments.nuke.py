@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_uint_vector_assignments'
-KERNEL = """// FORMA — PL. 968 · COMPOUND ASSIGNMENTS ON UINT VECTORS — FORMA test plate
+KERNEL = """// FORMA -- PL. 968 . COMPOUND ASSIGNMENTS ON UINT VECTORS -- FORMA test plate
 // >>=, /=, %= of uvecN by a uint and by a uvecN (unsigned, a component at a time), the others on the same bits, ++ and -- of a uvec2, and an ivec shifted by a uint in place
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_uint_vector_assignments : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // scale of the integer grid · live 4 .. 32
+    float p_gain; // scale of the integer grid . live 4 .. 32
 
     void define() {
         defineParam(p_gain, \"p_gain\", 16.0f);
@@ -46,9 +46,9 @@ local:
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
     }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
@@ -62,7 +62,7 @@ local:
         return q + (forma_ult(a - q * b, b) ? 0 : 1);
     }
     int forma_umod(int a, int b){ return a - forma_udiv(a, b) * b; }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }

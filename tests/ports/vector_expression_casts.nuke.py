@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_vector_expression_casts'
-KERNEL = """// FORMA — PL. 969 · BIT CASTS, ROUNDEVEN AND ISNAN OF VECTOR EXPRESSIONS — FORMA test plate
+KERNEL = """// FORMA -- PL. 969 . BIT CASTS, ROUNDEVEN AND ISNAN OF VECTOR EXPRESSIONS -- FORMA test plate
 // floatBitsToInt, intBitsToFloat, roundEven and isnan of a vector expression, not a variable: evaluated once into a variable, then each component cast
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_vector_expression_casts : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // scale · live 0.5 .. 4
+    float p_gain; // scale . live 0.5 .. 4
 
     void define() {
         defineParam(p_gain, \"p_gain\", 2.0f);
@@ -49,7 +49,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* round half to even: floor(x + 0.5), one less where x was halfway to an odd

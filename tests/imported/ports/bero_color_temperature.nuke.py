@@ -12,9 +12,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_bero_color_temperature'
-KERNEL = """// FORMA — PL. 969 · COLOR TEMPERATURE (SRGB) — Benjamin 'BeRo' Rosseaux
+KERNEL = """// FORMA -- PL. 969 . COLOR TEMPERATURE (SRGB) -- Benjamin 'BeRo' Rosseaux
 // Shadertoy shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -38,8 +38,8 @@ kernel Forma_bero_color_temperature : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_mouse_x;  // iMouse.x: the pointer, pixels from the left · live 0 .. 4096
-    float p_mouse_y;  // iMouse.y: the pointer, pixels from the bottom · live 0 .. 4096
+    float p_mouse_x;  // iMouse.x: the pointer, pixels from the left . live 0 .. 4096
+    float p_mouse_y;  // iMouse.y: the pointer, pixels from the bottom . live 0 .. 4096
 
     void define() {
         defineParam(p_mouse_x, \"p_mouse_x\", 0.0f);
@@ -100,7 +100,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */

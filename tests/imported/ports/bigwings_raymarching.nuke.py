@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_bigwings_raymarching'
-KERNEL = """// FORMA — PL. 967 · RAYMARCHING STARTING POINT — Martijn Steinrucken (The Art of Code / BigWings)
+KERNEL = """// FORMA -- PL. 967 . RAYMARCHING STARTING POINT -- Martijn Steinrucken (The Art of Code / BigWings)
 // Shadertoy shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,8 +33,8 @@ kernel Forma_bigwings_raymarching : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_mouse_x;  // iMouse.x: the pointer, pixels from the left · live 0 .. 4096
-    float p_mouse_y;  // iMouse.y: the pointer, pixels from the bottom · live 0 .. 4096
+    float p_mouse_x;  // iMouse.x: the pointer, pixels from the left . live 0 .. 4096
+    float p_mouse_y;  // iMouse.y: the pointer, pixels from the bottom . live 0 .. 4096
 
     void define() {
         defineParam(p_mouse_x, \"p_mouse_x\", 0.0f);
@@ -87,7 +87,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T, class U> T forma_reflect(T i, U n){ return i - n * (2.0f * dot(n, i)); }

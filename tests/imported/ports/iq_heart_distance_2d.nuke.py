@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_iq_heart_distance_2d'
-KERNEL = """// FORMA — PL. 965 · HEART - DISTANCE 2D — Inigo Quilez
+KERNEL = """// FORMA -- PL. 965 . HEART - DISTANCE 2D -- Inigo Quilez
 // Shadertoy shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,8 +33,8 @@ kernel Forma_iq_heart_distance_2d : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_mouse_x;  // iMouse.x: the pointer, pixels from the left · live 0 .. 4096
-    float p_mouse_y;  // iMouse.y: the pointer, pixels from the bottom · live 0 .. 4096
+    float p_mouse_x;  // iMouse.x: the pointer, pixels from the left . live 0 .. 4096
+    float p_mouse_y;  // iMouse.y: the pointer, pixels from the bottom . live 0 .. 4096
 
     void define() {
         defineParam(p_mouse_x, \"p_mouse_x\", 0.0f);
@@ -61,7 +61,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */
@@ -73,7 +73,7 @@ local:
 
     // The shader as imported from Shadertoy (forma import shadertoy iq_heart_distance_2d.glsl); Shadertoy's inputs mapped to the plate's own, as the comment at each declaration says.
     // The MIT License
-    // Copyright © 2021 Inigo Quilez
+    // Copyright (c) 2021 Inigo Quilez
     // Permission is hereby granted, free of charge, to any person obtaining a copy of this software and associated documentation files (the \"Software\"), to deal in the Software without restriction, including without limitation the rights to use, copy, modify, merge, publish, distribute, sublicense, and/or sell copies of the Software, and to permit persons to whom the Software is furnished to do so, subject to the following conditions: The above copyright notice and this permission notice shall be included in all copies or substantial portions of the Software. THE SOFTWARE IS PROVIDED \"AS IS\", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY, FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM, OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE SOFTWARE.
 
     // Distance to 45 degree heart shape, with only two square roots

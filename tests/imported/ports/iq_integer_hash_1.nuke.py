@@ -11,13 +11,13 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_iq_integer_hash_1'
-KERNEL = """// FORMA — PL. 962 · INTEGER HASH - I — Inigo Quilez
+KERNEL = """// FORMA -- PL. 962 . INTEGER HASH - I -- Inigo Quilez
 // Shadertoy shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
-// u_t is a knob too — animate it with the expression frame/24; 0 is the still frame.
+// u_t is a knob too -- animate it with the expression frame/24; 0 is the still frame.
 // Transpiled from the shader this plate runs on the page (GLSL ES 3.00): vec ->
 // float2/3/4, swizzles expanded, GLSL builtins Blink lacks written out as
 // forma_ functions, float literals suffixed, uint carried as int, structs
@@ -46,13 +46,13 @@ local:
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
     }
 
-    /* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-       (signed arithmetic wraps), and these give the operations whose meaning
-       differs for an unsigned value. */
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
     /* a logical right shift: the arithmetic shift, with the copies of the sign bit
        masked off */
     int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
-    /* A uint read back as a float. Blink has no unsigned type, so a value past
+    /* A uint read back as a float. It travels as an int, so a value past
        2^31 arrives as a negative int and float() of it is negative. The high and
        low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
     float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }

@@ -11,13 +11,13 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_iq_julia_distance_1'
-KERNEL = """// FORMA — PL. 963 · JULIA - DISTANCE 1 — Inigo Quilez
+KERNEL = """// FORMA -- PL. 963 . JULIA - DISTANCE 1 -- Inigo Quilez
 // Shadertoy shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
-// u_t is a knob too — animate it with the expression frame/24; 0 is the still frame.
+// u_t is a knob too -- animate it with the expression frame/24; 0 is the still frame.
 // Transpiled from the shader this plate runs on the page (GLSL ES 3.00): vec ->
 // float2/3/4, swizzles expanded, GLSL builtins Blink lacks written out as
 // forma_ functions, float literals suffixed, uint carried as int, structs
@@ -47,10 +47,10 @@ local:
         u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));
         // The shader as imported from Shadertoy (forma import shadertoy iq_julia_distance_1.glsl); Shadertoy's inputs mapped to the plate's own, as the comment at each declaration says.
         // The MIT License
-        // Copyright © 2013 Inigo Quilez
+        // Copyright (c) 2013 Inigo Quilez
         // Permission is hereby granted, free of charge, to any person obtaining a copy of this software and associated documentation files (the \"Software\"), to deal in the Software without restriction, including without limitation the rights to use, copy, modify, merge, publish, distribute, sublicense, and/or sell copies of the Software, and to permit persons to whom the Software is furnished to do so, subject to the following conditions: The above copyright notice and this permission notice shall be included in all copies or substantial portions of the Software. THE SOFTWARE IS PROVIDED \"AS IS\", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY, FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM, OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE SOFTWARE.
 
-        // Distance to a traditional Julia set for f(z)=z²+c
+        // Distance to a traditional Julia set for f(z)=z^2+c
 
         // More info here:
         // https://iquilezles.org/articles/distancefractals

@@ -12,9 +12,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_isf_kaleidoscope'
-KERNEL = """// FORMA — PL. 973 · KALEIDOSCOPE — VIDVOX
+KERNEL = """// FORMA -- PL. 973 . KALEIDOSCOPE -- VIDVOX
 // ISF shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -38,12 +38,12 @@ kernel Forma_isf_kaleidoscope : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float sides;     // sides · live 1 .. 32
-    float angle;     // angle · live -1 .. 1
-    float slidex;    // slidex · live 0 .. 1
-    float slidey;    // slidey · live 0 .. 1
-    float center_x;  // center x · live 0 .. 1
-    float center_y;  // center y · live 0 .. 1
+    float sides;     // sides . live 1 .. 32
+    float angle;     // angle . live -1 .. 1
+    float slidex;    // slidex . live 0 .. 1
+    float slidey;    // slidey . live 0 .. 1
+    float center_x;  // center x . live 0 .. 1
+    float center_y;  // center y . live 0 .. 1
 
     void define() {
         defineParam(sides, \"sides\", 6.0f);
@@ -84,7 +84,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }

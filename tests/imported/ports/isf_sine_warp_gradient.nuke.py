@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_isf_sine_warp_gradient'
-KERNEL = """// FORMA — PL. 972 · SINE WARP GRADIENT — VIDVOX
+KERNEL = """// FORMA -- PL. 972 . SINE WARP GRADIENT -- VIDVOX
 // ISF shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,23 +33,23 @@ kernel Forma_isf_sine_warp_gradient : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float size;          // size · live 0 .. 1
-    float rotation;      // rotation · live 0 .. 1
-    float angle;         // angle · live 0 .. 1
-    float shift_x;       // shift x · live 0 .. 1
-    float shift_y;       // shift y · live 0 .. 1
-    float xcolor_r;      // xcolor r · live 0 .. 1
-    float xcolor_g;      // xcolor g · live 0 .. 1
-    float xcolor_b;      // xcolor b · live 0 .. 1
-    float xcolor_a;      // xcolor a · live 0 .. 1
-    float ycolor_r;      // ycolor r · live 0 .. 1
-    float ycolor_g;      // ycolor g · live 0 .. 1
-    float ycolor_b;      // ycolor b · live 0 .. 1
-    float ycolor_a;      // ycolor a · live 0 .. 1
-    float background_r;  // background r · live 0 .. 1
-    float background_g;  // background g · live 0 .. 1
-    float background_b;  // background b · live 0 .. 1
-    float background_a;  // background a · live 0 .. 1
+    float size;          // size . live 0 .. 1
+    float rotation;      // rotation . live 0 .. 1
+    float angle;         // angle . live 0 .. 1
+    float shift_x;       // shift x . live 0 .. 1
+    float shift_y;       // shift y . live 0 .. 1
+    float xcolor_r;      // xcolor r . live 0 .. 1
+    float xcolor_g;      // xcolor g . live 0 .. 1
+    float xcolor_b;      // xcolor b . live 0 .. 1
+    float xcolor_a;      // xcolor a . live 0 .. 1
+    float ycolor_r;      // ycolor r . live 0 .. 1
+    float ycolor_g;      // ycolor g . live 0 .. 1
+    float ycolor_b;      // ycolor b . live 0 .. 1
+    float ycolor_a;      // ycolor a . live 0 .. 1
+    float background_r;  // background r . live 0 .. 1
+    float background_g;  // background g . live 0 .. 1
+    float background_b;  // background b . live 0 .. 1
+    float background_a;  // background a . live 0 .. 1
 
     void define() {
         defineParam(size, \"size\", 0.5f);
@@ -94,7 +94,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T, class U> float forma_distance(T a, U b){ return length(a - b); }

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_isf_spiral'
-KERNEL = """// FORMA — PL. 971 · SPIRAL — VIDVOX
+KERNEL = """// FORMA -- PL. 971 . SPIRAL -- VIDVOX
 // ISF shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,18 +33,18 @@ kernel Forma_isf_spiral : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float rotation;  // rotation · live 0 .. 1
-    float count;     // count · live 0.1 .. 50
-    float width;     // width · live 0 .. 0.25
-    float softness;  // softness · live 0 .. 1
-    float color1_r;  // color1 r · live 0 .. 1
-    float color1_g;  // color1 g · live 0 .. 1
-    float color1_b;  // color1 b · live 0 .. 1
-    float color1_a;  // color1 a · live 0 .. 1
-    float color2_r;  // color2 r · live 0 .. 1
-    float color2_g;  // color2 g · live 0 .. 1
-    float color2_b;  // color2 b · live 0 .. 1
-    float color2_a;  // color2 a · live 0 .. 1
+    float rotation;  // rotation . live 0 .. 1
+    float count;     // count . live 0.1 .. 50
+    float width;     // width . live 0 .. 0.25
+    float softness;  // softness . live 0 .. 1
+    float color1_r;  // color1 r . live 0 .. 1
+    float color1_g;  // color1 g . live 0 .. 1
+    float color1_b;  // color1 b . live 0 .. 1
+    float color1_a;  // color1 a . live 0 .. 1
+    float color2_r;  // color2 r . live 0 .. 1
+    float color2_g;  // color2 g . live 0 .. 1
+    float color2_b;  // color2 b . live 0 .. 1
+    float color2_a;  // color2 a . live 0 .. 1
 
     void define() {
         defineParam(rotation, \"rotation\", 0.0f);
@@ -75,7 +75,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }

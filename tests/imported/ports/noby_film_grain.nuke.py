@@ -12,13 +12,13 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_noby_film_grain'
-KERNEL = """// FORMA — PL. 970 · IMPROVED FILM GRAIN — noby
+KERNEL = """// FORMA -- PL. 970 . IMPROVED FILM GRAIN -- noby
 // Shadertoy shader
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
-// u_t is a knob too — animate it with the expression frame/24; 0 is the still frame.
+// u_t is a knob too -- animate it with the expression frame/24; 0 is the still frame.
 // Transpiled from the shader this plate runs on the page (GLSL ES 3.00): vec ->
 // float2/3/4, swizzles expanded, GLSL builtins Blink lacks written out as
 // forma_ functions, float literals suffixed, uint carried as int, structs
@@ -86,7 +86,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }

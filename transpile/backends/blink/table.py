@@ -15,7 +15,9 @@ SWIZZLE_READS = False
 COMPONENT_REFS = True
 
 # GLSL type -> Blink type. F 16.1 Types: int, float, bool, int1..4, float1..4,
-# float3x3, float4x4. No unsigned type (F 16.1): uint travels as int (lowering/uint.py).
+# float3x3, float4x4. Foundry documents no unsigned type (F 16.1), though a public
+# kernel uses one (O random.h: `inline uint wangHash(uint seed)`, Nuke 12-13): uint
+# travels as int (lowering/uint.py), so a port does not lean on the undocumented type.
 TYPES = {
     "void": "void", "float": "float", "int": "int", "bool": "bool", "uint": "int",
     "vec2": "float2", "vec3": "float3", "vec4": "float4",
@@ -141,9 +143,9 @@ BOUNDS = """/* GLSL's min/max/clamp, as GL gives them: the operand that is not N
    give for a NaN; a vector's go component by component. The template clamp
    takes a scalar bound against a vector: v * 0.0f + b is that bound at the
    vector's own width. */"""
-UINT = """/* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-   (signed arithmetic wraps), and these give the operations whose meaning
-   differs for an unsigned value. */"""
+UINT = """/* Foundry documents no unsigned type (one public kernel uses uint): a uint
+   travels as an int with the same 32 bits (signed arithmetic wraps), and these
+   give the operations whose meaning differs for an unsigned value. */"""
 BITS = """/* GLSL's float bit casts in arithmetic: Blink documents no way to reinterpret a
    float's bits, and scaling by a power of two is exact, so the exponent is found by
    halving or doubling into [1, 2) and the mantissa read off as a whole number. A NaN
@@ -284,7 +286,7 @@ HELPERS: dict[str, tuple[str, tuple]] = {
                    "    int q = (forma_shr(a, 1) / b) << 1;\n"
                    "    return q + (forma_ult(a - q * b, b) ? 0 : 1);\n}", ("forma_ult", "forma_shr")),
     "forma_umod": ("int forma_umod(int a, int b){ return a - forma_udiv(a, b) * b; }", ("forma_udiv",)),
-    "forma_u2f": ("/* A uint read back as a float. Blink has no unsigned type, so a value past\n"
+    "forma_u2f": ("/* A uint read back as a float. It travels as an int, so a value past\n"
                   "   2^31 arrives as a negative int and float() of it is negative. The high and\n"
                   "   low halves are exact floats, so the sum is rounded once, as GLSL rounds. */\n"
                   "float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }",

@@ -2,12 +2,22 @@
 from __future__ import annotations
 
 from ... import ast as A
+from ...encode import ascii_text
 from ...errors import FormaError
 from ..common import PortWriter
+from ...writer import TRAIL
 from .table import REFUSED_TYPES, TYPES
 
 
 class BlinkWriter(PortWriter):
+    def text(self) -> str:
+        """Every line in printable ASCII (encode.ascii_text), before trailing comments
+        are aligned. Only a comment can hold anything else: names are ASCII by GLSL
+        ES's grammar and strings go through cpp_string, so the code is unchanged."""
+        self.lines = [TRAIL.join(ascii_text(part) for part in line.split(TRAIL))
+                      for line in self.lines]
+        return super().text()
+
     def type_name(self, spec: A.TypeSpec) -> str:
         if spec.name in REFUSED_TYPES:
             raise FormaError(f"{REFUSED_TYPES[spec.name]} cannot be carried to Blink "

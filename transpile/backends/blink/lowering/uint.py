@@ -1,4 +1,5 @@
-"""Carry uint as int with exact uint32 semantics (Blink has no unsigned type).
+"""Carry uint as int with exact uint32 semantics (Foundry documents no unsigned type,
+though a public kernel uses uint: obulka/blink_raymarch random.h; table.TYPES).
 
 The same 32 bits mean the same thing under +, -, *, &, |, ^, ~ and << when signed
 arithmetic wraps (assumed of Blink; the harness compiles with -fwrapv). What differs
