@@ -655,3 +655,30 @@ def test_ascii_comments_close_nothing_and_read_as_the_plate_wrote(tmp_path):
     text = blink.emit(aggregates_with(tmp_path, "unicode", body))
     assert text.isascii()
     assert "/* rotation by theta -- in degrees deg */" in text and "// 1/2 . x^2" in text
+
+
+def test_the_inverse_hyperbolic_helpers_are_accurate_near_0_near_1_and_far(tmp_path):
+    """asinh, acosh and atanh as log formulas through log1p (table.HELPERS): within a few
+    float ulps of float64's near 0 (asinh, atanh), near 1 (acosh) and past 1e18, where
+    the plain formulas lose every digit (log(1 + 1e-8) is 0 in float) or overflow."""
+    from transpile.backends.blink import table
+    xs = [1e-30, -3e-8, 1e-4, 0.3, -0.9, 2.0, 37.0, -5e9, 3e20, 1e30]
+    cases = [("asinh", np.arcsinh, xs), ("acosh", np.arccosh, [1.0 + 3e-7, 1.0 + 1e-4, 1.5, 10.0,
+                                                              7e12, 3e20, 1e30, 1.0, 2.0, 1e3]),
+             ("atanh", np.arctanh, [1e-30, -3e-8, 1e-4, 0.3, -0.9, 0.999, -0.5, 0.01, 2e-20, 0.75])]
+    helpers = "\n".join(table.HELPERS[k][0] for k in ("forma_log1p", "forma_asinh", "forma_acosh",
+                                                       "forma_atanh"))
+    tables = "".join(f"    float {n}_x[10];\n" for n, _, _ in cases)
+    sets = "".join(f"        {n}_x[{i}] = {float(np.float32(x))!r}f;\n"
+                   for n, _, values in cases for i, x in enumerate(values))
+    kernel = ("kernel K : ImageComputationKernel<ePixelWise>\n{\n    Image<eWrite> dst;\n"
+              f"local:\n{tables}    void define() {{}}\n    void init() {{\n{sets}    }}\n"
+              f"{helpers}\n    void process(int2 pos) {{\n"
+              "        dst() = float4(forma_asinh(asinh_x[pos.x]), forma_acosh(acosh_x[pos.x]), "
+              "forma_atanh(atanh_x[pos.x]), 1.0f);\n    }\n};\n")
+    img = harness_blink.run_kernel(harness_blink.compile_kernel(kernel, "K", "hyp.blink"), (10, 1), {})
+    for k, (name, exact, values) in enumerate(cases):
+        want = exact(np.float32(values).astype(np.float64))
+        got = img[0, :, k].astype(np.float64)
+        assert np.all(np.abs(got - want) <= 4 * np.abs(np.spacing(np.float32(want))).astype(np.float64)), \
+            (name, got, want)

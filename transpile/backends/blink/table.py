@@ -104,10 +104,10 @@ RENAMED_FOR_FLOAT = {"abs": "fabs"}         # abs of a float can be ambiguous (G
 # overloads ambiguous (measured in Nuke 17.1).
 HELPED = {"fract", "mod", "mix", "step", "smoothstep", "distance", "radians", "degrees",
           "tanh", "sinh", "cosh", "exp2", "trunc", "reflect", "faceforward", "refract", "min", "max",
-          "clamp", "modf", "roundEven", "isnan", "isinf"}
+          "clamp", "modf", "roundEven", "isnan", "isinf", "asinh", "acosh", "atanh"}
 # written for a scalar: a vector's is written component by component (passes/builtins),
 # but for a boolean vector, which Blink has not
-SCALAR_ONLY = {"roundEven", "isnan", "isinf"}
+SCALAR_ONLY = {"roundEven", "isnan", "isinf", "asinh", "acosh", "atanh"}
 # GLSL's bit casts (ES 3.00 8.3). Blink documents none (F 15.1 lists no as_int, no
 # union, and memory cannot be reinterpreted in a kernel): they are written in exact
 # arithmetic, scaling by powers of two to find the exponent and the mantissa.
@@ -303,6 +303,24 @@ HELPERS: dict[str, tuple[str, tuple]] = {
     # itself is NaN while it equals itself (no constant, so the float64 build agrees)
     "forma_isnan": ("bool forma_isnan(float x){ return x != x; }", ()),
     "forma_isinf": ("bool forma_isinf(float x){ return x - x != x - x && x == x; }", ()),
+    # GLSL ES 3.00 8.1's inverse hyperbolics (Blink lists none, F 15.1) as their log
+    # formulas, each through log1p where its argument is near 1, so asinh and atanh
+    # keep their accuracy near 0 and acosh near 1; past 1e18 x*x would overflow, and
+    # ln(2x) is asinh and acosh there to float precision
+    "forma_log1p": ("/* log(1 + y) accurate for a small y: log(u) scaled by y over what 1 + y\n"
+                    "   really added (u - 1), exact where u is 1 (Goldberg, 1991, thm. 4) */\n"
+                    "float forma_log1p(float y){ float u = 1.0f + y; float d = u - 1.0f; "
+                    "return d == 0.0f ? y : log(u) * (y / d); }", ()),
+    "forma_asinh": ("float forma_asinh(float x){ float a = fabs(x); "
+                    "float r = a > 1.0e18f ? log(a) + 0.6931471805599453f : "
+                    "forma_log1p(a + a * a / (1.0f + sqrt(1.0f + a * a))); "
+                    "return x < 0.0f ? -r : r; }", ("forma_log1p",)),
+    "forma_acosh": ("float forma_acosh(float x){ float t = x - 1.0f; "
+                    "return x > 1.0e18f ? log(x) + 0.6931471805599453f : "
+                    "forma_log1p(t + sqrt(t * (t + 2.0f))); }", ("forma_log1p",)),
+    "forma_atanh": ("float forma_atanh(float x){ float a = fabs(x); "
+                    "float r = 0.5f * forma_log1p(2.0f * a / (1.0f - a)); "
+                    "return x < 0.0f ? -r : r; }", ("forma_log1p",)),
     **PACKERS,
     "forma_f2h": (F2H, ("forma_f2bits", "forma_shr")),
     "forma_h2f": (H2F, ("forma_bits2f", "forma_shr")),
@@ -324,7 +342,8 @@ GROUPS = [  # the order helpers are emitted in, each group under its comment: ev
               "forma_clamp:int"]),
     (TEMPLATES, ["forma_fract", "forma_mod", "forma_mix", "forma_step", "forma_smoothstep",
                  "forma_distance", "forma_radians", "forma_degrees", "forma_tanh", "forma_sinh",
-                 "forma_cosh", "forma_exp2", "forma_trunc", "forma_modf", "forma_roundEven",
+                 "forma_cosh", "forma_log1p", "forma_asinh", "forma_acosh", "forma_atanh",
+                 "forma_exp2", "forma_trunc", "forma_modf", "forma_roundEven",
                  "forma_isnan", "forma_isinf",
                  "forma_reflect", "forma_faceforward", "forma_refract"]),
     (UINT, ["forma_shr", "forma_ult", "forma_udiv", "forma_umod", "forma_u2f", "forma_f2u",
