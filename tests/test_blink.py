@@ -682,3 +682,18 @@ def test_the_inverse_hyperbolic_helpers_are_accurate_near_0_near_1_and_far(tmp_p
         got = img[0, :, k].astype(np.float64)
         assert np.all(np.abs(got - want) <= 4 * np.abs(np.spacing(np.float32(want))).astype(np.float64)), \
             (name, got, want)
+
+
+def test_a_swizzled_constructor_at_file_scope_is_folded_and_renders_as_gl(tmp_path):
+    """A file-scope initialiser has no statement for a temporary: `vec3(..).xxx` there
+    is the constructor of the components it picks (lowering/constants.py)."""
+    body = ("const vec3 C = vec3(0.5 / 2.0, 0.2, 1.0).xxx;\nconst vec2 D = vec2(0.3, 0.7).yx * 2.0;\n"
+            "vec3 plate(vec2 uv){\n    return C + vec3(uv, D.x * 0.1 + D.y);\n}\n\n")
+    plate = aggregates_with(tmp_path, "globalpick", body)
+    text = blink.emit(plate)
+    assert "C = float3(0.5f / 2.0f, 0.5f / 2.0f, 0.5f / 2.0f);" in text
+    assert "D = float2(0.7f, 0.3f) * 2.0f;" in text  # the picked order, not the written one
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    for t in ("blink", "td"):
+        img, _ = TARGETS[t].render(plate, plate.defaults())
+        assert images.compare(canon, img).max == 0.0, t
