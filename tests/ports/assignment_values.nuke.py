@@ -50,22 +50,64 @@ local:
         float a;
         float b;
         float c = uv.x;
-        a = b = c * 0.5f; // a chain
+        b = c * 0.5f;
+        float forma_v0 = b;
+        a = forma_v0; // a chain
         float pa;
-        float q = pa = uv.y * 0.5f; // an initialiser that assigns
+        pa = uv.y * 0.5f;
+        float forma_v1 = pa;
+        float q = forma_v1; // an initialiser that assigns
         int i = 0;
-        int j = (i += 2) * 3;  // 6, and i is 2
-        int m = --i;           // 1
+        i += 2;
+        int forma_v2 = i;
+        int j = forma_v2 * 3; // 6, and i is 2
+        i--;
+        int forma_v3 = i;
+        int m = forma_v3; // 1
         float hits = 0.0f;
         // the right of || runs only where the left is false, the right of && where it is true
-        if (uv.x > 0.5f || (hits += 0.25f) > 1.0f) hits += 0.5f;
-        if (uv.y > 0.5f && (g = uv.x) > 0.25f) hits += 0.125f;
-        float t = uv.y > 0.7f ? (q += 0.2f) : (pa -= 0.1f);
+        bool forma_c0 = uv.x > 0.5f;
+        if (!forma_c0) {
+            hits += 0.25f;
+            float forma_v4 = hits;
+            forma_c0 = forma_v4 > 1.0f;
+        }
+        if (forma_c0) hits += 0.5f;
+        bool forma_c1 = uv.y > 0.5f;
+        if (forma_c1) {
+            g = uv.x;
+            float forma_v5 = g;
+            forma_c1 = forma_v5 > 0.25f;
+        }
+        if (forma_c1) hits += 0.125f;
+        float forma_t0;
+        if (uv.y > 0.7f) {
+            q += 0.2f;
+            float forma_v6 = q;
+            forma_t0 = forma_v6;
+        } else {
+            pa -= 0.1f;
+            float forma_v7 = pa;
+            forma_t0 = forma_v7;
+        }
+        float t = forma_t0;
         int n = 0;
         float w = 0.0f;
-        while ((n += 1) < 4) w += 0.05f; // the test's step before every test
-        for (int s = 0; s++ < 3; ) w += 0.02f;
-        float e = (g += 0.1f, g * p_gain); // the comma: left, then right
+        while (true) {
+            n += 1;
+            int forma_v8 = n;
+            if (!(forma_v8 < 4)) break;
+            w += 0.05f; // the test's step before every test
+        }
+        for (int s = 0; ; ) {
+            int forma_v9 = s;
+            s++;
+            if (!(forma_v9 < 3)) break;
+            w += 0.02f;
+        }
+        g += 0.1f;
+        float forma_v10 = g;
+        float e = (g * p_gain); // the comma: left, then right
         return float3(a + b * 0.2f + float(j - m) * 0.02f, q + pa * 0.5f + t * 0.2f + hits * 0.3f, w + e + g * 0.2f);
     }
 

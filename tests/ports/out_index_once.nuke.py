@@ -57,8 +57,12 @@ local:
         a[3] = 0.6f;
         halve(a[next(k)]); // a[1], k is 1
         int i = 1;
-        halve(a[i++]);                   // a[1] again, i is 2
-        put(a[i++ + 1], uv.x * p_gain);  // a[3], i is 3
+        int forma_v0 = i;
+        i++;
+        halve(a[forma_v0]); // a[1] again, i is 2
+        int forma_v1 = i;
+        i++;
+        put(a[forma_v1 + 1], uv.x * p_gain); // a[3], i is 3
         float3 v[2];
         v[0] = float3(uv.x, uv.y, 0.2f);
         v[1] = float3(0.4f);

@@ -65,7 +65,15 @@ local:
         // tick() runs only where the left side is not taken
         float b = uv.y > 0.5f ? uv.y : tick(p_gain, g);
         // one side counts, the other steps n after reading it
-        float c = uv.x < 0.5f ? float(count(n)) : float(n++) * 0.5f;
+        float forma_t0;
+        if (uv.x < 0.5f) {
+            forma_t0 = float(count(n));
+        } else {
+            int forma_v0 = n;
+            n++;
+            forma_t0 = float(forma_v0) * 0.5f;
+        }
+        float c = forma_t0;
         // modf writes f only where its side is taken
         float f = 0.25f;
         float d = uv.y < 0.3f ? forma_modf(uv.x * 4.0f, f) : 0.5f;

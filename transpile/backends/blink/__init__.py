@@ -15,7 +15,7 @@ from __future__ import annotations
 from ... import ast as A
 from ...encode import cpp_string, line_comment, plate_comment
 from ...errors import FormaError
-from ...passes import base, builtins, prototypes, rename, split_decls, steps, swizzle
+from ...passes import base, builtins, prototypes, rename, sequence, split_decls, steps, swizzle
 from ...plate import Plate
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
@@ -78,8 +78,10 @@ def lower(prep: Prepared) -> tuple[list, set, list]:
     reads = images.run(decls, image_members(prep))
     decls = steps.run(decls, table.STEPLESS)
     namer = base.Namer(decls)
-    decls = control.run(decls, namer)
-    for p in (split_decls, order, comparisons, booleans):
+    decls = split_decls.run(control.run(decls, namer), namer)
+    if table.SEQUENCE:
+        decls = sequence.run(decls, namer, table)
+    for p in (order, comparisons, booleans):
         decls = p.run(decls, namer)
     aggregates.run(decls, namer)
     mats = matrices.run(decls, namer)

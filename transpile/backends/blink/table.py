@@ -8,6 +8,22 @@ NAME = "Blink"
 # the emulation's have none; passes/steps writes `v += 1` instead
 STEPLESS = frozenset({"vector"})
 
+# C++ has assignment, ++ and the comma operator as values, but a vector's ++ is written
+# `v += 1` (STEPLESS) and a multi-component swizzle is expanded a component at a time,
+# which a value cannot be: an assignment or step used as a value becomes statements
+# before its statement, in GLSL's order (passes/sequence.py), and a loop condition,
+# ?: or && / || that needs a temporary becomes statements and ifs there too.
+SEQUENCE = True
+
+
+def copy_arg(arg) -> bool:
+    """No out/inout argument is copied by passes/sequence.py: C++ binds a reference to
+    a variable, member, element or component (COMPONENT_REFS); a multi-component
+    swizzle and a global a callee also reads are copied by the swizzle pass and
+    lowering/per_pixel.py."""
+    return False
+
+
 # Multi-component swizzles fail in Blink ("no member named 'xyz'", targets.md): every
 # one is expanded, read or written (passes/swizzle.py). A component is a reference in
 # C++, so `f(v.x)` binds an out parameter to it directly.
