@@ -326,7 +326,8 @@ def test_a_struct_assignment_that_reads_itself_goes_through_temporaries():
 
 
 @pytest.mark.parametrize("src, construct", [
-    ("struct S { float a[2]; }; float f() { S s; return s.a[0]; }", "a struct holding an array (S.a)"),
+    ("struct T { float v; }; struct S { T a[2]; }; float f() { S s; return s.a[0].v; }",
+     "a struct holding an array of structs or matrices (S.a)"),
     ("struct St { float v; }; float f() { float k = 0.0; St s = St(0.0); "
      "for (; s.v < 1.0; s = St(s.v + 0.1)) k += 1.0; return k; }",
      "a whole St assigned in a for loop's step"),

@@ -18,7 +18,9 @@ published port's `float& trap`); a call to it becomes a statement before the one
 used it, into fresh leaves (or straight into a declared variable's). Runs after single
 exit, so a function's only return is its last statement. What cannot become leaves —
 such a call inside `?:` or `&&`/`||` (it must run only when GLSL would run it), a struct
-holding an array — is refused by name and line. (A loop condition that needs such a
+holding an array of structs or matrices — is refused by name and line; an array member
+of scalars or vectors is a leaf per element (`s.w[i]` the one i names, as a matrix's
+column). (A loop condition that needs such a
 call is tested inside the loop's body, passes/base.py.) `a == b` of whole structs or
 matrices is every leaf's, component by component, as GLSL defines it. Fixed-size
 arrays cross calls element by element the same way (arrays.py, a part of this pass).
@@ -52,13 +54,20 @@ def leaves(t: Type) -> list:
         return [((f"c{i}",), vec("float", t.rows)) for i in range(t.cols)]
     out = []
     for name, ft in t.fields:
-        if ft.array is not None:
+        if is_array(ft):  # an array member: a leaf per element (w[3] -> w_0, w_1, w_2)
+            out += [((name, str(k)), ft.element) for k in range(ft.array)]
+        elif ft.array is not None:
             raise TypeError(name)  # refused where it is declared (Members.check_struct)
-        if is_aggregate(ft):
+        elif is_aggregate(ft):
             out += [((name,) + p, lt) for p, lt in leaves(ft)]
         else:
             out.append(((name,), ft))
     return out
+
+
+def is_member_array(e) -> bool:
+    """`s.w` of a struct's array member (a leaf per element)."""
+    return isinstance(e, A.Member) and is_aggregate(e.base.ty) and is_array(e.ty)
 
 
 def field_index(t: Type, name: str) -> range:
@@ -127,9 +136,12 @@ class Members(ArrayParts, Rewriter):
 
     def check_struct(self, d: A.VarDecl):
         for f in d.type.struct.fields:
+            plain = f.type.name.rstrip("234") in ("float", "int", "uint", "bool", "vec", "ivec",
+                                                  "uvec", "bvec")
             for x in f.names:
-                if x.array is not None or f.type.array is not None:
-                    raise refuse(x, f"a struct holding an array ({d.type.struct.name}.{x.name})",
+                if (x.array is not None or f.type.array is not None) and not plain:
+                    raise refuse(x, f"a struct holding an array of structs or matrices "
+                                 f"({d.type.struct.name}.{x.name})",
                                  "Blink (a kernel declares no struct, so a struct travels as "
                                  "its members)")
 
@@ -222,7 +234,9 @@ class Members(ArrayParts, Rewriter):
             raise refuse(s.step, f"a whole {s.step.ty} assigned in a for loop's step (write it "
                          "at the end of the body)", "Blink")
         if isinstance(s, A.ExprStmt) and isinstance(s.expr, A.Assign) and isinstance(
-                s.expr.target, A.Index) and is_aggregate(s.expr.target.base.ty):
+                s.expr.target, A.Index) and (is_aggregate(s.expr.target.base.ty) or (
+                    is_member_array(s.expr.target.base) and
+                    not isinstance(s.expr.target.index, A.Literal))):
             return self.keep_layout(s, [self.write_column(s.expr)])
         if isinstance(s, A.DeclStmt) and self.aggregate_decl(s.decl):
             return self.keep_layout(s, self.declare(s))
@@ -314,7 +328,9 @@ class Members(ArrayParts, Rewriter):
             return self.column(e)
         if isinstance(e, A.Index) and is_array(e.base.ty) and self.is_call(e.base):
             return self.column(e)  # f(x)[i]: the element of what the call wrote
-        if isinstance(e, A.Member) and is_aggregate(e.base.ty) and not is_aggregate(e.ty):
+        if isinstance(e, A.Index) and is_member_array(e.base):
+            return self.column(e)  # s.w[i]: the element's leaf, or the one i names at run time
+        if isinstance(e, A.Member) and is_aggregate(e.base.ty) and not splits(e.ty):
             r = field_index(e.base.ty, e.name)
             return self.pick(self.flatten(e.base), r)[0]
         if isinstance(e, A.Call) and e.fn != "ctor" and e.array_ctor is None and any(
@@ -396,6 +412,8 @@ class Members(ArrayParts, Rewriter):
         """The leaves of an aggregate-valued expression whose inner parts are lowered."""
         if isinstance(e, A.Paren):
             return self.flatten(e.inner)
+        if is_member_array(e):  # an array member: its element leaves
+            return self.pick(self.flatten(e.base), field_index(e.base.ty, e.name))
         if is_array(e.ty):
             return self.flatten_array(e)
         if isinstance(e, A.Ident):
@@ -412,7 +430,7 @@ class Members(ArrayParts, Rewriter):
                 return self.flatten(e.args[0])
             out = []
             for a in e.args:
-                out += self.flatten(a) if is_aggregate(a.ty) else [a]
+                out += self.flatten(a) if splits(a.ty) else [a]
             if len(out) != len(leaves(e.ty)):
                 raise refuse(e, f"this {e.ty} constructor", "Blink")
             return out
