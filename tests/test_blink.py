@@ -697,3 +697,24 @@ def test_a_swizzled_constructor_at_file_scope_is_folded_and_renders_as_gl(tmp_pa
     for t in ("blink", "td"):
         img, _ = TARGETS[t].render(plate, plate.defaults())
         assert images.compare(canon, img).max == 0.0, t
+
+
+def test_what_needs_a_temporary_inside_a_condition_becomes_ifs_and_renders_as_gl(tmp_path):
+    """A swizzle of a call and a call returning a struct, inside ?:, && / || and a loop
+    condition (lowering/conditional.py; both were refused: no statement there for the
+    temporary): the ?: and && / || become ifs, evaluating one side as GLSL does."""
+    body = ("struct H { float d; int id; };\nfloat calls = 0.0;\n"
+            "vec2 f(vec2 p) { calls += 0.1; return p * 0.5; }\n"
+            "H hit(float x) { calls += 0.05; return H(x * 0.5, int(x * 4.0)); }\n"
+            "vec3 plate(vec2 uv){\n    vec2 a = uv.x > 0.5 ? f(uv).yx : uv;\n    float s = 0.0;\n"
+            "    while (s < 1.0 && f(uv).yx.x < 0.4) s += 0.3;\n"
+            "    float d = uv.y < 0.5 || hit(uv.x).id > 1 ? hit(uv.y).d : 0.0;\n"
+            "    return vec3(a.x + d, a.y * 0.5 + s * 0.3, calls * 0.5);\n}\n\n")
+    plate = aggregates_with(tmp_path, "condtemps", body)
+    text = blink.emit(plate)
+    assert "forma_t0 = float2(forma_t2.y, forma_t2.x);" in text
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    for t in ("blink", "td"):
+        img, _ = TARGETS[t].render(plate, plate.defaults())
+        assert images.compare(canon, img).max == 0.0, t
+    assert len(np.unique(canon[..., 2])) > 2  # how many calls ran differs across the frame

@@ -15,7 +15,7 @@ from __future__ import annotations
 from ... import ast as A
 from ...encode import cpp_string, line_comment, plate_comment
 from ...errors import FormaError
-from ...passes import base, builtins, prototypes, rename, sequence, split_decls, steps, swizzle
+from ...passes import base, builtins, prototypes, rename, split_decls, steps, swizzle
 from ...plate import Plate
 from ..common import (Options, Prepared, baked_line, body_decls, fmt_float, fmt_range,
                       header_lines, kit_constants, prepare, reached_images, reached_kit_uniforms,
@@ -24,9 +24,9 @@ from ... import valid
 from ..target import Backend
 from . import table
 from .rules import RULES
-from .lowering import (aggregates, booleans, comparisons, constants, control, images, integers,
-                       matrices, members, order, overloads, per_pixel, scalars, single_exit,
-                       uint)
+from .lowering import (aggregates, booleans, comparisons, conditional, constants, control, images,
+                       integers, matrices, members, order, overloads, per_pixel, scalars,
+                       single_exit, uint)
 from .writer import BlinkWriter
 
 HOW = [
@@ -80,7 +80,7 @@ def lower(prep: Prepared) -> tuple[list, set, list]:
     namer = base.Namer(decls)
     decls = split_decls.run(control.run(decls, namer), namer)
     if table.SEQUENCE:
-        decls = sequence.run(decls, namer, table)
+        decls = conditional.run(decls, namer, table)  # passes/sequence.py, and more
     for p in (order, comparisons, booleans):
         decls = p.run(decls, namer)
     aggregates.run(decls, namer)

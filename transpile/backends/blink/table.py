@@ -12,7 +12,8 @@ STEPLESS = frozenset({"vector"})
 # `v += 1` (STEPLESS) and a multi-component swizzle is expanded a component at a time,
 # which a value cannot be: an assignment or step used as a value becomes statements
 # before its statement, in GLSL's order (passes/sequence.py), and a loop condition,
-# ?: or && / || that needs a temporary becomes statements and ifs there too.
+# ?: or && / || holding one, or what a later pass takes a temporary for (a swizzle of
+# a call, a call returning a struct: lowering/conditional.py), becomes ifs there too.
 SEQUENCE = True
 
 
