@@ -25,12 +25,12 @@ ALL_PLATES = PLATES + TEST_PLATES
 def test_kernel_shape(bulb):
     text = blink.emit(bulb)
     lines = text.splitlines()
-    assert lines[0].startswith("// FORMA — PL. 148 · MANDELBULB")
+    assert lines[0].startswith("// FORMA -- PL. 148 . MANDELBULB")  # in ASCII (encode.ascii_text)
     assert any("Paste into a BlinkScript node's Kernel" in l for l in lines)
     assert any("press Recompile" in l for l in lines)
     assert "kernel Forma_mandelbulb : ImageComputationKernel<ePixelWise>" in lines
     assert "    Image<eWrite> dst;" in lines
-    assert "    float p_power;    // n — power of the triplex map · live 2 .. 12" in lines
+    assert "    float p_power;    // n -- power of the triplex map . live 2 .. 12" in lines
     assert '        defineParam(p_power, "p_power", 8.0f);' in lines
     assert '        defineParam(p_lightaz, "p_lightaz", -36.0f);' in lines
     assert "        u_res = float2(float(dst.bounds.width()), float(dst.bounds.height()));" in lines
@@ -577,3 +577,144 @@ def test_a_written_file_scope_array_started_from_a_constant_array_renders_as_gl(
         img, _ = TARGETS[t].render(plate, plate.defaults())
         assert images.compare(canon, img).failures(images.THRESHOLDS) == [], t
     assert canon[..., 0].std() > 0.05  # h[1] follows uv.x: each pixel its own
+
+
+CONTROL_WORDS = {"switch", "case", "default", "do"}  # table.EVIDENCE: no public kernel has one
+
+
+@pytest.mark.parametrize("path", ALL_PLATES, ids=lambda p: p.stem)
+def test_no_kernel_uses_switch_or_do(path):
+    """switch and do-while are lowered to ifs and while loops (lowering/control.py)."""
+    from harness import kernel_check
+    words = {t.text for t in kernel_check.tokens(blink.emit(load_plate(path))) if t.kind == "ident"}
+    assert not words & CONTROL_WORDS
+
+
+def test_a_switch_that_falls_through_breaks_inside_an_if_and_continues_renders_as_gl(tmp_path):
+    """Fall-through runs the next case's statements, default between cases falls into
+    the next, a break inside an if leaves, a continue in a switch continues the loop,
+    a return inside a case returns; WGSL refuses a fall-through by name, so this is
+    tested here rather than on a plate."""
+    body = ("float pick(int m, float x) {\n    float r = 0.0;\n    switch (m) {\n"
+            "    case 0: r += 0.1;\n    case 1: r += 0.2;\n        if (x > 0.5) break;\n"
+            "        r += 0.3;\n    default: r += 0.05;\n    case 4: r *= 2.0; break;\n"
+            "    case 5: return x;\n    }\n    return r;\n}\n"
+            "vec3 plate(vec2 uv){\n    float s = 0.0;\n    int i = 0;\n"
+            "    do {\n        i++;\n        switch (i % 3) {\n        case 0: if (uv.y > 0.5) continue;\n"
+            "        case 1: s += 0.05; break;\n        default: s += 0.02;\n        }\n"
+            "        s += 0.01;\n    } while (i < 9);\n"
+            "    int m = int(uv.x * 6.0);\n"
+            "    return vec3(pick(m, uv.y) * 0.5, s, pick(5 - m, uv.x) * 0.5);\n}\n\n")
+    plate = aggregates_with(tmp_path, "fallthrough", body)
+    from harness import kernel_check
+    words = {t.text for t in kernel_check.tokens(blink.emit(plate)) if t.kind == "ident"}
+    assert not words & CONTROL_WORDS
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    for t in ("blink", "td"):
+        img, _ = TARGETS[t].render(plate, plate.defaults())
+        assert images.compare(canon, img).max == 0.0, t
+    assert len(np.unique(canon[..., 0])) > 4 and canon[..., 1].std() > 0.01
+
+
+def test_a_variable_one_case_declares_and_a_later_case_reads_is_refused_by_name(tmp_path):
+    line = "    case 1: r = t; break;"
+    body = ("vec3 plate(vec2 uv){\n    float r = 0.0;\n    switch (int(uv.x * 2.0)) {\n"
+            "    case 0: float t = uv.y; r = t; break;\n" + line + "\n    }\n"
+            "    return vec3(r);\n}\n\n")
+    plate = aggregates_with(tmp_path, "casescope", body)
+    with pytest.raises(FormaError, match="declared in one case of a switch") as e:
+        blink.emit(plate)
+    assert e.value.pos.line == plate.source.splitlines().index(line) + 1
+
+
+KERNELS = sorted((ROOT / "ports").glob("*.blink")) + sorted((ROOT / "tests" / "ports").glob("*.blink")) \
+    + sorted((ROOT / "tests" / "imported" / "ports").glob("*.blink"))
+
+
+@pytest.mark.parametrize("path", KERNELS, ids=lambda p: f"{p.parent.name}-{p.stem}")
+def test_every_committed_kernel_is_printable_ascii(path):
+    """A kernel is pasted into a knob and saved in a .nk: its comments are transliterated
+    (encode.ascii_text), so every line is printable ASCII."""
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        assert all(" " <= c <= "~" for c in line), f"{path.name}:{n}: {line!r}"
+
+
+def test_ascii_comments_close_nothing_and_read_as_the_plate_wrote(tmp_path):
+    """A transliteration never makes `*/` or a line-continuing backslash out of what
+    stands beside it; a plate's own block comment keeps its text in ASCII."""
+    from transpile.encode import ascii_text
+    for c in "·—°→²₁θ½ℝ©\u0302\u4e2d\u2044":
+        for text in (f"*{c}/", f"{c}/", f"*{c}"):
+            out = ascii_text(text)
+            assert out.isascii() and "*/" not in out and not out.endswith("\\"), c
+            assert not (text.startswith("*") and out[1:].startswith("/")), c
+            assert not (text.endswith("/") and out[:-1].endswith("*")), c
+    assert ascii_text("vₖ₊₁ = vₖⁿ, θ·φ — 45°") == "v_k+1 = v_k^n, theta.phi -- 45 deg"
+    body = ("/* rotation by θ — in degrees° */\nvec3 plate(vec2 uv){\n"
+            "    return vec3(uv, 0.5);  // ½ · x²\n}\n\n")
+    text = blink.emit(aggregates_with(tmp_path, "unicode", body))
+    assert text.isascii()
+    assert "/* rotation by theta -- in degrees deg */" in text and "// 1/2 . x^2" in text
+
+
+def test_the_inverse_hyperbolic_helpers_are_accurate_near_0_near_1_and_far(tmp_path):
+    """asinh, acosh and atanh as log formulas through log1p (table.HELPERS): within a few
+    float ulps of float64's near 0 (asinh, atanh), near 1 (acosh) and past 1e18, where
+    the plain formulas lose every digit (log(1 + 1e-8) is 0 in float) or overflow."""
+    from transpile.backends.blink import table
+    xs = [1e-30, -3e-8, 1e-4, 0.3, -0.9, 2.0, 37.0, -5e9, 3e20, 1e30]
+    cases = [("asinh", np.arcsinh, xs), ("acosh", np.arccosh, [1.0 + 3e-7, 1.0 + 1e-4, 1.5, 10.0,
+                                                              7e12, 3e20, 1e30, 1.0, 2.0, 1e3]),
+             ("atanh", np.arctanh, [1e-30, -3e-8, 1e-4, 0.3, -0.9, 0.999, -0.5, 0.01, 2e-20, 0.75])]
+    helpers = "\n".join(table.HELPERS[k][0] for k in ("forma_log1p", "forma_asinh", "forma_acosh",
+                                                       "forma_atanh"))
+    tables = "".join(f"    float {n}_x[10];\n" for n, _, _ in cases)
+    sets = "".join(f"        {n}_x[{i}] = {float(np.float32(x))!r}f;\n"
+                   for n, _, values in cases for i, x in enumerate(values))
+    kernel = ("kernel K : ImageComputationKernel<ePixelWise>\n{\n    Image<eWrite> dst;\n"
+              f"local:\n{tables}    void define() {{}}\n    void init() {{\n{sets}    }}\n"
+              f"{helpers}\n    void process(int2 pos) {{\n"
+              "        dst() = float4(forma_asinh(asinh_x[pos.x]), forma_acosh(acosh_x[pos.x]), "
+              "forma_atanh(atanh_x[pos.x]), 1.0f);\n    }\n};\n")
+    img = harness_blink.run_kernel(harness_blink.compile_kernel(kernel, "K", "hyp.blink"), (10, 1), {})
+    for k, (name, exact, values) in enumerate(cases):
+        want = exact(np.float32(values).astype(np.float64))
+        got = img[0, :, k].astype(np.float64)
+        assert np.all(np.abs(got - want) <= 4 * np.abs(np.spacing(np.float32(want))).astype(np.float64)), \
+            (name, got, want)
+
+
+def test_a_swizzled_constructor_at_file_scope_is_folded_and_renders_as_gl(tmp_path):
+    """A file-scope initialiser has no statement for a temporary: `vec3(..).xxx` there
+    is the constructor of the components it picks (lowering/constants.py)."""
+    body = ("const vec3 C = vec3(0.5 / 2.0, 0.2, 1.0).xxx;\nconst vec2 D = vec2(0.3, 0.7).yx * 2.0;\n"
+            "vec3 plate(vec2 uv){\n    return C + vec3(uv, D.x * 0.1 + D.y);\n}\n\n")
+    plate = aggregates_with(tmp_path, "globalpick", body)
+    text = blink.emit(plate)
+    assert "C = float3(0.5f / 2.0f, 0.5f / 2.0f, 0.5f / 2.0f);" in text
+    assert "D = float2(0.7f, 0.3f) * 2.0f;" in text  # the picked order, not the written one
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    for t in ("blink", "td"):
+        img, _ = TARGETS[t].render(plate, plate.defaults())
+        assert images.compare(canon, img).max == 0.0, t
+
+
+def test_what_needs_a_temporary_inside_a_condition_becomes_ifs_and_renders_as_gl(tmp_path):
+    """A swizzle of a call and a call returning a struct, inside ?:, && / || and a loop
+    condition (lowering/conditional.py; both were refused: no statement there for the
+    temporary): the ?: and && / || become ifs, evaluating one side as GLSL does."""
+    body = ("struct H { float d; int id; };\nfloat calls = 0.0;\n"
+            "vec2 f(vec2 p) { calls += 0.1; return p * 0.5; }\n"
+            "H hit(float x) { calls += 0.05; return H(x * 0.5, int(x * 4.0)); }\n"
+            "vec3 plate(vec2 uv){\n    vec2 a = uv.x > 0.5 ? f(uv).yx : uv;\n    float s = 0.0;\n"
+            "    while (s < 1.0 && f(uv).yx.x < 0.4) s += 0.3;\n"
+            "    float d = uv.y < 0.5 || hit(uv.x).id > 1 ? hit(uv.y).d : 0.0;\n"
+            "    return vec3(a.x + d, a.y * 0.5 + s * 0.3, calls * 0.5);\n}\n\n")
+    plate = aggregates_with(tmp_path, "condtemps", body)
+    text = blink.emit(plate)
+    assert "forma_t0 = float2(forma_t2.y, forma_t2.x);" in text
+    canon, _ = render.render_canonical(plate, plate.defaults())
+    for t in ("blink", "td"):
+        img, _ = TARGETS[t].render(plate, plate.defaults())
+        assert images.compare(canon, img).max == 0.0, t
+    assert len(np.unique(canon[..., 2])) > 2  # how many calls ran differs across the frame

@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_early_returns'
-KERNEL = """// FORMA — PL. 901 · EARLY RETURNS — FORMA test plate
+KERNEL = """// FORMA -- PL. 901 . EARLY RETURNS -- FORMA test plate
 // returns inside nested loops, a switch, a chain of ifs, a void function
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_early_returns : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_scale; // scale of the grid · live 0.5 .. 2
+    float p_scale; // scale of the grid . live 0.5 .. 2
 
     void define() {
         defineParam(p_scale, \"p_scale\", 1.0f);
@@ -75,18 +75,13 @@ local:
         for (int forma_once1 = 0; forma_once1 < 1; forma_once1++) {
             if (v < 0.0f) { forma_r1 = 0.1f; forma_ret1 = true; break; }
             int k = int(v * 4.0f);
-            switch (k) {
-            case 0:
+            if (k == 0) {
                 forma_r1 = 0.3f;
                 forma_ret1 = true;
                 break;
-            case 1:
+            } else if (k == 1) {
                 if (v > 0.4f) { forma_r1 = 0.45f; forma_ret1 = true; break; }
-                break;
-            default:
-                break;
             }
-            if (forma_ret1) break;
             if (v > 0.9f) {
                 forma_r1 = 0.95f;
                 forma_ret1 = true;

@@ -25,9 +25,9 @@ from ... import valid
 from ..target import Backend
 from . import table
 from .rules import RULES
-from .lowering import (aggregates, booleans, comparisons, constants, images, integers,
-                       matrices, members, order, overloads, per_pixel, scalars, single_exit,
-                       uint)
+from .lowering import (aggregates, booleans, comparisons, conditional, constants, control, images,
+                       integers, matrices, members, order, overloads, per_pixel, scalars,
+                       single_exit, uint)
 from .writer import BlinkWriter
 
 HOW = [
@@ -81,7 +81,10 @@ def lower(prep: Prepared) -> tuple[list, set, list]:
     reads = images.run(decls, image_members(prep))
     decls = steps.run(decls, table.STEPLESS)
     namer = base.Namer(decls)
-    for p in (split_decls, order, comparisons, booleans):
+    decls = split_decls.run(control.run(decls, namer), namer)
+    if table.SEQUENCE:
+        decls = conditional.run(decls, namer, table)  # passes/sequence.py, and more
+    for p in (order, comparisons, booleans):
         decls = p.run(decls, namer)
     aggregates.run(decls, namer)
     mats = matrices.run(decls, namer)

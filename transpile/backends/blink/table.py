@@ -8,6 +8,23 @@ NAME = "Blink"
 # the emulation's have none; passes/steps writes `v += 1` instead
 STEPLESS = frozenset({"vector"})
 
+# C++ has assignment, ++ and the comma operator as values, but a vector's ++ is written
+# `v += 1` (STEPLESS) and a multi-component swizzle is expanded a component at a time,
+# which a value cannot be: an assignment or step used as a value becomes statements
+# before its statement, in GLSL's order (passes/sequence.py), and a loop condition,
+# ?: or && / || holding one, or what a later pass takes a temporary for (a swizzle of
+# a call, a call returning a struct: lowering/conditional.py), becomes ifs there too.
+SEQUENCE = True
+
+
+def copy_arg(arg) -> bool:
+    """No out/inout argument is copied by passes/sequence.py: C++ binds a reference to
+    a variable, member, element or component (COMPONENT_REFS); a multi-component
+    swizzle and a global a callee also reads are copied by the swizzle pass and
+    lowering/per_pixel.py."""
+    return False
+
+
 # Multi-component swizzles fail in Blink ("no member named 'xyz'", targets.md): every
 # one is expanded, read or written (passes/swizzle.py). A component is a reference in
 # C++, so `f(v.x)` binds an out parameter to it directly.
@@ -15,7 +32,9 @@ SWIZZLE_READS = False
 COMPONENT_REFS = True
 
 # GLSL type -> Blink type. F 16.1 Types: int, float, bool, int1..4, float1..4,
-# float3x3, float4x4. No unsigned type (F 16.1): uint travels as int (lowering/uint.py).
+# float3x3, float4x4. Foundry documents no unsigned type (F 16.1), though a public
+# kernel uses one (O random.h: `inline uint wangHash(uint seed)`, Nuke 12-13): uint
+# travels as int (lowering/uint.py), so a port does not lean on the undocumented type.
 TYPES = {
     "void": "void", "float": "float", "int": "int", "bool": "bool", "uint": "int",
     "vec2": "float2", "vec3": "float3", "vec4": "float4",
@@ -82,7 +101,8 @@ EVIDENCE = {
     "const": "O aovs.h: const parameters",
     "template": "P: member templates (forma_ helpers)", "class": "P: template <class T>",
     # C++'s own statements, which Blink is based on (F 16.1: "based on C++", with a Flow
-    # Control section); no public kernel seen uses them
+    # Control section); no public kernel seen uses them, so no kernel is written with
+    # them: switch is an if-chain and do-while a while (lowering/control.py)
     **{w: UNVERIFIED for w in ("switch", "case", "default", "do")},
 }
 
@@ -101,10 +121,10 @@ RENAMED_FOR_FLOAT = {"abs": "fabs"}         # abs of a float can be ambiguous (G
 # overloads ambiguous (measured in Nuke 17.1).
 HELPED = {"fract", "mod", "mix", "step", "smoothstep", "distance", "radians", "degrees",
           "tanh", "sinh", "cosh", "exp2", "trunc", "reflect", "faceforward", "refract", "min", "max",
-          "clamp", "modf", "roundEven", "isnan", "isinf"}
+          "clamp", "modf", "roundEven", "isnan", "isinf", "asinh", "acosh", "atanh"}
 # written for a scalar: a vector's is written component by component (passes/builtins),
 # but for a boolean vector, which Blink has not
-SCALAR_ONLY = {"roundEven", "isnan", "isinf"}
+SCALAR_ONLY = {"roundEven", "isnan", "isinf", "asinh", "acosh", "atanh"}
 # GLSL's bit casts (ES 3.00 8.3). Blink documents none (F 15.1 lists no as_int, no
 # union, and memory cannot be reinterpreted in a kernel): they are written in exact
 # arithmetic, scaling by powers of two to find the exponent and the mantissa.
@@ -140,9 +160,9 @@ BOUNDS = """/* GLSL's min/max/clamp, as GL gives them: the operand that is not N
    give for a NaN; a vector's go component by component. The template clamp
    takes a scalar bound against a vector: v * 0.0f + b is that bound at the
    vector's own width. */"""
-UINT = """/* Blink has no unsigned type: a uint travels as an int with the same 32 bits
-   (signed arithmetic wraps), and these give the operations whose meaning
-   differs for an unsigned value. */"""
+UINT = """/* Foundry documents no unsigned type (one public kernel uses uint): a uint
+   travels as an int with the same 32 bits (signed arithmetic wraps), and these
+   give the operations whose meaning differs for an unsigned value. */"""
 BITS = """/* GLSL's float bit casts in arithmetic: Blink documents no way to reinterpret a
    float's bits, and scaling by a power of two is exact, so the exponent is found by
    halving or doubling into [1, 2) and the mantissa read off as a whole number. A NaN
@@ -283,7 +303,7 @@ HELPERS: dict[str, tuple[str, tuple]] = {
                    "    int q = (forma_shr(a, 1) / b) << 1;\n"
                    "    return q + (forma_ult(a - q * b, b) ? 0 : 1);\n}", ("forma_ult", "forma_shr")),
     "forma_umod": ("int forma_umod(int a, int b){ return a - forma_udiv(a, b) * b; }", ("forma_udiv",)),
-    "forma_u2f": ("/* A uint read back as a float. Blink has no unsigned type, so a value past\n"
+    "forma_u2f": ("/* A uint read back as a float. It travels as an int, so a value past\n"
                   "   2^31 arrives as a negative int and float() of it is negative. The high and\n"
                   "   low halves are exact floats, so the sum is rounded once, as GLSL rounds. */\n"
                   "float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }",
@@ -300,6 +320,24 @@ HELPERS: dict[str, tuple[str, tuple]] = {
     # itself is NaN while it equals itself (no constant, so the float64 build agrees)
     "forma_isnan": ("bool forma_isnan(float x){ return x != x; }", ()),
     "forma_isinf": ("bool forma_isinf(float x){ return x - x != x - x && x == x; }", ()),
+    # GLSL ES 3.00 8.1's inverse hyperbolics (Blink lists none, F 15.1) as their log
+    # formulas, each through log1p where its argument is near 1, so asinh and atanh
+    # keep their accuracy near 0 and acosh near 1; past 1e18 x*x would overflow, and
+    # ln(2x) is asinh and acosh there to float precision
+    "forma_log1p": ("/* log(1 + y) accurate for a small y: log(u) scaled by y over what 1 + y\n"
+                    "   really added (u - 1), exact where u is 1 (Goldberg, 1991, thm. 4) */\n"
+                    "float forma_log1p(float y){ float u = 1.0f + y; float d = u - 1.0f; "
+                    "return d == 0.0f ? y : log(u) * (y / d); }", ()),
+    "forma_asinh": ("float forma_asinh(float x){ float a = fabs(x); "
+                    "float r = a > 1.0e18f ? log(a) + 0.6931471805599453f : "
+                    "forma_log1p(a + a * a / (1.0f + sqrt(1.0f + a * a))); "
+                    "return x < 0.0f ? -r : r; }", ("forma_log1p",)),
+    "forma_acosh": ("float forma_acosh(float x){ float t = x - 1.0f; "
+                    "return x > 1.0e18f ? log(x) + 0.6931471805599453f : "
+                    "forma_log1p(t + sqrt(t * (t + 2.0f))); }", ("forma_log1p",)),
+    "forma_atanh": ("float forma_atanh(float x){ float a = fabs(x); "
+                    "float r = 0.5f * forma_log1p(2.0f * a / (1.0f - a)); "
+                    "return x < 0.0f ? -r : r; }", ("forma_log1p",)),
     **PACKERS,
     "forma_f2h": (F2H, ("forma_f2bits", "forma_shr")),
     "forma_h2f": (H2F, ("forma_bits2f", "forma_shr")),
@@ -321,7 +359,8 @@ GROUPS = [  # the order helpers are emitted in, each group under its comment: ev
               "forma_clamp:int"]),
     (TEMPLATES, ["forma_fract", "forma_mod", "forma_mix", "forma_step", "forma_smoothstep",
                  "forma_distance", "forma_radians", "forma_degrees", "forma_tanh", "forma_sinh",
-                 "forma_cosh", "forma_exp2", "forma_trunc", "forma_modf", "forma_roundEven",
+                 "forma_cosh", "forma_log1p", "forma_asinh", "forma_acosh", "forma_atanh",
+                 "forma_exp2", "forma_trunc", "forma_modf", "forma_roundEven",
                  "forma_isnan", "forma_isinf",
                  "forma_reflect", "forma_faceforward", "forma_refract"]),
     (UINT, ["forma_shr", "forma_ult", "forma_udiv", "forma_umod", "forma_u2f", "forma_f2u",
