@@ -12,10 +12,10 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_image_samplers'
-KERNEL = """// FORMA — PL. 915 · SAMPLER PARAMETERS — FORMA test plate
+KERNEL = """// FORMA -- PL. 915 . SAMPLER PARAMETERS -- FORMA test plate
 // a helper taking a sampler2D, called with two images and through another helper:
 // each port specialises it per image (bicubic_i_src, bicubic_i_over)
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -39,7 +39,7 @@ kernel Forma_image_samplers : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_spread; // spread of the taps, in texels · live 0 .. 4
+    float p_spread; // spread of the taps, in texels . live 0 .. 4
 
     void define() {
         defineParam(p_spread, \"p_spread\", 1.5f);
@@ -102,7 +102,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */

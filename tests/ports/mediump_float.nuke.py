@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_mediump_float'
-KERNEL = """// FORMA — PL. 916 · MEDIUMP FLOATS — FORMA test plate
+KERNEL = """// FORMA -- PL. 916 . MEDIUMP FLOATS -- FORMA test plate
 // precision mediump float, and a value that needs more than fp16's 11 bits: fract(1000 + x) is x at full precision, 0 or 0.5 in half; the page (WebGL2 on ANGLE) runs mediump as highp, and so does every path
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -47,7 +47,7 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }

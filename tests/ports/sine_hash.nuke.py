@@ -11,11 +11,11 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_sine_hash'
-KERNEL = """// FORMA — PL. 935 · SINE HASH STRIP — FORMA test plate
+KERNEL = """// FORMA -- PL. 935 . SINE HASH STRIP -- FORMA test plate
 // left of p_edge: hash(p) = fract(sin(dot(p, (12.9898, 78.233)) * p_scale) * 43758.5453)
 // in three rounds, the shader hash float32 cannot hold still (g++'s sinf and llvmpipe's
 // differ in the last bit); right of it a smooth ramp of uv a port must render as the page does
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -35,8 +35,8 @@ kernel Forma_sine_hash : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_scale;  // scale of the hash · live 10 .. 100
-    float p_edge;   // edge of the hashed strip · live 0.1 .. 0.4
+    float p_scale;  // scale of the hash . live 10 .. 100
+    float p_edge;   // edge of the hashed strip . live 0.1 .. 0.4
 
     void define() {
         defineParam(p_scale, \"p_scale\", 40.0f);
@@ -72,12 +72,12 @@ local:
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T> T forma_fract(T v){ return v - floor(v); }
 
-    /* The order's ramp — the same cosine formulation the JS kit uses, so a
+    /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
     float3 ramp(float t) {
         float3 forma_arg0 = u_pal_a + u_pal_b * cos(6.28318530718f * (u_pal_c * t + u_pal_d));

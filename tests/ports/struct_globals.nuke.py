@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_struct_globals'
-KERNEL = """// FORMA — PL. 971 · STRUCTS ONLY A FILE-SCOPE VARIABLE NAMES — FORMA test plate
+KERNEL = """// FORMA -- PL. 971 . STRUCTS ONLY A FILE-SCOPE VARIABLE NAMES -- FORMA test plate
 // file-scope variables of struct type with no initialiser, one a struct holding a struct, named nowhere in the functions that read and write them: their struct declarations must still come out, before them
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_struct_globals : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // gain · live 0 .. 1
+    float p_gain; // gain . live 0 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.4f);
