@@ -363,18 +363,17 @@ def test_assignments_as_values_keep_the_short_circuit_and_the_order(tmp_path):
 
 def test_call_arguments_are_evaluated_left_to_right(tmp_path):
     """ES 3.00 6.1.1: "evaluated at call time, exactly once, in order, from left to
-    right". Mesa reads x for pair(x, x++) after the step (so the canonical render
-    differs there): the port keeps the specification's order, the first argument read
-    before the second steps it."""
+    right": pair(x++, x) steps x in the first argument and reads it stepped in the
+    second. (pair(x, x++), which Mesa reads after the step, the front end refuses as
+    non-portable: transpile/unsequenced.py.)"""
     text = plate_with(tmp_path, "float pair(float a, float b) { return a * 0.5 + b; }", """
     float x = uv.y;
-    float p = pair(x, x++);
+    float p = pair(x++, x);
     return vec3(p, x, 0.0);
     """)
     body = text.split("fn plate")[1]
-    first = body.index("let forma_v1: f32 = x;")
-    assert first < body.index("let forma_v0: f32 = x;") < body.index("x += 1.0;")
-    assert "pair(forma_v1, forma_v0)" in body
+    assert body.index("let forma_v0: f32 = x;") < body.index("x += 1.0;") < body.index(
+        "pair(forma_v0, x)")
 
 
 def test_a_global_passed_out_goes_through_a_copy(tmp_path):

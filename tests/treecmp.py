@@ -21,11 +21,12 @@ def glslang_type(text: str) -> str | None:
     if "void" in text.split():
         return None
     arr = re.search(r"(\d+)-element array of (.*)", text)
+    struct = text.find("structure{")
+    if struct >= 0 and (arr is None or struct < arr.start()):
+        return "struct"  # a struct, whose members may be arrays
     if arr:
         inner = glslang_type(arr.group(2))
         return f"{inner}[{arr.group(1)}]"
-    if "structure{" in text:
-        return "struct"
     if "sampler2D" in text.split():
         return "sampler2D"
     m = re.search(r"(\d)-component vector of (float|int|uint|bool)", text)

@@ -63,8 +63,8 @@ vec3 plate(vec2 uv) {
     while ((n += 1) < 4) w += 0.05;        // the test's step before every test
     for (int s = 0; s++ < 3;) w += 0.02;
     float e = (g += 0.1, g * p_gain);      // the comma: left, then right
-    return vec3(a + b * 0.2 + float(j - m) * 0.02, q + pa * 0.5 + t * 0.2 + hits * 0.3,
-                w + e + g * 0.2);
+    float blue = w + e + g * 0.2;
+    return vec3(a + b * 0.2 + float(j - m) * 0.02, q + pa * 0.5 + t * 0.2 + hits * 0.3, blue);
 }
 
 // @kit main — shaders/kit/main.glsl, shared by every plate; `forma kit` restamps it

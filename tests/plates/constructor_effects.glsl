@@ -55,8 +55,7 @@ float bump(float by) { cnt = cnt * p_gain + by; return cnt; }
 
 vec3 plate(vec2 uv) {
     cnt = 0.0;
-    vec4 c4 = mat4(uv.x, bump(0.1), 0.0, 0.0, 0.0, bump(0.2), 0.0, 0.0,
-                   0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, bump(0.3))[0];
+    vec4 c4 = mat4(uv.x, bump(0.1), 0.0, 0.0, 0.0, bump(0.2), 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, bump(0.3))[0];
     vec3 c3 = mat3(vec3(uv.y), vec3(bump(0.4)), vec3(0.5))[0];
     int i = int(uv.x * 2.0);
     vec2 c2 = mat2(vec2(bump(0.5), uv.x), vec2(uv.y, bump(0.6)))[i];

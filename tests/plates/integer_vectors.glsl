@@ -69,10 +69,10 @@ vec3 plate(vec2 uv) {
     uvec2 fu = floatBitsToUint(uv);
     vec2 back = intBitsToFloat(fb.xy) - uintBitsToFloat(fu);
     float r = x + float(n.x + s + sv.y + av.z) * 0.02 + float(un.y >> 29u) * 0.03;
-    float g = float(s1.x >> 24u) / 512.0 + float(s2.y >> 28u) / 32.0
-        + float(s3.x + s4 + s5.z) * 0.01 + float(m.y) * 0.05;
-    float bl = float(bw.z >> 28u) / 32.0 + (lt.x ? 0.1 : 0.0) + (ge.y ? 0.1 : 0.0)
-        + (nt.z ? 0.1 : 0.0) + (eq ? 0.1 : 0.0) + back.x + back.y;
+    float g = float(s1.x >> 24u) / 512.0 + float(s2.y >> 28u) / 32.0;
+    g += float(s3.x + s4 + s5.z) * 0.01 + float(m.y) * 0.05;
+    float bl = float(bw.z >> 28u) / 32.0 + (lt.x ? 0.1 : 0.0) + (ge.y ? 0.1 : 0.0);
+    bl += (nt.z ? 0.1 : 0.0) + (eq ? 0.1 : 0.0) + back.x + back.y;
     return vec3(r, g, bl);
 }
 

@@ -52,7 +52,7 @@ vec3 plate(vec2 uv) {
     mat3 m3 = mat3(vec3(uv, 1.0), vec3(p_gain), vec3(0.2));
     mat2x3 c = mat2x3(m3);                                     // another shape's corner
     mat4 e = mat4(mat2(uv.x, 0.2, 0.3, uv.y));                 // a smaller one, identity beyond
-    mat3 d = mat3(vec2(uv), 0.3, vec3(0.1), 0.4, vec2(p_gain));  // vectors and scalars mixed
+    mat3 d = mat3(uv, 0.3, vec3(0.1), 0.4, vec2(p_gain));  // vectors and scalars mixed
     mat2 f = mat2(vec4(uv, uv.yx));
     mat3x2 g = mat3x2(uv, vec2(0.1), uv.yx);
     mat2 h = mat2(true, 2, uv.x, 1u);                          // converted components

@@ -57,8 +57,8 @@ vec3 plate(vec2 uv) {
     put(a[i++ + 1], uv.x * p_gain); // a[3], i is 3
     vec3 v[2] = vec3[2](vec3(uv, 0.2), vec3(0.4));
     halve(v[next() - 1].y);        // k is 2: v[1].y
-    return vec3(a[0] * 0.3 + a[1], a[2] * 0.5 + a[3] + float(i) * 0.05,
-                v[1].y + float(k) * 0.1 + v[0].x * 0.2);
+    float blue = v[1].y + float(k) * 0.1 + v[0].x * 0.2;
+    return vec3(a[0] * 0.3 + a[1], a[2] * 0.5 + a[3] + float(i) * 0.05, blue);
 }
 
 // @kit main — shaders/kit/main.glsl, shared by every plate; `forma kit` restamps it

@@ -108,7 +108,8 @@ local:
         g += 0.1f;
         float forma_v10 = g;
         float e = (g * p_gain); // the comma: left, then right
-        return float3(a + b * 0.2f + float(j - m) * 0.02f, q + pa * 0.5f + t * 0.2f + hits * 0.3f, w + e + g * 0.2f);
+        float blue = w + e + g * 0.2f;
+        return float3(a + b * 0.2f + float(j - m) * 0.02f, q + pa * 0.5f + t * 0.2f + hits * 0.3f, blue);
     }
 
     void process(int2 pos) {

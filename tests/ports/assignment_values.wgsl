@@ -93,7 +93,8 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     g += 0.1;
     let forma_v10: f32 = g;
     let e: f32 = (g * params.p_gain);
-    return vec3<f32>(a + b * 0.2 + f32(j - m) * 0.02, q + pa * 0.5 + t * 0.2 + hits * 0.3, w + e + g * 0.2);
+    let blue: f32 = w + e + g * 0.2;
+    return vec3<f32>(a + b * 0.2 + f32(j - m) * 0.02, q + pa * 0.5 + t * 0.2 + hits * 0.3, blue);
 }
 
 // The pixel's colour, as the page's main() computes it. WebGPU's position has its

@@ -148,10 +148,10 @@ local:
         int2 fu = int2(forma_floatBitsToUint(uv.x), forma_floatBitsToUint(uv.y));
         float2 back = float2(forma_intBitsToFloat(fb.x), forma_intBitsToFloat(fb.y)) - float2(forma_uintBitsToFloat(fu.x), forma_uintBitsToFloat(fu.y));
         float r = x + float(n.x + s + sv.y + av.z) * 0.02f + forma_u2f(forma_shr(un.y, 29)) * 0.03f;
-        float g = forma_u2f(forma_shr(s1.x, 24)) / 512.0f + forma_u2f(forma_shr(s2.y, 28)) / 32.0f
-            + float(s3.x + s4 + s5.z) * 0.01f + float(m.y) * 0.05f;
-        float bl = forma_u2f(forma_shr(bw.z, 28)) / 32.0f + (lt.x != 0 ? 0.1f : 0.0f) + (ge.y != 0 ? 0.1f : 0.0f)
-            + (nt.z != 0 ? 0.1f : 0.0f) + (eq ? 0.1f : 0.0f) + back.x + back.y;
+        float g = forma_u2f(forma_shr(s1.x, 24)) / 512.0f + forma_u2f(forma_shr(s2.y, 28)) / 32.0f;
+        g += float(s3.x + s4 + s5.z) * 0.01f + float(m.y) * 0.05f;
+        float bl = forma_u2f(forma_shr(bw.z, 28)) / 32.0f + (lt.x != 0 ? 0.1f : 0.0f) + (ge.y != 0 ? 0.1f : 0.0f);
+        bl += (nt.z != 0 ? 0.1f : 0.0f) + (eq ? 0.1f : 0.0f) + back.x + back.y;
         return float3(r, g, bl);
     }
 

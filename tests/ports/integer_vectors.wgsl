@@ -47,10 +47,10 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let fu: vec2<u32> = bitcast<vec2<u32>>(uv);
     let back: vec2<f32> = bitcast<vec2<f32>>(fb.xy) - bitcast<vec2<f32>>(fu);
     let r: f32 = x + f32(n.x + s + sv.y + av.z) * 0.02 + f32(un.y >> 29u) * 0.03;
-    let g: f32 = f32(s1.x >> 24u) / 512.0 + f32(s2.y >> 28u) / 32.0
-        + f32(s3.x + s4 + s5.z) * 0.01 + f32(m.y) * 0.05;
-    let bl: f32 = f32(bw.z >> 28u) / 32.0 + (select(0.0, 0.1, lt.x)) + (select(0.0, 0.1, ge.y))
-        + (select(0.0, 0.1, nt.z)) + (select(0.0, 0.1, eq)) + back.x + back.y;
+    var g: f32 = f32(s1.x >> 24u) / 512.0 + f32(s2.y >> 28u) / 32.0;
+    g += f32(s3.x + s4 + s5.z) * 0.01 + f32(m.y) * 0.05;
+    var bl: f32 = f32(bw.z >> 28u) / 32.0 + (select(0.0, 0.1, lt.x)) + (select(0.0, 0.1, ge.y));
+    bl += (select(0.0, 0.1, nt.z)) + (select(0.0, 0.1, eq)) + back.x + back.y;
     return vec3<f32>(r, g, bl);
 }
 

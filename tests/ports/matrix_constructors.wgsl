@@ -30,12 +30,11 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let c: mat2x3<f32> = mat2x3<f32>(m3[0].x, m3[0].y, m3[0].z, m3[1].x, m3[1].y, m3[1].z);
     let forma_t0: mat2x2<f32> = mat2x2<f32>(uv.x, 0.2, 0.3, uv.y);
     let e: mat4x4<f32> = mat4x4<f32>(forma_t0[0].x, forma_t0[0].y, 0.0, 0.0, forma_t0[1].x, forma_t0[1].y, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-    let forma_t1: vec2<f32> = vec2<f32>(uv);
-    let forma_t2: vec3<f32> = vec3<f32>(0.1);
-    let forma_t3: vec2<f32> = vec2<f32>(params.p_gain);
-    let d: mat3x3<f32> = mat3x3<f32>(forma_t1.x, forma_t1.y, 0.3, forma_t2.x, forma_t2.y, forma_t2.z, 0.4, forma_t3.x, forma_t3.y);
-    let forma_t4: vec4<f32> = vec4<f32>(uv, uv.yx);
-    let f: mat2x2<f32> = mat2x2<f32>(forma_t4.x, forma_t4.y, forma_t4.z, forma_t4.w);
+    let forma_t1: vec3<f32> = vec3<f32>(0.1);
+    let forma_t2: vec2<f32> = vec2<f32>(params.p_gain);
+    let d: mat3x3<f32> = mat3x3<f32>(uv.x, uv.y, 0.3, forma_t1.x, forma_t1.y, forma_t1.z, 0.4, forma_t2.x, forma_t2.y);
+    let forma_t3: vec4<f32> = vec4<f32>(uv, uv.yx);
+    let f: mat2x2<f32> = mat2x2<f32>(forma_t3.x, forma_t3.y, forma_t3.z, forma_t3.w);
     let g: mat3x2<f32> = mat3x2<f32>(uv, vec2<f32>(0.1), uv.yx);
     let h: mat2x2<f32> = mat2x2<f32>(f32(true), 2.0, uv.x, f32(1u));
     let r: f32 = a[0].x + b[1].y * 0.5 + b[0].y * 0.2 + e[3].w * 0.1;

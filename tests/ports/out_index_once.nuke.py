@@ -67,7 +67,8 @@ local:
         v[0] = float3(uv.x, uv.y, 0.2f);
         v[1] = float3(0.4f);
         halve(v[next(k) - 1].y); // k is 2: v[1].y
-        return float3(a[0] * 0.3f + a[1], a[2] * 0.5f + a[3] + float(i) * 0.05f, v[1].y + float(k) * 0.1f + v[0].x * 0.2f);
+        float blue = v[1].y + float(k) * 0.1f + v[0].x * 0.2f;
+        return float3(a[0] * 0.3f + a[1], a[2] * 0.5f + a[3] + float(i) * 0.05f, blue);
     }
 
     void process(int2 pos) {

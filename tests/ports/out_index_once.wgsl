@@ -55,7 +55,8 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     var forma_p3: f32 = v[forma_v3].y;
     halve(&forma_p3); // k is 2: v[1].y
     v[forma_v3].y = forma_p3;
-    return vec3<f32>(a[0] * 0.3 + a[1], a[2] * 0.5 + a[3] + f32(i) * 0.05, v[1].y + f32(k) * 0.1 + v[0].x * 0.2);
+    let blue: f32 = v[1].y + f32(k) * 0.1 + v[0].x * 0.2;
+    return vec3<f32>(a[0] * 0.3 + a[1], a[2] * 0.5 + a[3] + f32(i) * 0.05, blue);
 }
 
 // The pixel's colour, as the page's main() computes it. WebGPU's position has its

@@ -97,7 +97,8 @@ local:
         h += 1;
         h -= 1;
         h += 1;
-        return float3(forma_u2f(forma_shr(a.x, 24)) / 255.0f + forma_u2f(forma_umod(b.y, 16)) / 32.0f, forma_u2f(c.z) / 16.0f + forma_u2f(forma_shr(d.x, 28)) / 32.0f + forma_u2f(forma_shr(e, 28)) / 64.0f, float(f.y & 255) / 512.0f + forma_u2f(forma_shr(g.z, 28)) / 32.0f + forma_u2f(h.x + h.y) * 0.02f);
+        float blue = float(f.y & 255) / 512.0f + forma_u2f(forma_shr(g.z, 28)) / 32.0f + forma_u2f(h.x + h.y) * 0.02f;
+        return float3(forma_u2f(forma_shr(a.x, 24)) / 255.0f + forma_u2f(forma_umod(b.y, 16)) / 32.0f, forma_u2f(c.z) / 16.0f + forma_u2f(forma_shr(d.x, 28)) / 32.0f + forma_u2f(forma_shr(e, 28)) / 64.0f, blue);
     }
 
     void process(int2 pos) {

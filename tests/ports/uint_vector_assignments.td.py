@@ -46,7 +46,8 @@ vec3 plate(vec2 uv) {
     h++;
     --h;
     h += 1u;
-    return vec3(float(a.x >> 24u) / 255.0 + float(b.y % 16u) / 32.0, float(c.z) / 16.0 + float(d.x >> 28u) / 32.0 + float(e >> 28u) / 64.0, float(f.y & 255) / 512.0 + float(g.z >> 28u) / 32.0 + float(h.x + h.y) * 0.02);
+    float blue = float(f.y & 255) / 512.0 + float(g.z >> 28u) / 32.0 + float(h.x + h.y) * 0.02;
+    return vec3(float(a.x >> 24u) / 255.0 + float(b.y % 16u) / 32.0, float(c.z) / 16.0 + float(d.x >> 28u) / 32.0 + float(e >> 28u) / 64.0, blue);
 }
 
 out vec4 fragColor;

@@ -47,7 +47,8 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     h += 1u;
     h -= 1u;
     h += 1u;
-    return vec3<f32>(f32(a.x >> 24u) / 255.0 + f32(b.y % 16u) / 32.0, f32(c.z) / 16.0 + f32(d.x >> 28u) / 32.0 + f32(e >> 28u) / 64.0, f32(f.y & 255) / 512.0 + f32(g.z >> 28u) / 32.0 + f32(h.x + h.y) * 0.02);
+    let blue: f32 = f32(f.y & 255) / 512.0 + f32(g.z >> 28u) / 32.0 + f32(h.x + h.y) * 0.02;
+    return vec3<f32>(f32(a.x >> 24u) / 255.0 + f32(b.y % 16u) / 32.0, f32(c.z) / 16.0 + f32(d.x >> 28u) / 32.0 + f32(e >> 28u) / 64.0, blue);
 }
 
 // The pixel's colour, as the page's main() computes it. WebGPU's position has its
