@@ -419,3 +419,73 @@ def test_a_for_step_of_several_statements_ends_the_body(tmp_path):
     assert "var j: i32 = 3;" in body and "for (; i < 3; ) {" in body
     assert "j--;" in body and "v.y += 1.0;" in body and "for (var i: i32 = 0; i < 2; ) {" in body
     assert renders_as_gl(tmp_path)
+
+
+def test_file_scope_values_naga_cannot_evaluate_are_set_as_each_pixel_starts(tmp_path):
+    """mix, smoothstep, transpose... are outside naga's constant evaluator, and a
+    module's initialisers are constant expressions: such a value is a var<private> that
+    forma_globals() sets first, as is a constant that reads one."""
+    text = plate_with(tmp_path, """
+    const vec3 C = mix(vec3(0.0), vec3(1.0), 0.5);  // halfway
+    const float D = C.x * 2.0;
+    const float K = 0.25;
+    const float A[2] = float[2](smoothstep(0.0, 1.0, 0.25), K);
+    mat2 M = transpose(mat2(1.0, 2.0, 3.0, 4.0));
+    const float E = mod(5.0, 3.0);
+    """, """
+    M[0].y += uv.x;
+    return C * uv.x + vec3(D * 0.1, A[0] + A[1], M[0].y * 0.1 + E * 0.1);
+    """)
+    assert "var<private> C: vec3<f32>; // halfway" in text and "var<private> D: f32;" in text
+    assert "const K: f32 = 0.25;" in text and "var<private> A: array<f32, 2>;" in text
+    globals_fn = text.split("fn forma_globals() {")[1].split("}")[0]
+    assert globals_fn.split() == """
+        C = mix(vec3<f32>(0.0), vec3<f32>(1.0), 0.5);
+        D = C.x * 2.0;
+        A = array<f32, 2>(smoothstep(f32(0.0), 1.0, 0.25), K);
+        M = transpose(mat2x2<f32>(1.0, 2.0, 3.0, 4.0));
+        E = forma_mod_f32(5.0, 3.0);""".split()
+    assert "forma_globals();\n    let frag_y" in text
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_builtin_run_time_only_on_literals_gets_a_concrete_type(tmp_path):
+    """naga leaves smoothstep(0.0, 1.0, 0.25)'s result abstract and refuses an abstract
+    value outside a constant expression: the first argument is given its type."""
+    text = plate_with(tmp_path, "", """
+    float s = smoothstep(0.0, 1.0, 0.25);
+    return vec3(s, mix(0.0, 1.0, 0.5 * 0.5), sin(0.5) + uv.x);
+    """)
+    assert "smoothstep(f32(0.0), 1.0, 0.25)" in text and "mix(f32(0.0), 1.0, 0.5 * 0.5)" in text
+    assert "sin(0.5) + uv.x" in text  # evaluable: as written
+    assert renders_as_gl(tmp_path)
+
+
+# outside naga's constant evaluator in the installed wgpu (table.CONST_BUILTINS's note)
+RUN_TIME_ONLY = {"mix": "0.0, 1.0, 0.5", "smoothstep": "0.0, 1.0, 0.5",
+                 "transpose": "mat2x2<f32>()", "determinant": "mat2x2<f32>()",
+                 "reflect": "vec2<f32>(), vec2<f32>()", "bitcast<u32>": "1.0",
+                 "pack2x16float": "vec2<f32>()", "quantizeToF16": "1.0"}
+
+
+def test_the_table_says_what_nagas_constant_evaluator_carries():
+    """Each builtin of table.CONST_BUILTINS in a module-scope const validates, and those
+    the table says it lacks do not: a wgpu upgrade that changes either shows here."""
+    from transpile.backends.wgsl import table
+    u, v = "5u", "vec3<f32>(0.5)"
+    args = {"acosh": "1.5", "pow": "0.5, 0.5", "atan2": "0.5, 0.5", "min": "0.5, 0.5",
+            "max": "0.5, 0.5", "step": "0.5, 0.5", "clamp": "0.5, 0.0, 1.0", "fma": "0.5, 0.5, 0.5",
+            "select": "0.5, 1.0, true", "length": v, "normalize": v, "distance": f"{v}, {v}",
+            "dot": f"{v}, {v}", "cross": f"{v}, {v}", "any": "vec2<bool>()", "all": "vec2<bool>()",
+            **{n: u for n in ("countOneBits", "reverseBits", "firstLeadingBit", "firstTrailingBit",
+                              "countLeadingZeros", "countTrailingZeros")}}
+
+    def const_of(name, text):
+        return (f"const c = {name}({text});\n"
+                "@fragment fn f() -> @location(0) vec4<f32> { _ = c; return vec4<f32>(); }\n")
+    for name in sorted(table.CONST_BUILTINS):
+        webgpu.context().module(const_of(name, args.get(name, "0.5")), f"{name}.wgsl")
+    for name, text in RUN_TIME_ONLY.items():
+        assert name not in table.CONST_BUILTINS
+        with pytest.raises(FormaError, match="constant expression|Not implemented"):
+            webgpu.context().module(const_of(name, text), f"{name}.wgsl")

@@ -52,6 +52,10 @@ ENTRY = [
     "// origin at the top left and GL's gl_FragCoord at the bottom left: the page's",
     "// gl_FragCoord.y is u_res.y - position.y, exactly, so uv is the page's to the bit.",
     "fn forma_pixel(position: vec4<f32>) -> vec4<f32> {",
+]
+# forma_pixel's first statement where the plate has values set as each pixel starts
+SET_GLOBALS = "    forma_globals();"
+ENTRY_REST = [
     "    let frag_y = params.u_res.y - position.y;",
     "    let uv = vec2<f32>(position.x / params.u_res.x, 1.0 - frag_y / params.u_res.y);",
     "    return vec4<f32>(plate(uv), 1.0);",
@@ -165,7 +169,11 @@ def emit(plate: Plate, options: Options | None = None) -> str:
             w.emit(helpers[name])
     for d in decls:
         w.decl(d)
-    for line in ENTRY:
+    deferred = [x for d in decls if isinstance(d, A.VarDecl) for x in d.declarators
+                if getattr(x, "deferred", False)]
+    if deferred:
+        w.globals_function(deferred)
+    for line in ENTRY + ([SET_GLOBALS] if deferred else []) + ENTRY_REST:
         w.emit(line)
     return w.text()
 

@@ -25,7 +25,7 @@ from ...passes.base import (Rewriter, all_of, copy_expr, decl_stmt, ident, is_si
                             refuse, root_symbol)
 from ...typecheck import FunctionInfo, int_literal_value
 from ...types import BOOL, INT, Type, vec
-from . import consts, table
+from . import consts, evaluator, table
 
 T = table.NAME
 
@@ -532,5 +532,7 @@ def run(decls: list, namer, images: dict | None = None) -> dict:
     literals_and_names(decls)
     switches(decls)
     out_arguments(decls)
+    evaluator.concrete_arguments(decls)
+    evaluator.file_scope(decls)
     return b.helpers
 

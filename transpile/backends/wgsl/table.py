@@ -42,7 +42,7 @@ std subroutine super target template this thread_local throw trait try type type
 typeid typename typeof union unless unorm unsafe unsized use using varying virtual
 volatile wgsl where with writeonly yield
 f32 f16 i32 u32 bool vec2 vec3 vec4 mat2x2 mat3x3 mat4x4 array atomic ptr sampler
-bitcast select params forma_pixel fs_main vs_main Params
+bitcast select params forma_pixel forma_globals fs_main vs_main Params
 """.split())
 
 # GLSL builtin -> WGSL (W 17 built-in functions). The same name and meaning:
@@ -106,6 +106,25 @@ CONST_UNDEFINED = {
     "float": "a float constant expression past f32's range, dividing by zero or outside "
              "its builtin's domain (WGSL evaluates it when compiling and refuses it)",
 }
+
+# The builtins naga's constant evaluator carries, by their WGSL names: found by trying
+# each in a module-scope `const` on the installed wgpu-native (wgpu-py 0.32; naga's
+# proc/constant_evaluator.rs), arguments of f32, vec3<f32>, u32 as each takes. Not in it:
+# mix, smoothstep, reflect, refract, faceForward, transpose, determinant, extractBits,
+# insertBits, bitcast, modf, frexp, ldexp, quantizeToF16, the pack and unpack family
+# (naga: "Not implemented as constant expression"). Constructors, swizzles, indexing and
+# every operator are carried. A file-scope initialiser that calls anything else is set as
+# each pixel starts (evaluator.py).
+CONST_BUILTINS = frozenset("""
+abs sin cos tan asin acos atan atan2 sinh cosh tanh asinh acosh atanh pow exp log exp2
+log2 sqrt inverseSqrt floor ceil fract trunc round sign min max clamp step length
+distance dot cross normalize radians degrees any all fma saturate select countOneBits
+reverseBits firstLeadingBit firstTrailingBit countLeadingZeros countTrailingZeros
+""".split())
+DEFERRED_NOTE = "set as each pixel starts, in forma_globals(): naga cannot evaluate it when compiling"
+GLOBALS_NOTE = ["The file-scope values naga cannot evaluate when compiling (a WGSL module's",
+                "initialisers are constant expressions), in the plate's order: each pixel",
+                "sets its own first, as GLSL gives every invocation its own."]
 
 # Where a multi-component swizzle is written or passed to an out parameter it is
 # expanded (W 8.5: a swizzle of several components is not a reference); reads keep it.

@@ -4,6 +4,7 @@ expressions it writes differently (select, pointers, the params' struct)."""
 from __future__ import annotations
 
 from ... import ast as A
+from ...encode import line_comment
 from ...errors import FormaError
 from ...typecheck import FunctionInfo, int_literal_value
 from ...writer import POSTFIX_PREC, UNARY_PREC
@@ -56,10 +57,14 @@ class WGSLWriter(PortWriter):
             self.struct(d)
             return
         for x in d.declarators:
+            if self.file_scope and getattr(x, "deferred", False):
+                self.emit(line_comment(table.DEFERRED_NOTE))
             self.emit_wrapped(self.with_trailing(self.declaration(d, x), d))
 
     def declaration(self, d: A.VarDecl, x: A.Declarator) -> str:
         ty = self.decl_type(d.type, x.array)
+        if self.file_scope and getattr(x, "deferred", False):  # set by forma_globals()
+            return f"var<private> {x.name}: {ty};"
         is_array = d.type.array is not None or x.array is not None
         init = f" = {self.expr(x.init)}" if x.init is not None else ""
         if self.file_scope:
@@ -105,6 +110,18 @@ class WGSLWriter(PortWriter):
         self.depth -= 1
         self.emit(self.with_trailing("}", fn))
         self.file_scope = True
+
+    def globals_function(self, deferred: list):
+        """forma_globals(): each deferred file-scope value, in the plate's order."""
+        self.blank()
+        for line in table.GLOBALS_NOTE:
+            self.emit(line_comment(line))
+        self.emit("fn forma_globals() {")
+        self.file_scope, self.depth = False, 1
+        for x in deferred:
+            self.emit_wrapped(f"{x.name} = {self.expr(x.init)};")
+        self.file_scope, self.depth = True, 0
+        self.emit("}")
 
     def param(self, p: A.Param) -> str:
         ty = self.decl_type(p.type, p.array)

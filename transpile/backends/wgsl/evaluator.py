@@ -1,0 +1,78 @@
+"""What naga's constant evaluator cannot evaluate, and the two places that matters.
+
+1. File-scope values. A WGSL module's `const` and `var<private>` initialisers are constant expressions (W 7.2,
+7.3), and naga's constant evaluator carries only some builtins (table.CONST_BUILTINS)
+and no function call. A GLSL file-scope initialiser outside that set
+(`const vec3 C = mix(a, b, 0.5);`, or one reading such a constant) is declared as a
+`var<private>` without one, and set by `forma_globals()` as each pixel starts, in the
+plate's order: GLSL gives every invocation its own file-scope variables, and a const's
+value is the same whenever it is computed. None sizes an array: the front end folds
+array sizes of integer arithmetic only.
+
+2. A call of a builtin outside that set whose arguments are all abstract (literals,
+operators on them: `smoothstep(0.0, 1.0, 0.25)`): naga leaves its result abstract,
+and refuses an abstract value at run time ("Abstract types may only appear in constant
+expressions"). Its first argument is converted to its type, `f32(0.0)`, which gives
+the call a concrete overload (W 15.1: the rest convert to match).
+"""
+from __future__ import annotations
+
+from ... import ast as A
+from ...typecheck import FunctionInfo
+from ...types import Type
+from . import table
+
+
+def evaluable(e: A.Expr, deferred: set) -> bool:
+    """naga evaluates `e` when compiling: builtins of its set, constructors, operators,
+    and constants that are themselves evaluable."""
+    for n in e.walk():
+        if isinstance(n, A.Call):
+            if isinstance(n.fn, FunctionInfo) or n.fn == "helper":
+                return False
+            if n.fn == "builtin" and n.name not in table.CONST_BUILTINS:
+                return False
+        if isinstance(n, A.Ident) and id(n.sym) in deferred:
+            return False
+    return True
+
+
+def file_scope(decls: list) -> list:
+    """Mark each file-scope declarator whose initialiser naga cannot evaluate
+    (`deferred`), in order; the marked ones, for forma_globals()."""
+    deferred, out = set(), []
+    for d in decls:
+        if not isinstance(d, A.VarDecl):
+            continue
+        for x in d.declarators:
+            if x.init is not None and not evaluable(x.init, deferred):
+                x.deferred = True
+                deferred.add(id(x.sym))
+                out.append(x)
+    return out
+
+
+def abstract(e: A.Expr) -> bool:
+    """WGSL types `e` as an abstract int or float: literals without a suffix, and
+    operators and evaluable builtins over them (every constructor names its type)."""
+    if e.ty is None or not e.ty.is_scalar or e.ty.scalar not in ("int", "float"):
+        return False
+    for n in e.walk():
+        if isinstance(n, A.Literal) and n.kind not in ("int", "float"):
+            return False
+        if isinstance(n, A.Call) and not (n.fn == "builtin" and n.name in table.CONST_BUILTINS):
+            return False
+        if not isinstance(n, (A.Literal, A.Paren, A.Unary, A.Binary, A.Ternary, A.Call)):
+            return False
+    return True
+
+
+def concrete_arguments(decls: list) -> None:
+    """A builtin naga evaluates only at run time, called on abstract arguments alone:
+    its first argument converted to its type."""
+    for d in decls:
+        for n in d.walk():
+            if isinstance(n, A.Call) and n.fn == "builtin" and n.args and \
+                    n.name not in table.CONST_BUILTINS and all(abstract(a) for a in n.args):
+                a = n.args[0]
+                n.args[0] = A.Call(a.ty.name, [a], ty=Type(a.ty.name), fn="ctor", pos=a.pos)
