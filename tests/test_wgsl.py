@@ -489,3 +489,27 @@ def test_the_table_says_what_nagas_constant_evaluator_carries():
         assert name not in table.CONST_BUILTINS
         with pytest.raises(FormaError, match="constant expression|Not implemented"):
             webgpu.context().module(const_of(name, text), f"{name}.wgsl")
+
+
+def test_modf_into_a_global_a_member_or_an_element_goes_through_a_variable(tmp_path):
+    """WGSL's modf helper takes ptr<function>, which a var<private>, a member or an
+    element is not: the whole part goes into a function variable, copied back after the
+    call (GLSL's own convention), the element's index evaluated once."""
+    text = plate_with(tmp_path, """
+    struct S { float w; };
+    float gw = 2.0;
+    S gs = S(0.0);
+    """, """
+    float f = modf(uv.x * 3.0, gw);
+    vec2 v = vec2(0.0);
+    float g = modf(uv.y * 5.0, v.y) + modf(1.5, gs.w);
+    float a[2] = float[2](0.0, 0.0);
+    int i = 0;
+    float h = modf(uv.x * 7.0, a[i++]);
+    return vec3(f + gw * 0.1, g + v.y * 0.1 + gs.w * 0.1, h + a[0] * 0.1 + float(i) * 0.1);
+    """)
+    body = text.split("fn plate")[1]
+    assert "forma_modf_f32(uv.x * 3.0, &forma_p0);" in body and "gw = forma_p0;" in body
+    assert "gs.w = forma_p" in body and "v.y = forma_p" in body
+    assert "&gw" not in body and "&gs" not in body
+    assert renders_as_gl(tmp_path)

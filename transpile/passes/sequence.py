@@ -2,7 +2,8 @@
 
 For a target that has assignment and ++ as statements only (WGSL; its table's SEQUENCE):
 `a = b = c`, `float a = pa = 0.0;`, `x += 1.0` or `--i` as a value, the comma operator,
-and a call whose out/inout argument goes through a copy (its table's `copy_arg`) become
+and a call whose out/inout argument goes through a copy (its table's `copy_arg`; a
+builtin's too: modf's whole part into a global) become
 statements before the statement they were in, their values in temporaries:
 - operands are evaluated left to right, each exactly once: ES 3.00 6.1.1 says so of a
   call's arguments, 5.8 puts an assignment's left side before its right, and no order
@@ -23,7 +24,7 @@ from __future__ import annotations
 
 from .. import ast as A
 from ..typecheck import FunctionInfo
-from ..types import BOOL, Type
+from ..types import BOOL, OUT_PARAMS, Type
 from . import split_decls
 from .base import Rewriter, copy_expr, decl_stmt, ident, refuse
 
@@ -42,8 +43,8 @@ class Sequence(Rewriter):
 
     # ---- what needs it ---------------------------------------------------------------
     def copies(self, e) -> bool:
-        return isinstance(e, A.Call) and isinstance(e.fn, FunctionInfo) and any(
-            q != "in" and self.copy_arg(a) for a, q in zip(e.args, e.fn.param_quals))
+        return isinstance(e, A.Call) and any(
+            q != "in" and self.copy_arg(a) for a, q in zip(e.args, quals_of(e)))
 
     def effect(self, n) -> bool:
         return isinstance(n, (A.Assign, A.Comma)) or is_step(n) or self.copies(n)
@@ -243,7 +244,7 @@ class Sequence(Rewriter):
     def call(self, e: A.Call, top: bool = False):
         """The arguments in order, each once; an argument copied in and back around the
         call, which then stands as a statement of its own."""
-        quals = e.fn.param_quals if isinstance(e.fn, FunctionInfo) else ["in"] * len(e.args)
+        quals = quals_of(e)
         done, backs = [], []
         for i, (a, q) in enumerate(zip(e.args, quals)):
             def set_(x, k=i):
@@ -325,6 +326,15 @@ class Sequence(Rewriter):
         name = self.namer.fresh("v")
         self.pre.append(decl_stmt(name, e.ty, e, e.pos, self.namer))
         return ident(name, e.ty, e.pos, self.namer)
+
+
+def quals_of(e: A.Call) -> list:
+    """Each argument's qualifier: a function's, or out where a builtin writes through
+    the argument (modf's whole part, types.OUT_PARAMS)."""
+    if isinstance(e.fn, FunctionInfo):
+        return e.fn.param_quals
+    outs = OUT_PARAMS.get(e.name, ()) if e.fn == "builtin" else ()
+    return ["out" if i in outs else "in" for i in range(len(e.args))]
 
 
 def continues(s) -> bool:

@@ -147,10 +147,8 @@ class Builtins(Rewriter):
             helper = f"forma_{name}_{table.mangle(ty)}"
             self.helpers[helper] = table.helper(name, ty)
             e.name, e.fn = helper, "helper"
-            if name == "modf":  # its whole part goes out through a pointer
-                if root_symbol(args[1]) is None or isinstance(args[1], A.Member):
-                    raise refuse(args[1], "modf into a vector component or an expression "
-                                 "(WGSL points at variables only)", T)
+            if name == "modf":  # its whole part goes out through a pointer, to a
+                # function's variable (passes/sequence.py copied anything else)
                 args[1] = A.Unary("&", args[1], ty=args[1].ty, pos=args[1].pos)
             return e
         if (name, len(args)) in table.RENAMED_BY_ARITY:
