@@ -114,11 +114,6 @@ def test_do_while_switch_and_vector_equality(tmp_path):
 
 
 @pytest.mark.parametrize("functions, body, why", [
-    ("", "float x = 0.0; do { x += 0.5; if (x > 1.0) continue; } while ((x += 1.0) < 3.0); "
-     "return vec3(x);", "used as a value here (no statement can stand before it: a do-while's "
-     "test that a continue reaches"),
-    ("", "float x = 0.0; for (int i = 0; i < 3; x += float(i++)) { if (x > 1.0) continue; } "
-     "return vec3(x);", "a for loop's step that is several statements, in a loop a continue"),
     ("", "int k = 1 << 32; return vec3(float(k));", "a shift by a constant outside 0..31"),
     ("", "int k = -2147483648 / -1; return vec3(float(k));", "an integer division that overflows"),
     ("", "float f = 1.0 / 0.0; return vec3(f);", "a float constant expression past f32's range"),
@@ -512,4 +507,46 @@ def test_modf_into_a_global_a_member_or_an_element_goes_through_a_variable(tmp_p
     assert "forma_modf_f32(uv.x * 3.0, &forma_p0);" in body and "gw = forma_p0;" in body
     assert "gs.w = forma_p" in body and "v.y = forma_p" in body
     assert "&gw" not in body and "&gs" not in body
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_continue_reaches_a_for_step_or_a_do_while_test_with_side_effects(tmp_path):
+    """WGSL's continuing block is GLSL's for step and do-while test: what a continue
+    runs. A for whose step is several statements is a loop with them there; the body's
+    own x (which GLSL's step does not see) in a block of its own."""
+    text = plate_with(tmp_path, "", """
+    float x = 0.0;
+    for (int i = 0; i < 4; x += float(i++) * 0.1) { if (x > 0.3) continue; x += 0.05; }
+    float y = uv.x;
+    do { y += 0.5; if (y > 1.0) continue; y += 0.1; } while ((y += 0.25) < 2.0);
+    float z = 0.0;
+    for (int j = 0; j < 3; z += float(j++)) { float z = 5.0; if (z > 1.0) continue; }
+    return vec3(x, y * 0.2, z * 0.1);
+    """)
+    body = text.split("fn plate")[1]
+    assert "if (!(i < 4)) {" in body and "continuing {" in body
+    assert "break if !(forma_v" in body
+    assert "for (" not in body  # each of these loops needs its continuing block
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_simple_for_stays_a_for(tmp_path):
+    text = plate_with(tmp_path, "", """
+    float x = 0.0;
+    for (int i = 0; i < 4; i++) { if (x > 0.3) continue; x += 0.1; }
+    return vec3(x);
+    """)
+    assert "for (var i: i32 = 0; i < 4; i++) {" in text and "loop {" not in text
+
+
+def test_a_do_while_test_reads_the_outer_name_the_body_shadows(tmp_path):
+    """GLSL's do body is a scope of its own, ended before the test; WGSL's continuing
+    block sees the body's names: the body is a block there."""
+    text = plate_with(tmp_path, "", """
+    float x = 0.0;
+    int n = 0;
+    do { float x = 5.0; n++; } while (x < 1.0 && n < 3);
+    return vec3(float(n) * 0.25, x, uv.y);
+    """)
+    assert "loop {\n        {\n" in text
     assert renders_as_gl(tmp_path)

@@ -17,8 +17,11 @@ statements before the statement they were in, their values in temporaries:
   (ES 3.00 6.1.1), its index evaluated once (`f(a[i++])`);
 - ++/-- on a float or vector is `+= 1`, so a swizzle's `v.xy++` is a swizzle write.
 A do-while whose test has one is a while (true) testing last, and a for's step of several
-statements (`i++, j++`, `v.xy++`) ends its body, where no `continue` jumps past them. Where no statement can stand before the expression (a for's step, such a
-do-while's test, a file-scope initialiser) it is refused by name. The result is still GLSL.
+statements (`i++, j++`, `v.xy++`) ends its body, where no `continue` jumps past them;
+where one does, the test's or the step's statements go in a block the loop runs after
+its body and after every `continue` (`continuing`, a target's such as WGSL's: the
+result is GLSL but for that block). Where no statement can stand before the expression
+(a file-scope initialiser) it is refused by name.
 """
 from __future__ import annotations
 
@@ -62,9 +65,8 @@ class Sequence(Rewriter):
         if isinstance(s, A.For) and s.step is not None:
             step = s.step
             if self.effectful(step) and not self.one_statement(step):
-                if continues(s.body):
-                    raise refuse(step, "a for loop's step that is several statements, in a "
-                                 "loop a continue reaches it from", self.target)
+                if continues(s.body):  # the step where a continue reaches it
+                    return self.visit(continuing_loop(s))
                 stepped_last(s)  # the step's statements end the body, where no continue skips them
                 return self.visit(s)
             step = self.stepped(step) if is_step(step) else step
@@ -72,9 +74,22 @@ class Sequence(Rewriter):
             out = super().visit(s)
             s.step = step
             return out
-        if isinstance(s, A.DoWhile) and self.effectful(s.cond) and not continues(s.body):
-            return self.visit(tested_last(s))
+        if isinstance(s, A.DoWhile) and self.effectful(s.cond):
+            if not continues(s.body):
+                return self.visit(tested_last(s))
+            return self.continuing_test(s)
         return super().visit(s)
+
+    def continuing_test(self, s: A.DoWhile) -> list:
+        """A do-while whose test has side effects and which a continue reaches: the
+        test's statements in the loop's continuing block, which a continue runs."""
+        saved, self.pre, self.hoistable = self.pre, [], True
+        s.cond = self.lin(s.cond)
+        before, self.pre, self.hoistable = self.pre, saved, False
+        out = super().visit(s)
+        body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
+        s.body = A.Block(body + [continuing(before, s.cond.pos)], pos=s.body.pos)
+        return out
 
     def for_init(self, s: A.For) -> list:
         """`for (int i = 0, j = 3; ...)`: each declaration its own statement, before the
@@ -136,8 +151,8 @@ class Sequence(Rewriter):
             return e
         if not self.hoistable:
             raise refuse(e, "an assignment, ++/-- or copied out argument used as a value "
-                         "here (no statement can stand before it: a do-while's test that a "
-                         "continue reaches, or a file-scope initialiser)", self.target)
+                         "here (no statement can stand before it: a file-scope initialiser)",
+                         self.target)
         return self.lin(e)
 
     def lin(self, e):
@@ -348,18 +363,50 @@ def continues(s) -> bool:
     return any(continues(k) for k in kids if k is not None)
 
 
-def stepped_last(s: A.For) -> None:
-    """for (i; c; a, b) body  ->  for (i; c;) { body  a; b; }: the same where no
-    `continue` skips the step, and its statements get a place."""
-    parts, todo = [], [s.step]
-    while todo:  # the comma's operands left to right
+def step_statements(step) -> list:
+    """A for's step as statements: the comma's operands left to right."""
+    parts, todo = [], [step]
+    while todo:
         e = todo.pop()
         if isinstance(e, A.Comma):
             todo += [e.right, e.left]
         else:
             parts.append(A.ExprStmt(e, pos=e.pos))
+    return parts
+
+
+def stepped_last(s: A.For) -> None:
+    """for (i; c; a, b) body  ->  for (i; c;) { body  a; b; }: the same where no
+    `continue` skips the step, and its statements get a place."""
     body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
-    s.body, s.step = A.Block(body + parts, pos=s.body.pos), None
+    s.body, s.step = A.Block(body + step_statements(s.step), pos=s.body.pos), None
+
+
+def continuing(stmts: list, pos) -> A.Block:
+    """The statements a loop runs after its body and after every `continue`, before its
+    test: the last statement of a do-while's body, marked so (a target with a block for
+    them, WGSL's `continuing`, prints it so; GLSL has none)."""
+    block = A.Block(stmts, pos=pos)
+    block.continuing = True
+    return block
+
+
+def continuing_loop(s: A.For) -> A.Stmt:
+    """for (i; c; a, b) body  ->  { i; do { if (!(c)) break; body  continuing { a; b; } }
+    while (true); }: a continue reaches the step, as in GLSL."""
+    body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
+    test = [] if s.cond is None else [A.If(A.Unary("!", A.Paren(s.cond, ty=BOOL), ty=BOOL,
+                                                   pos=s.cond.pos), A.Break(), same_line=True,
+                                            pos=s.cond.pos)]
+    loop = A.DoWhile(A.Block(test + body + [continuing(step_statements(s.step), s.step.pos)],
+                             pos=s.body.pos), A.Literal("bool", "true", ty=BOOL, const=True),
+                     pos=s.pos)
+    if s.init is None:
+        loop.comments, loop.blank, loop.trailing = s.comments, s.blank, s.trailing
+        return loop
+    block = A.Block([s.init, loop], pos=s.pos)  # the initialiser's scope: the loop's
+    block.comments, block.blank, block.trailing = s.comments, s.blank, s.trailing
+    return block
 
 
 def tested_last(s: A.DoWhile) -> A.While:

@@ -160,13 +160,30 @@ class WGSLWriter(PortWriter):
 
     def stmt_DoWhile(self, s: A.DoWhile):
         # WGSL has no do ... while: a loop whose continuing block tests the condition, so
-        # `continue` still reaches the test, as in GLSL
+        # `continue` still reaches the test, as in GLSL; a continuing block of statements
+        # (passes/sequence.py: a for's step, a test's side effects) runs before it
         self.emit("loop {")
         self.depth += 1
         body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
+        then = body[-1].stmts if body and getattr(body[-1], "continuing", False) else []
+        body = body[:-1] if then else body
+        endless = isinstance(s.cond, A.Literal) and s.cond.text == "true"
+        test = [] if endless else [f"break if !({self.expr(s.cond)});"]
+        if shadows(body, then, s.cond):  # the body's names are not the test's or step's
+            body = [A.Block(body, pos=s.pos)]
         for x in body:
             self.stmt(x)
-        self.emit(f"continuing {{ break if !({self.expr(s.cond)}); }}")
+        if then:
+            self.emit("continuing {")
+            self.depth += 1
+            for x in then:
+                self.stmt(x)
+            for line in test:
+                self.emit(line)
+            self.depth -= 1
+            self.emit("}")
+        elif test:
+            self.emit(f"continuing {{ {test[0]} }}")
         self.depth -= 1
         self.emit(self.with_trailing("}", s))
 
@@ -240,3 +257,11 @@ def pointer(sym) -> bool:
     decl = getattr(sym, "decl", None)
     return getattr(sym, "kind", None) == "param" and isinstance(decl, A.Param) and (
         "out" in decl.quals or "inout" in decl.quals)
+
+
+def shadows(body: list, then: list, cond) -> bool:
+    """The body declares a name the continuing block or the test reads: in GLSL the
+    body's scope ends before them, in WGSL's continuing block it does not."""
+    declared = {x.name for st in body if isinstance(st, A.DeclStmt) for x in st.decl.declarators}
+    read = {n.name for x in then + [cond] for n in x.walk() if isinstance(n, A.Ident)}
+    return bool(declared & read)
