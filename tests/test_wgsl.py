@@ -283,6 +283,8 @@ def test_an_out_arguments_index_is_evaluated_once(tmp_path):
     ("3u << 31", "2147483648u"),
     ("-(-2147483647 - 1)", "bitcast<i32>(2147483648u)"),
     ("abs(-2147483647 - 1)", "bitcast<i32>(2147483648u)"),
+    ("2891336453u << 27", "= 671088640u;"),  # the high bits drop
+    ("2891336453u << (-5 & 31)", "= 671088640u;"),  # an int amount, itself in range
 ])
 def test_integer_constants_past_32_bits_are_written_as_glsl_values(tmp_path, glsl, wgsl):
     ty = "uint" if "u" in glsl else "int"
