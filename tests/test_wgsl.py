@@ -542,13 +542,21 @@ def test_a_simple_for_stays_a_for(tmp_path):
 
 
 def test_a_do_while_test_reads_the_outer_name_the_body_shadows(tmp_path):
-    """GLSL's do body is a scope of its own, ended before the test; WGSL's continuing
-    block sees the body's names: the body is a block there."""
+    """GLSL's do body is a scope of its own, ended before the test, and a for's step was
+    read before its body declared anything; WGSL's continuing block sees the body's
+    names, as does a test or step moved into the body: the body is a block there."""
     text = plate_with(tmp_path, "", """
     float x = 0.0;
     int n = 0;
     do { float x = 5.0; n++; } while (x < 1.0 && n < 3);
-    return vec3(float(n) * 0.25, x, uv.y);
+    float m = 0.0;
+    do { float m = 4.0; x += m * 0.01; } while (++m < 3.0 && m < 2.0);
+    float w = 0.0;
+    for (int i = 0; i < 3; i++, w += 0.1) { float w = 0.5; x += w * 0.1; }
+    return vec3(float(n) * 0.25 + m * 0.1, x, w);
     """)
     assert "loop {\n        {\n" in text
+    body = text.split("fn plate")[1]
+    # the do-while testing last in a while (true), the for's step ending its body
+    assert body.count("while (true) {\n        {\n") == 1 and body.count("    {\n") >= 3
     assert renders_as_gl(tmp_path)

@@ -375,11 +375,25 @@ def step_statements(step) -> list:
     return parts
 
 
+def shadows(body: list, later: list) -> bool:
+    """The statements declare a name that the nodes run after them read: where GLSL's
+    scope of the body ended before those (a do-while's test, a for's step), a target's
+    must too."""
+    declared = {x.name for st in body if isinstance(st, A.DeclStmt) for x in st.decl.declarators}
+    return any(isinstance(n, A.Ident) and n.name in declared for x in later for n in x.walk())
+
+
+def scoped(body: list, later: list) -> list:
+    """The body, in a block of its own where it shadows a name `later` reads."""
+    return [A.Block(body, pos=body[0].pos)] if body and shadows(body, later) else body
+
+
 def stepped_last(s: A.For) -> None:
     """for (i; c; a, b) body  ->  for (i; c;) { body  a; b; }: the same where no
     `continue` skips the step, and its statements get a place."""
     body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
-    s.body, s.step = A.Block(body + step_statements(s.step), pos=s.body.pos), None
+    steps = step_statements(s.step)
+    s.body, s.step = A.Block(scoped(body, steps) + steps, pos=s.body.pos), None
 
 
 def continuing(stmts: list, pos) -> A.Block:
@@ -415,7 +429,7 @@ def tested_last(s: A.DoWhile) -> A.While:
     test = A.If(A.Unary("!", A.Paren(s.cond, ty=BOOL), ty=BOOL, pos=s.cond.pos), A.Break(),
                 same_line=True, pos=s.cond.pos)
     body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
-    loop = A.While(A.Literal("bool", "true", ty=BOOL, const=True), A.Block(body + [test]),
+    loop = A.While(A.Literal("bool", "true", ty=BOOL, const=True), A.Block(scoped(body, [test]) + [test]),
                    pos=s.pos)
     loop.comments, loop.blank, loop.trailing = s.comments, s.blank, s.trailing
     return loop

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from ... import ast as A
 from ...encode import line_comment
+from ...passes import sequence
 from ...errors import FormaError
 from ...typecheck import FunctionInfo, int_literal_value
 from ...writer import POSTFIX_PREC, UNARY_PREC
@@ -169,8 +170,7 @@ class WGSLWriter(PortWriter):
         body = body[:-1] if then else body
         endless = isinstance(s.cond, A.Literal) and s.cond.text == "true"
         test = [] if endless else [f"break if !({self.expr(s.cond)});"]
-        if shadows(body, then, s.cond):  # the body's names are not the test's or step's
-            body = [A.Block(body, pos=s.pos)]
+        body = sequence.scoped(body, then + [s.cond])  # the body's names are not the test's
         for x in body:
             self.stmt(x)
         if then:
@@ -258,10 +258,3 @@ def pointer(sym) -> bool:
     return getattr(sym, "kind", None) == "param" and isinstance(decl, A.Param) and (
         "out" in decl.quals or "inout" in decl.quals)
 
-
-def shadows(body: list, then: list, cond) -> bool:
-    """The body declares a name the continuing block or the test reads: in GLSL the
-    body's scope ends before them, in WGSL's continuing block it does not."""
-    declared = {x.name for st in body if isinstance(st, A.DeclStmt) for x in st.decl.declarators}
-    read = {n.name for x in then + [cond] for n in x.walk() if isinstance(n, A.Ident)}
-    return bool(declared & read)
