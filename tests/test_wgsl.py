@@ -285,6 +285,9 @@ def test_an_out_arguments_index_is_evaluated_once(tmp_path):
     ("abs(-2147483647 - 1)", "bitcast<i32>(2147483648u)"),
     ("2891336453u << 27", "= 671088640u;"),  # the high bits drop
     ("2891336453u << (-5 & 31)", "= 671088640u;"),  # an int amount, itself in range
+    # an amount that is a component of a constant vector: naga evaluates it too
+    ("747796405u << (ivec4(28, 24, 39, -3).y & 31)", "= 3036676096u;"),
+    ("747796405u << ivec3(1, 30, 2)[1]", "= 1073741824u;"),
 ])
 def test_integer_constants_past_32_bits_are_written_as_glsl_values(tmp_path, glsl, wgsl):
     ty = "uint" if "u" in glsl else "int"
@@ -559,4 +562,13 @@ def test_a_do_while_test_reads_the_outer_name_the_body_shadows(tmp_path):
     body = text.split("fn plate")[1]
     # the do-while testing last in a while (true), the for's step ending its body
     assert body.count("while (true) {\n        {\n") == 1 and body.count("    {\n") >= 3
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_shift_by_a_constant_vectors_component_past_32_bits(tmp_path):
+    text = plate_with(tmp_path, "const ivec2 K = ivec2(3, 30);", """
+    uint c = 5u << K.y;
+    return vec3(float(c >> 28u) / 16.0, uv);
+    """)
+    assert "let c: u32 = 1073741824u;" in text
     assert renders_as_gl(tmp_path)

@@ -8,7 +8,8 @@ one GLSL leaves undefined (a shift by 32 or more, INT_MIN / -1, which trapped th
 machine here) is refused by name, as is a float one WGSL evaluates past f32's range or
 outside a builtin's domain (1.0 / 0.0, sqrt(-1.0)). Expressions in range are left as
 written; a negative `%` (GLSL leaves its sign undefined) too. Integer vectors of literals
-likewise, component by component.
+likewise, component by component, and a component of one (`ivec4(28, 39).y`, `K[1]`), which naga
+evaluates too.
 """
 from __future__ import annotations
 
@@ -61,6 +62,8 @@ def value(e, out: list):
             got = value(decl.init, [])
             return None if got is None else (got[1], got[1])
         return None
+    if isinstance(e, (A.Member, A.Index)):
+        return component(e, out)
     if isinstance(e, A.Unary) and e.op in ("-", "~", "+"):
         got = value(e.operand, out)
         if got is None:
@@ -86,6 +89,30 @@ def value(e, out: list):
     return None
 
 
+LETTER = {c: i % 4 for i, c in enumerate("xyzwrgbastpq")}
+
+
+def component(e, out: list):
+    """One component of an integer vector of literals (`ivec4(28, 39).y`, `v[1]`), as
+    naga evaluates it when compiling; None where it is not one."""
+    base = e.base
+    if base.ty is None or not base.ty.is_vector:
+        return None
+    if isinstance(e, A.Member):
+        if len(e.name) != 1:
+            return None
+        k = LETTER.get(e.name, -1)
+    else:
+        got = value(e.index, [])
+        if got is None:
+            return None
+        k = got[1]
+    parts = components(base, out)
+    if parts is None or not 0 <= k < base.ty.size:
+        return None
+    return parts[0] if len(parts) == 1 else parts[k]
+
+
 def components(e, out: list):
     """[(exact, wrapped)] of each component of an integer vector of literals (a scalar:
     one, standing for every component), or None."""
@@ -98,6 +125,13 @@ def components(e, out: list):
     s = t.scalar
     if isinstance(e, A.Paren):
         return components(e.inner, out)
+    if isinstance(e, A.Ident):  # a constant vector: its value, as naga has it
+        decl = getattr(e.sym, "decl", None)
+        if getattr(e.sym, "kind", None) == "const" and isinstance(decl, A.Declarator) \
+                and decl.init is not None:
+            got = components(decl.init, [])
+            return None if got is None else [(w, w) for _, w in got]
+        return None
     if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and \
             all(a.ty is not None and a.ty.is_scalar for a in e.args) and len(e.args) in (1, t.size):
         parts = [value(a, out) for a in e.args]
