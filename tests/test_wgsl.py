@@ -122,6 +122,9 @@ def test_do_while_switch_and_vector_equality(tmp_path):
     ("float f(int i) { switch (i) { case 0: i += 1; case 1: return 1.0; } return 0.0; }",
      "return vec3(f(0));", "a switch case that falls through"),
     ("", "float big = 1e39; return vec3(big);", "past f32's range"),
+    ("const int K = int(mix(1.0, 3.0, 0.5));", "float r = 0.0; switch (int(uv.x * 3.0)) { "
+     "case K: r = 1.0; break; default: r = 0.5; } return vec3(r);",
+     "a switch case labelled by a constant naga cannot evaluate when compiling"),
     ("", "float _ = 1.0; return vec3(_);", "the name '_'"),
     ("", "mat2 m = mat2(1.0); return vec4(m).xyz;", "vec4() of a matrix"),
 ])

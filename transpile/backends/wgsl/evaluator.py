@@ -6,8 +6,9 @@ and no function call. A GLSL file-scope initialiser outside that set
 (`const vec3 C = mix(a, b, 0.5);`, or one reading such a constant) is declared as a
 `var<private>` without one, and set by `forma_globals()` as each pixel starts, in the
 plate's order: GLSL gives every invocation its own file-scope variables, and a const's
-value is the same whenever it is computed. None sizes an array: the front end folds
-array sizes of integer arithmetic only.
+value is the same whenever it is computed. None sizes an array (the front end folds
+array sizes of integer arithmetic only); a switch case labelled by one is refused by
+name, as WGSL's selectors are constant expressions.
 
 2. A call of a builtin outside that set whose arguments are all abstract (literals,
 operators on them: `smoothstep(0.0, 1.0, 0.25)`): naga leaves its result abstract,
@@ -18,6 +19,7 @@ the call a concrete overload (W 15.1: the rest convert to match).
 from __future__ import annotations
 
 from ... import ast as A
+from ...passes.base import refuse
 from ...typecheck import FunctionInfo
 from ...types import Type
 from . import table
@@ -49,6 +51,10 @@ def file_scope(decls: list) -> list:
                 x.deferred = True
                 deferred.add(id(x.sym))
                 out.append(x)
+    for d in decls:
+        for n in d.walk():  # a case's selector is a constant expression (W 9.4.3)
+            if isinstance(n, A.Case) and n.value is not None and not evaluable(n.value, deferred):
+                raise refuse(n.value, table.CONST_REFUSED["case"], table.NAME)
     return out
 
 

@@ -122,6 +122,12 @@ distance dot cross normalize radians degrees any all fma saturate select countOn
 reverseBits firstLeadingBit firstTrailingBit countLeadingZeros countTrailingZeros
 """.split())
 DEFERRED_NOTE = "set as each pixel starts, in forma_globals(): naga cannot evaluate it when compiling"
+CONST_REFUSED = {
+    # WGSL's case selectors are constant expressions (W 9.4.3); this value exists only
+    # once a pixel runs
+    "case": "a switch case labelled by a constant naga cannot evaluate when compiling (its "
+            "value calls a builtin outside naga's constant evaluator)",
+}
 GLOBALS_NOTE = ["The file-scope values naga cannot evaluate when compiling (a WGSL module's",
                 "initialisers are constant expressions), in the plate's order: each pixel",
                 "sets its own first, as GLSL gives every invocation its own."]
