@@ -119,8 +119,9 @@ def test_do_while_switch_and_vector_equality(tmp_path):
     ("", "float f = 1.0 / 0.0; return vec3(f);", "a float constant expression past f32's range"),
     ("", "float f = sqrt(-1.0); return vec3(f);", "outside its builtin's domain"),
     ("", "float f = 1e38 * 10.0; return vec3(f);", "a float constant expression past f32's range"),
-    ("float f(int i) { switch (i) { case 0: i += 1; case 1: return 1.0; } return 0.0; }",
-     "return vec3(f(0));", "a switch case that falls through"),
+    ("float f(int i) { float r = 0.0; switch (i) { case 0: float t = 1.0; case 1: t = 2.0; "
+     "r = t; } return r; }", "return vec3(f(0));",
+     "a switch case that falls through into the next, which reads a name the first declares"),
     ("", "float big = 1e39; return vec3(big);", "past f32's range"),
     ("const int K = int(mix(1.0, 3.0, 0.5));", "float r = 0.0; switch (int(uv.x * 3.0)) { "
      "case K: r = 1.0; break; default: r = 0.5; } return vec3(r);",
@@ -574,4 +575,25 @@ def test_a_shift_by_a_constant_vectors_component_past_32_bits(tmp_path):
     return vec3(float(c >> 28u) / 16.0, uv);
     """)
     assert "let c: u32 = 1073741824u;" in text
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_case_that_falls_through_ends_with_the_next_ones_statements(tmp_path):
+    """WGSL's clauses never fall through: one that does ends with a copy of what it
+    falls into, along a chain, up to the break."""
+    text = plate_with(tmp_path, """
+    float f(int i) {
+        float r = 0.1;
+        switch (i) {
+        case 0: r += 0.2;
+        case 1: r += 0.3;
+        case 2: { r *= 2.0; } break;
+        case 3: r = 0.9;
+        default: r -= 0.05;
+        }
+        return r;
+    }
+    """, "return vec3(f(int(uv.x * 5.0)), f(int(uv.y * 5.0)) * 0.5, 0.0);")
+    fn = text.split("fn f(")[1].split("\n}")[0]
+    assert fn.count("r *= 2.0;") == 3 and fn.count("r += 0.3;") == 2 and fn.count("r -= 0.05;") == 2
     assert renders_as_gl(tmp_path)

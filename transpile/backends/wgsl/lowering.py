@@ -13,7 +13,8 @@ tree the writer prints (transpile/backends/wgsl/writer.py):
   v.x;
 - shifts: the amount is a u32 in WGSL;
 - switch: cases that share a body become one clause with several selectors; one that
-  falls through into another's statements is refused; a default is added if missing;
+  falls through into another's statements ends with a copy of them; a default is added
+  if missing;
 - statements WGSL has only as statements (an assignment, ++) are refused inside an
   expression, as is the comma operator.
 """
@@ -419,8 +420,6 @@ def clauses(s: A.Switch) -> list:
     for x in s.body.stmts:
         if isinstance(x, A.Case):
             if body is not None:  # a label after statements: the clause before ends here
-                if not ends(body):
-                    raise refuse(x, "a switch case that falls through into the next", T)
                 out.append((labels, body))
                 labels, body = [], None
             labels.append(x)
@@ -428,12 +427,36 @@ def clauses(s: A.Switch) -> list:
             body = (body or []) + [x]
     if labels:
         out.append((labels, body or []))
+    fall_through(out)
     for labels_, stmts in out:
         if stmts and isinstance(stmts[-1], A.Break):
             stmts.pop()  # a WGSL clause ends by itself (a break inside a block stays: legal)
     if not any(c.value is None for labels_, _ in out for c in labels_):
         out.append(([A.Case(None, pos=s.pos)], []))
     return out
+
+
+def fall_through(out: list) -> None:
+    """A clause that falls through runs the next one's statements (WGSL's clauses never
+    fall through, W 9.4.3): a copy of them ends it, the last clause first so a chain
+    carries. Refused where the next reads a name the one before declares (GLSL's switch
+    is one scope; WGSL's clauses are one each)."""
+    for i in range(len(out) - 2, -1, -1):
+        labels, body = out[i]
+        if ends(body):
+            continue
+        after = out[i + 1][1]
+        declared = top_names(body) - top_names(after)
+        for st in after:
+            for n in st.walk():
+                if isinstance(n, A.Ident) and n.name in declared:
+                    raise refuse(n, "a switch case that falls through into the next, which "
+                                 "reads a name the first declares", T)
+        body.extend(copy_expr(st) for st in after)
+
+
+def top_names(stmts: list) -> set:
+    return {x.name for st in stmts if isinstance(st, A.DeclStmt) for x in st.decl.declarators}
 
 
 def ends(stmts: list) -> bool:
