@@ -166,8 +166,8 @@ class WGSLWriter(PortWriter):
         self.emit("loop {")
         self.depth += 1
         body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
-        then = body[-1].stmts if body and getattr(body[-1], "continuing", False) else []
-        body = body[:-1] if then else body
+        marked = bool(body) and getattr(body[-1], "continuing", False)
+        then, body = (body[-1].stmts, body[:-1]) if marked else ([], body)
         endless = isinstance(s.cond, A.Literal) and s.cond.text == "true"
         test = [] if endless else [f"break if !({self.expr(s.cond)});"]
         body = sequence.scoped(body, then + [s.cond])  # the body's names are not the test's
@@ -257,4 +257,3 @@ def pointer(sym) -> bool:
     decl = getattr(sym, "decl", None)
     return getattr(sym, "kind", None) == "param" and isinstance(decl, A.Param) and (
         "out" in decl.quals or "inout" in decl.quals)
-
