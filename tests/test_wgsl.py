@@ -572,9 +572,11 @@ def test_a_do_while_test_reads_the_outer_name_the_body_shadows(tmp_path):
 def test_a_shift_by_a_constant_vectors_component_past_32_bits(tmp_path):
     text = plate_with(tmp_path, "const ivec2 K = ivec2(3, 30);", """
     uint c = 5u << K.y;
-    return vec3(float(c >> 28u) / 16.0, uv);
+    uvec2 d = uvec2(7u) << (ivec4(30, -9, 4, 31).wx & ivec2(31));
+    return vec3(float(c >> 28u) / 16.0, float(d.x >> 28u) / 16.0, float(d.y >> 28u) / 16.0);
     """)
     assert "let c: u32 = 1073741824u;" in text
+    assert "let d: vec2<u32> = vec2<u32>(2147483648u, 3221225472u);" in text
     assert renders_as_gl(tmp_path)
 
 

@@ -125,6 +125,11 @@ def components(e, out: list):
     s = t.scalar
     if isinstance(e, A.Paren):
         return components(e.inner, out)
+    if isinstance(e, A.Member) and e.base.ty is not None and e.base.ty.is_vector:
+        parts = components(e.base, out)  # a swizzle of one: its components, in its order
+        if parts is None or any(LETTER.get(c, 4) >= e.base.ty.size for c in e.name):
+            return None
+        return [parts[LETTER[c]] for c in e.name]
     if isinstance(e, A.Ident):  # a constant vector: its value, as naga has it
         decl = getattr(e.sym, "decl", None)
         if getattr(e.sym, "kind", None) == "const" and isinstance(decl, A.Declarator) \
