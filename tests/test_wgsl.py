@@ -458,10 +458,13 @@ def test_a_builtin_run_time_only_on_literals_gets_a_concrete_type(tmp_path):
     value outside a constant expression: the first argument is given its type."""
     text = plate_with(tmp_path, "", """
     float s = smoothstep(0.0, 1.0, 0.25);
-    return vec3(s, mix(0.0, 1.0, 0.5 * 0.5), sin(0.5) + uv.x);
+    float t = mix(5u > 3u ? 0.25 : 1.0, 2.0, min(0.5, 1.0)) + mix(uv.x, 1.0, 0.5);
+    return vec3(s, mix(0.0, 1.0, 0.5 * 0.5), sin(0.5) + t);
     """)
     assert "smoothstep(f32(0.0), 1.0, 0.25)" in text and "mix(f32(0.0), 1.0, 0.5 * 0.5)" in text
-    assert "sin(0.5) + uv.x" in text  # evaluable: as written
+    assert "mix(f32(select(1.0, 0.25, 5u > 3u)), 2.0, min(0.5, 1.0))" in text
+    assert "mix(uv.x, 1.0, 0.5)" in text  # a concrete argument: as written
+    assert "sin(0.5) + t" in text  # evaluable: as written
     assert renders_as_gl(tmp_path)
 
 

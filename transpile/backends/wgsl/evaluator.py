@@ -59,18 +59,32 @@ def file_scope(decls: list) -> list:
 
 
 def abstract(e: A.Expr) -> bool:
-    """WGSL types `e` as an abstract int or float: literals without a suffix, and
-    operators and evaluable builtins over them (every constructor names its type)."""
+    """WGSL types `e` as an abstract int or float: a literal without a suffix, and
+    operators, evaluable builtins and selects of them (every constructor names its type;
+    one concrete operand makes the whole concrete)."""
     if e.ty is None or not e.ty.is_scalar or e.ty.scalar not in ("int", "float"):
         return False
-    for n in e.walk():
-        if isinstance(n, A.Literal) and n.kind not in ("int", "float"):
-            return False
-        if isinstance(n, A.Call) and not (n.fn == "builtin" and n.name in table.CONST_BUILTINS):
-            return False
-        if not isinstance(n, (A.Literal, A.Paren, A.Unary, A.Binary, A.Ternary, A.Call)):
-            return False
-    return True
+    if isinstance(e, A.Literal):
+        return e.kind in ("int", "float")
+    if isinstance(e, A.Paren):
+        return abstract(e.inner)
+    if isinstance(e, A.Unary):
+        return abstract(e.operand)
+    if isinstance(e, A.Binary):
+        return abstract(e.left) and abstract(e.right)
+    if isinstance(e, A.Ternary):
+        return literal_only(e.cond) and abstract(e.then) and abstract(e.other)
+    if isinstance(e, A.Call) and e.fn == "builtin" and e.name in table.CONST_BUILTINS:
+        return all(abstract(a) or literal_only(a) for a in e.args) and any(
+            abstract(a) for a in e.args)
+    return False
+
+
+def literal_only(e: A.Expr) -> bool:
+    """Literals and what naga computes of them alone (a bool select's condition)."""
+    return all(isinstance(n, (A.Literal, A.Paren, A.Unary, A.Binary)) or (
+        isinstance(n, A.Call) and n.fn == "builtin" and n.name in table.CONST_BUILTINS)
+        for n in e.walk())
 
 
 def concrete_arguments(decls: list) -> None:
