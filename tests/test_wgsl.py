@@ -580,6 +580,13 @@ def test_a_shift_by_a_constant_vectors_component_past_32_bits(tmp_path):
     """)
     assert "let c: u32 = 1073741824u;" in text
     assert "let d: vec2<u32> = vec2<u32>(2147483648u, 3221225472u);" in text
+    # a quotient of constant vectors, shifted past 32 bits (progen)
+    text = plate_with(tmp_path, "", """
+    uvec2 q = (uvec2(1u, 0x9E3779B9u) / uvec2(4u, 2u)) << ivec2(27, 24);
+    return vec3(float(q.x), float(q.y >> 24u) / 255.0, uv.x);
+    """)
+    assert "vec2<u32>(0u, 3690987520u)" in text
+    assert renders_as_gl(tmp_path)
     assert renders_as_gl(tmp_path)
 
 

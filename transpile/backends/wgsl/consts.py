@@ -150,7 +150,7 @@ def components(e, out: list):
         if e.op == "~":
             return [checked(wrap(~w, s), ~w, s, out) for x, w in parts]
         return [checked(-x, -w, s, out) for x, w in parts]
-    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "<<", ">>", "&", "|", "^"):
+    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^"):
         a, b = components(e.left, out), components(e.right, out)
         if a is None or b is None:
             return None
