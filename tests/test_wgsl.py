@@ -292,6 +292,11 @@ def test_an_out_arguments_index_is_evaluated_once(tmp_path):
     # an amount that is a component of a constant vector: naga evaluates it too
     ("747796405u << (ivec4(28, 24, 39, -3).y & 31)", "= 3036676096u;"),
     ("747796405u << ivec3(1, 30, 2)[1]", "= 1073741824u;"),
+    # an amount naga picks when compiling: min, max, clamp, a select of constants
+    ("0x9E3779B9u << uint(max(3, 5))", "= 3337565984u;"),
+    ("0x9E3779B9u << clamp(40u, 2u, 7u)", "= 465362048u;"),
+    ("0x7FFFFFFF << (false ? 1 : 4)", "= bitcast<i32>(4294967280u);"),
+    ("min(-3, 2) * 0x7FFFFFFF", "= bitcast<i32>(2147483651u);"),
 ])
 def test_integer_constants_past_32_bits_are_written_as_glsl_values(tmp_path, glsl, wgsl):
     ty = "uint" if "u" in glsl else "int"

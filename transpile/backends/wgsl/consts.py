@@ -76,6 +76,15 @@ def value(e, out: list):
     if isinstance(e, A.Call) and e.fn == "builtin" and e.name == "abs" and len(e.args) == 1:
         got = value(e.args[0], out)  # abs(INT_MIN) is INT_MIN in 32 bits
         return None if got is None else checked(abs(got[0]), abs(got[1]), s, out)
+    if isinstance(e, A.Call) and e.fn == "builtin" and e.name in PICKS and \
+            len(e.args) == PICKS[e.name][0]:
+        got = [value(a, out) for a in e.args]
+        if any(g is None for g in got):
+            return None
+        v = PICKS[e.name][1](*(w for _, w in got))  # one of its 32-bit arguments
+        return v, v
+    if isinstance(e, A.Ternary) and isinstance(e.cond, A.Literal):  # naga's select of constants
+        return value(e.then if e.cond.text == "true" else e.other, out)
     if isinstance(e, A.Call) and e.fn == "ctor" and len(e.args) == 1:
         got = value(e.args[0], out)
         return None if got is None else checked(got[0], got[1], s, out)
@@ -90,6 +99,11 @@ def value(e, out: list):
 
 
 LETTER = {c: i % 4 for i, c in enumerate("xyzwrgbastpq")}
+
+
+# integer builtins naga evaluates when compiling that pick one of their arguments:
+# (arity, the pick); GLSL's clamp(x, lo, hi) is min(max(x, lo), hi) (ES 3.00 8.3)
+PICKS = {"min": (2, min), "max": (2, max), "clamp": (3, lambda x, lo, hi: min(max(x, lo), hi))}
 
 
 def component(e, out: list):
