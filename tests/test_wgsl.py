@@ -614,3 +614,24 @@ def test_a_case_that_falls_through_ends_with_the_next_ones_statements(tmp_path):
     fn = text.split("fn f(")[1].split("\n}")[0]
     assert fn.count("r *= 2.0;") == 3 and fn.count("r += 0.3;") == 2 and fn.count("r -= 0.05;") == 2
     assert renders_as_gl(tmp_path)
+
+
+def test_a_less_than_before_a_greater_than_is_no_template_list(tmp_path):
+    """WGSL reads `g1 < ... g2 > ...` in one argument list as a template list (progen:
+    bvec2[2](lessThan(g1, k), greaterThan(g2, k)) failed to parse): a `<` after a name
+    that a `>` follows at its level has the name in parentheses."""
+    text = plate_with(tmp_path, """
+    ivec2 g1 = ivec2(12, 28);
+    ivec2 g2 = ivec2(-1, -2);
+    """, """
+    bvec2 l[2] = bvec2[2](lessThan(g1, ivec2(20, 33)), greaterThan(g2, ivec2(13, 33)));
+    uint a = uint(uv.x * 9.0);
+    uint b = 5u;
+    bool t = a < b >> 1u;
+    vec2 v = vec2(a < b ? 1.0 : 0.0, b > a ? 1.0 : 0.0);
+    return vec3(float(l[0].x) * 0.5 + float(l[1].y) * 0.25, float(t), v.x * 0.5 + v.y * 0.25);
+    """)
+    assert "array<vec2<bool>, 2>((g1) < vec2<i32>(20, 33), g2 > vec2<i32>(13, 33))" in text
+    assert "let t: bool = (a) < b >> 1u;" in text
+    assert "select(0.0, 1.0, a < b)" in text  # the last argument: nothing follows it
+    assert renders_as_gl(tmp_path)

@@ -23,6 +23,7 @@ class WGSLWriter(PortWriter):
         self.copies = copies          # id(param symbol) -> the name the value arrives as
         self.changed = changed        # id() of the variables the code writes
         self.file_scope = True
+        self.more_follows = False     # writing an argument that others follow
 
     # ---- types -----------------------------------------------------------------------
     def type_name(self, spec: A.TypeSpec) -> str:
@@ -214,6 +215,11 @@ class WGSLWriter(PortWriter):
     def expr_Binary(self, e: A.Binary) -> str:
         if e.op == "^^":
             e = A.Binary("!=", e.left, e.right, e.wrap, ty=e.ty, pos=e.pos)
+        if e.op == "<" and ends_in_name(e.left) and (self.more_follows or closes(e.right)):
+            # WGSL reads `name <` as the start of a template list when a `>` follows at
+            # its level (W 3.9: `f(a < b, c > d)` is a<b, c> applied); after `)` it is not
+            e = A.Binary("<", A.Paren(e.left, ty=e.left.ty, pos=e.left.pos), e.right, e.wrap,
+                         ty=e.ty, pos=e.pos)
         return super().expr_Binary(e)
 
     def expr_Unary(self, e: A.Unary) -> str:
@@ -226,16 +232,40 @@ class WGSLWriter(PortWriter):
         return super().expr_Unary(e)
 
     def expr_Ternary(self, e: A.Ternary) -> str:
-        return f"select({self.sub(e.other, 0)}, {self.sub(e.then, 0)}, {self.sub(e.cond, 0)})"
+        other, then = self.argument(e.other, True), self.argument(e.then, True)
+        return f"select({other}, {then}, {self.argument(e.cond, False)})"
+
+    def argument(self, e: A.Expr, more: bool) -> str:
+        """An argument's text; `more`: others follow it in the list (a `<` in it must
+        not open a template list that a later `>` would close)."""
+        saved, self.more_follows = self.more_follows, more
+        text = self.sub(e, 0)
+        self.more_follows = saved
+        return text
+
+    def expr_Paren(self, e: A.Paren) -> str:
+        return self.nested(super().expr_Paren, e)
+
+    def expr_Index(self, e: A.Index) -> str:
+        return self.nested(super().expr_Index, e)
+
+    def nested(self, write, e) -> str:
+        """Inside ( ) or [ ] a template list cannot reach past the closing bracket."""
+        saved, self.more_follows = self.more_follows, False
+        text = write(e)
+        self.more_follows = saved
+        return text
 
     def expr_Call(self, e: A.Call) -> str:
+        last = len(e.args) - 1
         if e.array_ctor is not None:
-            return self.call_text(wgsl_type(e.ty), [self.sub(a, 0) for a in e.args], e.args)
+            return self.call_text(wgsl_type(e.ty), [self.argument(a, i < last)
+                                                    for i, a in enumerate(e.args)], e.args)
         args = []
         quals = e.fn.param_quals if isinstance(e.fn, FunctionInfo) else ["in"] * len(e.args)
-        for a, q in zip(e.args, quals):
+        for i, (a, q) in enumerate(zip(e.args, quals)):
             if q == "in":
-                args.append(self.sub(a, 0))
+                args.append(self.argument(a, i < last))
             elif isinstance(a, A.Ident) and pointer(a.sym):
                 args.append(a.name)  # already a pointer
             else:
@@ -257,3 +287,25 @@ def pointer(sym) -> bool:
     decl = getattr(sym, "decl", None)
     return getattr(sym, "kind", None) == "param" and isinstance(decl, A.Param) and (
         "out" in decl.quals or "inout" in decl.quals)
+
+
+def ends_in_name(e) -> bool:
+    """The expression's text may end in an identifier (a variable, a member or swizzle):
+    the last token before what follows it."""
+    if isinstance(e, (A.Ident, A.Member)):
+        return True
+    if isinstance(e, A.Binary):
+        return ends_in_name(e.right)
+    if isinstance(e, A.Unary):
+        return ends_in_name(e.operand)
+    return False
+
+
+def closes(e) -> bool:
+    """A `>` or `>>` at the expression's own level (not inside brackets), which would
+    close a template list a `<` before it opened."""
+    if isinstance(e, A.Binary):
+        return e.op in (">", ">>") or closes(e.left) or closes(e.right)
+    if isinstance(e, A.Unary):
+        return closes(e.operand)
+    return False
