@@ -635,3 +635,18 @@ def test_a_less_than_before_a_greater_than_is_no_template_list(tmp_path):
     assert "let t: bool = (a) < b >> 1u;" in text
     assert "select(0.0, 1.0, a < b)" in text  # the last argument: nothing follows it
     assert renders_as_gl(tmp_path)
+
+
+def test_comparisons_of_comparisons_are_grouped(tmp_path):
+    """equal(lessThan(v, w), greaterThan(v, w)) was `v < w == v > w`: a template list to
+    WGSL, and its comparisons do not chain."""
+    text = plate_with(tmp_path, "", """
+    vec2 v = uv;
+    vec2 w = vec2(0.5);
+    bvec2 r = equal(lessThan(v, w), greaterThan(v, w));
+    bvec2 n = notEqual(lessThanEqual(v, w), not(greaterThan(w, v)));
+    return vec3(float(r.x), float(r.y), float(n.x) * 0.5 + float(n.y) * 0.25);
+    """)
+    assert "let r: vec2<bool> = (v < w) == (v > w);" in text
+    assert "let n: vec2<bool> = (v <= w) != !(w > v);" in text
+    assert renders_as_gl(tmp_path)

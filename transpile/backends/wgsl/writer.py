@@ -8,7 +8,7 @@ from ...encode import line_comment
 from ...passes import sequence
 from ...errors import FormaError
 from ...typecheck import FunctionInfo, int_literal_value
-from ...writer import POSTFIX_PREC, UNARY_PREC
+from ...writer import POSTFIX_PREC, PREC, UNARY_PREC
 from ..common import PortWriter
 from . import table
 from .lowering import wgsl_type
@@ -215,12 +215,23 @@ class WGSLWriter(PortWriter):
     def expr_Binary(self, e: A.Binary) -> str:
         if e.op == "^^":
             e = A.Binary("!=", e.left, e.right, e.wrap, ty=e.ty, pos=e.pos)
+        if e.op in COMPARISONS and (compares(e.left) or compares(e.right)):
+            # WGSL's comparisons do not chain (W 8.19: a relational expression's operands
+            # are shift expressions): `(a < b) == (c > d)`, as GLSL grouped them
+            e = A.Binary(e.op, paren_if(e.left), paren_if(e.right), e.wrap, ty=e.ty, pos=e.pos)
         if e.op == "<" and ends_in_name(e.left) and (self.more_follows or closes(e.right)):
             # WGSL reads `name <` as the start of a template list when a `>` follows at
             # its level (W 3.9: `f(a < b, c > d)` is a<b, c> applied); after `)` it is not
             e = A.Binary("<", A.Paren(e.left, ty=e.left.ty, pos=e.left.pos), e.right, e.wrap,
                          ty=e.ty, pos=e.pos)
-        return super().expr_Binary(e)
+        saved, p = self.more_follows, PREC[e.op]
+        # what the left operand is followed by: && and || end a template list's search
+        self.more_follows = e.op not in ("&&", "||") and (
+            saved or e.op in (">", ">>") or closes(e.right))
+        left = self.sub(e.left, p)
+        self.more_follows = saved
+        right = self.sub(e.right, p + 1)
+        return f"{left}{chr(10) if e.wrap else ' '}{e.op} {right}"
 
     def expr_Unary(self, e: A.Unary) -> str:
         if e.op == "+":
@@ -309,3 +320,14 @@ def closes(e) -> bool:
     if isinstance(e, A.Unary):
         return closes(e.operand)
     return False
+
+
+COMPARISONS = ("==", "!=", "<", ">", "<=", ">=")
+
+
+def compares(e) -> bool:
+    return isinstance(e, A.Binary) and e.op in COMPARISONS
+
+
+def paren_if(e):
+    return A.Paren(e, ty=e.ty, pos=e.pos) if compares(e) else e
