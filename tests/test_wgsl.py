@@ -650,3 +650,22 @@ def test_comparisons_of_comparisons_are_grouped(tmp_path):
     assert "let r: vec2<bool> = (v < w) == (v > w);" in text
     assert "let n: vec2<bool> = (v <= w) != !(w > v);" in text
     assert renders_as_gl(tmp_path)
+
+
+def test_a_constant_past_32_bits_through_a_feature_switch_keeps_the_switch(tmp_path):
+    """naga evaluates `F ? a : b` of a const switch when compiling; past 32 bits at one
+    setting (progen) it refused the port. Both settings are folded, so the user can
+    still flip the switch in the port."""
+    text = plate_with(tmp_path, """
+    const bool F_glow = true;  // {"FEATURE": "glow", "LABEL": "switch glow"}
+    """, """
+    uvec2 l = uvec2(2891336453u, 255u) << ((F_glow ? uvec2(255u, 747796405u) : uvec2(0u, 7u))
+                                          & uvec2(31u));
+    return vec3(float(l.x >> 28u) / 16.0, float(l.y >> 24u) / 255.0, uv.x);
+    """)
+    assert ("select(vec2<u32>(2891336453u, 32640u), vec2<u32>(2147483648u, 534773760u), "
+            "F_glow)") in text
+    assert renders_as_gl(tmp_path)
+    flipped = text.replace("const F_glow: bool = true;", "const F_glow: bool = false;")
+    assert flipped != text
+    webgpu.context().module(flipped, "flipped.wgsl")

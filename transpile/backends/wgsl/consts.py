@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 
 from ... import ast as A
-from ...passes.base import Rewriter, refuse
+from ...passes.base import Rewriter, copy_expr, refuse
 from ...typecheck import int_literal_value
 from ...types import Type
 from . import table
@@ -83,8 +83,8 @@ def value(e, out: list):
             return None
         v = PICKS[e.name][1](*(w for _, w in got))  # one of its 32-bit arguments
         return v, v
-    if isinstance(e, A.Ternary) and isinstance(e.cond, A.Literal):  # naga's select of constants
-        return value(e.then if e.cond.text == "true" else e.other, out)
+    if isinstance(e, A.Ternary) and picked(e) is not None:  # naga's select of constants
+        return value(e.then if picked(e) else e.other, out)
     if isinstance(e, A.Call) and e.fn == "ctor" and len(e.args) == 1:
         got = value(e.args[0], out)
         return None if got is None else checked(got[0], got[1], s, out)
@@ -99,6 +99,38 @@ def value(e, out: list):
 
 
 LETTER = {c: i % 4 for i, c in enumerate("xyzwrgbastpq")}
+
+
+OWN: set = set()  # id() of the port's own declarators, while run() folds
+
+
+def truth(e):
+    """A bool literal's value, or a constant's the port declares: True, False or None
+    (a feature switch is declared apart, for its user to edit: never folded)."""
+    if isinstance(e, A.Paren):
+        return truth(e.inner)
+    decl = getattr(getattr(e, "sym", None), "decl", None)
+    if isinstance(e, A.Ident) and getattr(e.sym, "kind", None) == "const" and \
+            id(decl) in OWN and decl.init is not None:
+        return truth(decl.init)
+    if isinstance(e, A.Literal) and e.kind == "bool":
+        return e.text == "true"
+    return None
+
+
+def picked(e: A.Ternary):
+    """The side a select of constants takes: its condition's value, or the one a switch
+    is being folded at (Fold.switched)."""
+    return getattr(e, "forced", None) if truth(e.cond) is None else truth(e.cond)
+
+
+def switch_in(e):
+    """A ?: inside `e` on a feature switch (a const bool the port declares apart)."""
+    for n in e.walk():
+        if isinstance(n, A.Ternary) and isinstance(n.cond, A.Ident) and truth(n.cond) is None \
+                and getattr(n.cond.sym, "kind", None) == "const":
+            return n
+    return None
 
 
 # integer builtins naga evaluates when compiling that pick one of their arguments:
@@ -144,6 +176,8 @@ def components(e, out: list):
         if parts is None or any(LETTER.get(c, 4) >= e.base.ty.size for c in e.name):
             return None
         return [parts[LETTER[c]] for c in e.name]
+    if isinstance(e, A.Ternary) and picked(e) is not None:
+        return components(e.then if picked(e) else e.other, out)
     if isinstance(e, A.Ident):  # a constant vector: its value, as naga has it
         decl = getattr(e.sym, "decl", None)
         if getattr(e.sym, "kind", None) == "const" and isinstance(decl, A.Declarator) \
@@ -256,10 +290,14 @@ class Fold(Rewriter):
             except Undefined as why:
                 raise refuse(e, str(why), T)
         if e.ty is not None and e.ty.is_vector and e.ty.scalar in BITS:
+            if switch_in(e) is not None and not isinstance(e, A.Ternary):
+                return self.switched(e, switch_in(e))
             return self.vector(e)
         s = scalar_of(e)
         if s is None or isinstance(e, (A.Literal, A.Ident)):
             return e
+        if switch_in(e) is not None:
+            return self.switched(e, switch_in(e))
         out: list = []
         try:
             got = value(e, out)
@@ -270,6 +308,30 @@ class Fold(Rewriter):
         if got is None or not out:
             return e
         return literal(got[1], s, e.pos)
+
+    def switched(self, e, switch: A.Ternary):
+        """An integer expression of constants through a feature switch's ?:, past 32 bits
+        at either setting: `switch ? <its value on> : <its value off>`, both 32-bit, so the
+        port still takes either setting of the switch."""
+        sides = []
+        for side in (True, False):
+            switch.forced, out = side, []
+            try:
+                got = components(e, out)
+            except (Undefined, _Skip):
+                got = None
+            del switch.forced
+            if got is None:
+                return e
+            sides.append((got, bool(out)))
+        if not (sides[0][1] or sides[1][1]):
+            return e
+        s = e.ty.scalar
+        lit = [literal(w, s, e.pos) for w in (p[1] for p in sides[0][0])], \
+            [literal(w, s, e.pos) for w in (p[1] for p in sides[1][0])]
+        on, off = (A.Call(e.ty.name, x, ty=e.ty, fn="ctor", pos=e.pos) if e.ty.is_vector else x[0]
+                   for x in lit)
+        return A.Ternary(copy_expr(switch.cond), on, off, ty=e.ty, pos=e.pos)
 
     def vector(self, e):
         """An integer vector of literals past 32 bits: a constructor of its 32-bit values."""
@@ -288,5 +350,10 @@ class Fold(Rewriter):
 
 
 def run(decls: list) -> None:
-    Fold().run(decls)
+    OWN.clear()
+    OWN.update(id(n) for d in decls for n in d.walk() if isinstance(n, A.Declarator))
+    try:
+        Fold().run(decls)
+    finally:
+        OWN.clear()
 
