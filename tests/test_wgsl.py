@@ -669,3 +669,29 @@ def test_a_constant_past_32_bits_through_a_feature_switch_keeps_the_switch(tmp_p
     flipped = text.replace("const F_glow: bool = true;", "const F_glow: bool = false;")
     assert flipped != text
     webgpu.context().module(flipped, "flipped.wgsl")
+
+
+def test_a_vector_built_of_a_vector_is_flattened_for_nagas_select(tmp_path):
+    """naga 29 aborted the process (a panic in its constant evaluator) on select() of a
+    constant vector built of a vector (progen, a baked param): its scalars, in a child
+    process so a regression fails the test rather than the run."""
+    import subprocess
+    import sys
+    src = tmp_path / "w.glsl"
+    plate_src = "\n".join([
+        "#version 300 es", "precision highp float;", "precision highp int;",
+        '/*{"FORMA": 1, "PLATE": 991, "TITLE": "wgsl", "CREDIT": "test", "FORMULA": [],'
+        ' "PALETTE": "FRACTALS", "PHASE": 0.5}*/', kit_text("head").rstrip("\n"),
+        "vec3 plate(vec2 uv) {",
+        "    vec3 c = mix(vec3(vec2(-1.375, 1.625), 0.3), vec3(1.0, vec2(0.5)), bvec3(false, true, false));",
+        "    return c * 0.25 + uv.x;", "}", kit_text("main").rstrip("\n"), ""])
+    src.write_text(plate_src, encoding="utf-8")
+    port = TARGETS["wgsl"].emit(load_plate(src))
+    assert "select(vec3<f32>(-1.375, 1.625, 0.3), vec3<f32>(1.0, 0.5, 0.5)" in port
+    (tmp_path / "w.wgsl").write_text(port, encoding="utf-8")
+    code = ("import sys; from harness import webgpu; "
+            "webgpu.context().module(open(sys.argv[1]).read(), 'w.wgsl')")
+    run = subprocess.run([sys.executable, "-c", code, str(tmp_path / "w.wgsl")], cwd=ROOT,
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert renders_as_gl(tmp_path)

@@ -19,7 +19,7 @@ the call a concrete overload (W 15.1: the rest convert to match).
 from __future__ import annotations
 
 from ... import ast as A
-from ...passes.base import refuse
+from ...passes.base import copy_expr, refuse
 from ...typecheck import FunctionInfo
 from ...types import Type
 from . import table
@@ -96,3 +96,27 @@ def concrete_arguments(decls: list) -> None:
                     n.name not in table.CONST_BUILTINS and all(abstract(a) for a in n.args):
                 a = n.args[0]
                 n.args[0] = A.Call(a.ty.name, [a], ty=Type(a.ty.name), fn="ctor", pos=a.pos)
+
+
+def flat_constructors(decls: list) -> None:
+    """vec3(vec2(a, b), c) -> vec3(a, b, c), where the inner vector is of the same scalar
+    and its own components or a literal splatted: naga 29's constant evaluator panics
+    (constant_evaluator.rs:3510, "entered unreachable code") on select() of a constant
+    vector built of a vector, which aborted the process; the value is the same."""
+    for d in decls:
+        for n in d.walk():
+            if isinstance(n, A.Call) and n.fn == "ctor" and n.array_ctor is None and \
+                    n.ty is not None and n.ty.is_vector and len(n.args) > 1:
+                n.args = [x for a in n.args for x in spliced(a, n.ty.scalar)]
+
+
+def spliced(a: A.Expr, scalar: str) -> list:
+    if not (isinstance(a, A.Call) and a.fn == "ctor" and a.array_ctor is None and
+            a.ty is not None and a.ty.is_vector and a.ty.scalar == scalar and
+            all(x.ty is not None and x.ty.is_scalar for x in a.args)):
+        return [a]
+    if len(a.args) == a.ty.size:
+        return list(a.args)
+    if len(a.args) == 1 and isinstance(a.args[0], A.Literal):
+        return [copy_expr(a.args[0]) for _ in range(a.ty.size)]
+    return [a]

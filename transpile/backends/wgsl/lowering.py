@@ -553,6 +553,7 @@ def run(decls: list, namer, images: dict | None = None) -> dict:
     literals_and_names(decls)
     switches(decls)
     out_arguments(decls)
+    evaluator.flat_constructors(decls)
     evaluator.concrete_arguments(decls)
     evaluator.file_scope(decls)
     return b.helpers
