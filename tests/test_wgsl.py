@@ -684,10 +684,12 @@ def test_a_vector_built_of_a_vector_is_flattened_for_nagas_select(tmp_path):
         ' "PALETTE": "FRACTALS", "PHASE": 0.5}*/', kit_text("head").rstrip("\n"),
         "vec3 plate(vec2 uv) {",
         "    vec3 c = mix(vec3(vec2(-1.375, 1.625), 0.3), vec3(1.0, vec2(0.5)), bvec3(false, true, false));",
-        "    return c * 0.25 + uv.x;", "}", kit_text("main").rstrip("\n"), ""])
+        "    vec4 d = mix(vec4(vec3(vec2(0.5, 0.25), 0.75), 1.0), vec4(0.0), bvec4(false));",
+        "    return c * 0.25 + d.xyz * 0.5 + uv.x;", "}", kit_text("main").rstrip("\n"), ""])
     src.write_text(plate_src, encoding="utf-8")
     port = TARGETS["wgsl"].emit(load_plate(src))
     assert "select(vec3<f32>(-1.375, 1.625, 0.3), vec3<f32>(1.0, 0.5, 0.5)" in port
+    assert "vec4<f32>(0.5, 0.25, 0.75, 1.0)" in port
     (tmp_path / "w.wgsl").write_text(port, encoding="utf-8")
     code = ("import sys; from harness import webgpu; "
             "webgpu.context().module(open(sys.argv[1]).read(), 'w.wgsl')")

@@ -103,11 +103,10 @@ def flat_constructors(decls: list) -> None:
     and its own components or a literal splatted: naga 29's constant evaluator panics
     (constant_evaluator.rs:3510, "entered unreachable code") on select() of a constant
     vector built of a vector, which aborted the process; the value is the same."""
-    for d in decls:
-        for n in d.walk():
-            if isinstance(n, A.Call) and n.fn == "ctor" and n.array_ctor is None and \
-                    n.ty is not None and n.ty.is_vector and len(n.args) > 1:
-                n.args = [x for a in n.args for x in spliced(a, n.ty.scalar)]
+    ctors = [n for d in decls for n in d.walk() if isinstance(n, A.Call) and n.fn == "ctor"
+             and n.array_ctor is None and n.ty is not None and n.ty.is_vector and len(n.args) > 1]
+    for n in reversed(ctors):  # the innermost first: vec4(vec3(vec2(a, b), c), d) flattens
+        n.args = [x for a in n.args for x in spliced(a, n.ty.scalar)]
 
 
 def spliced(a: A.Expr, scalar: str) -> list:
