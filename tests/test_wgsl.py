@@ -114,19 +114,18 @@ def test_do_while_switch_and_vector_equality(tmp_path):
 
 
 @pytest.mark.parametrize("functions, body, why", [
-    ("", "float x = 0.0; do { x += 0.5; if (x > 1.0) continue; } while ((x += 1.0) < 3.0); "
-     "return vec3(x);", "used as a value here (no statement can stand before it: a do-while's "
-     "test that a continue reaches"),
-    ("", "float x = 0.0; for (int i = 0; i < 3; x += float(i++)) { if (x > 1.0) continue; } "
-     "return vec3(x);", "a for loop's step that is several statements, in a loop a continue"),
     ("", "int k = 1 << 32; return vec3(float(k));", "a shift by a constant outside 0..31"),
     ("", "int k = -2147483648 / -1; return vec3(float(k));", "an integer division that overflows"),
     ("", "float f = 1.0 / 0.0; return vec3(f);", "a float constant expression past f32's range"),
     ("", "float f = sqrt(-1.0); return vec3(f);", "outside its builtin's domain"),
     ("", "float f = 1e38 * 10.0; return vec3(f);", "a float constant expression past f32's range"),
-    ("float f(int i) { switch (i) { case 0: i += 1; case 1: return 1.0; } return 0.0; }",
-     "return vec3(f(0));", "a switch case that falls through"),
+    ("float f(int i) { float r = 0.0; switch (i) { case 0: float t = 1.0; case 1: t = 2.0; "
+     "r = t; } return r; }", "return vec3(f(0));",
+     "a switch case that falls through into the next, which reads a name the first declares"),
     ("", "float big = 1e39; return vec3(big);", "past f32's range"),
+    ("const int K = int(mix(1.0, 3.0, 0.5));", "float r = 0.0; switch (int(uv.x * 3.0)) { "
+     "case K: r = 1.0; break; default: r = 0.5; } return vec3(r);",
+     "a switch case labelled by a constant naga cannot evaluate when compiling"),
     ("", "float _ = 1.0; return vec3(_);", "the name '_'"),
     ("", "mat2 m = mat2(1.0); return vec4(m).xyz;", "vec4() of a matrix"),
 ])
@@ -288,6 +287,16 @@ def test_an_out_arguments_index_is_evaluated_once(tmp_path):
     ("3u << 31", "2147483648u"),
     ("-(-2147483647 - 1)", "bitcast<i32>(2147483648u)"),
     ("abs(-2147483647 - 1)", "bitcast<i32>(2147483648u)"),
+    ("2891336453u << 27", "= 671088640u;"),  # the high bits drop
+    ("2891336453u << (-5 & 31)", "= 671088640u;"),  # an int amount, itself in range
+    # an amount that is a component of a constant vector: naga evaluates it too
+    ("747796405u << (ivec4(28, 24, 39, -3).y & 31)", "= 3036676096u;"),
+    ("747796405u << ivec3(1, 30, 2)[1]", "= 1073741824u;"),
+    # an amount naga picks when compiling: min, max, clamp, a select of constants
+    ("0x9E3779B9u << uint(max(3, 5))", "= 3337565984u;"),
+    ("0x9E3779B9u << clamp(40u, 2u, 7u)", "= 465362048u;"),
+    ("0x7FFFFFFF << (false ? 1 : 4)", "= bitcast<i32>(4294967280u);"),
+    ("min(-3, 2) * 0x7FFFFFFF", "= bitcast<i32>(2147483651u);"),
 ])
 def test_integer_constants_past_32_bits_are_written_as_glsl_values(tmp_path, glsl, wgsl):
     ty = "uint" if "u" in glsl else "int"
@@ -417,4 +426,273 @@ def test_a_for_step_of_several_statements_ends_the_body(tmp_path):
     body = text.split("fn plate")[1]
     assert "var j: i32 = 3;" in body and "for (; i < 3; ) {" in body
     assert "j--;" in body and "v.y += 1.0;" in body and "for (var i: i32 = 0; i < 2; ) {" in body
+    assert renders_as_gl(tmp_path)
+
+
+def test_file_scope_values_naga_cannot_evaluate_are_set_as_each_pixel_starts(tmp_path):
+    """mix, smoothstep, transpose... are outside naga's constant evaluator, and a
+    module's initialisers are constant expressions: such a value is a var<private> that
+    forma_globals() sets first, as is a constant that reads one."""
+    text = plate_with(tmp_path, """
+    const vec3 C = mix(vec3(0.0), vec3(1.0), 0.5);  // halfway
+    const float D = C.x * 2.0;
+    const float K = 0.25;
+    const float A[2] = float[2](smoothstep(0.0, 1.0, 0.25), K);
+    mat2 M = transpose(mat2(1.0, 2.0, 3.0, 4.0));
+    const float E = mod(5.0, 3.0);
+    """, """
+    M[0].y += uv.x;
+    return C * uv.x + vec3(D * 0.1, A[0] + A[1], M[0].y * 0.1 + E * 0.1);
+    """)
+    assert "var<private> C: vec3<f32>; // halfway" in text and "var<private> D: f32;" in text
+    assert "const K: f32 = 0.25;" in text and "var<private> A: array<f32, 2>;" in text
+    globals_fn = text.split("fn forma_globals() {")[1].split("}")[0]
+    assert globals_fn.split() == """
+        C = mix(vec3<f32>(0.0), vec3<f32>(1.0), 0.5);
+        D = C.x * 2.0;
+        A = array<f32, 2>(smoothstep(f32(0.0), 1.0, 0.25), K);
+        M = transpose(mat2x2<f32>(1.0, 2.0, 3.0, 4.0));
+        E = forma_mod_f32(5.0, 3.0);""".split()
+    assert "forma_globals();\n    let frag_y" in text
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_builtin_run_time_only_on_literals_gets_a_concrete_type(tmp_path):
+    """naga leaves smoothstep(0.0, 1.0, 0.25)'s result abstract and refuses an abstract
+    value outside a constant expression: the first argument is given its type."""
+    text = plate_with(tmp_path, "", """
+    float s = smoothstep(0.0, 1.0, 0.25);
+    float t = mix(5u > 3u ? 0.25 : 1.0, 2.0, min(0.5, 1.0)) + mix(uv.x, 1.0, 0.5);
+    return vec3(s, mix(0.0, 1.0, 0.5 * 0.5), sin(0.5) + t);
+    """)
+    assert "smoothstep(f32(0.0), 1.0, 0.25)" in text and "mix(f32(0.0), 1.0, 0.5 * 0.5)" in text
+    assert "mix(f32(select(1.0, 0.25, 5u > 3u)), 2.0, min(0.5, 1.0))" in text
+    assert "mix(uv.x, 1.0, 0.5)" in text  # a concrete argument: as written
+    assert "sin(0.5) + t" in text  # evaluable: as written
+    assert renders_as_gl(tmp_path)
+
+
+# outside naga's constant evaluator in the installed wgpu (table.CONST_BUILTINS's note)
+RUN_TIME_ONLY = {"mix": "0.0, 1.0, 0.5", "smoothstep": "0.0, 1.0, 0.5",
+                 "transpose": "mat2x2<f32>()", "determinant": "mat2x2<f32>()",
+                 "reflect": "vec2<f32>(), vec2<f32>()", "bitcast<u32>": "1.0",
+                 "pack2x16float": "vec2<f32>()", "quantizeToF16": "1.0"}
+
+
+def test_the_table_says_what_nagas_constant_evaluator_carries():
+    """Each builtin of table.CONST_BUILTINS in a module-scope const validates, and those
+    the table says it lacks do not: a wgpu upgrade that changes either shows here."""
+    from transpile.backends.wgsl import table
+    u, v = "5u", "vec3<f32>(0.5)"
+    args = {"acosh": "1.5", "pow": "0.5, 0.5", "atan2": "0.5, 0.5", "min": "0.5, 0.5",
+            "max": "0.5, 0.5", "step": "0.5, 0.5", "clamp": "0.5, 0.0, 1.0", "fma": "0.5, 0.5, 0.5",
+            "select": "0.5, 1.0, true", "length": v, "normalize": v, "distance": f"{v}, {v}",
+            "dot": f"{v}, {v}", "cross": f"{v}, {v}", "any": "vec2<bool>()", "all": "vec2<bool>()",
+            **{n: u for n in ("countOneBits", "reverseBits", "firstLeadingBit", "firstTrailingBit",
+                              "countLeadingZeros", "countTrailingZeros")}}
+
+    def const_of(name, text):
+        return (f"const c = {name}({text});\n"
+                "@fragment fn f() -> @location(0) vec4<f32> { _ = c; return vec4<f32>(); }\n")
+    for name in sorted(table.CONST_BUILTINS):
+        webgpu.context().module(const_of(name, args.get(name, "0.5")), f"{name}.wgsl")
+    for name, text in RUN_TIME_ONLY.items():
+        assert name not in table.CONST_BUILTINS
+        with pytest.raises(FormaError, match="constant expression|Not implemented"):
+            webgpu.context().module(const_of(name, text), f"{name}.wgsl")
+
+
+def test_modf_into_a_global_a_member_or_an_element_goes_through_a_variable(tmp_path):
+    """WGSL's modf helper takes ptr<function>, which a var<private>, a member or an
+    element is not: the whole part goes into a function variable, copied back after the
+    call (GLSL's own convention), the element's index evaluated once."""
+    text = plate_with(tmp_path, """
+    struct S { float w; };
+    float gw = 2.0;
+    S gs = S(0.0);
+    """, """
+    float f = modf(uv.x * 3.0, gw);
+    vec2 v = vec2(0.0);
+    float g = modf(uv.y * 5.0, v.y) + modf(1.5, gs.w);
+    float a[2] = float[2](0.0, 0.0);
+    int i = 0;
+    float h = modf(uv.x * 7.0, a[i++]);
+    return vec3(f + gw * 0.1, g + v.y * 0.1 + gs.w * 0.1, h + a[0] * 0.1 + float(i) * 0.1);
+    """)
+    body = text.split("fn plate")[1]
+    assert "forma_modf_f32(uv.x * 3.0, &forma_p0);" in body and "gw = forma_p0;" in body
+    assert "gs.w = forma_p" in body and "v.y = forma_p" in body
+    assert "&gw" not in body and "&gs" not in body
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_continue_reaches_a_for_step_or_a_do_while_test_with_side_effects(tmp_path):
+    """WGSL's continuing block is GLSL's for step and do-while test: what a continue
+    runs. A for whose step is several statements is a loop with them there; the body's
+    own x (which GLSL's step does not see) in a block of its own."""
+    text = plate_with(tmp_path, "", """
+    float x = 0.0;
+    for (int i = 0; i < 4; x += float(i++) * 0.1) { if (x > 0.3) continue; x += 0.05; }
+    float y = uv.x;
+    do { y += 0.5; if (y > 1.0) continue; y += 0.1; } while ((y += 0.25) < 2.0);
+    float z = 0.0;
+    for (int j = 0; j < 3; z += float(j++)) { float z = 5.0; if (z > 1.0) continue; }
+    return vec3(x, y * 0.2, z * 0.1);
+    """)
+    body = text.split("fn plate")[1]
+    assert "if (!(i < 4)) {" in body and "continuing {" in body
+    assert "break if !(forma_v" in body
+    assert "for (" not in body  # each of these loops needs its continuing block
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_simple_for_stays_a_for(tmp_path):
+    text = plate_with(tmp_path, "", """
+    float x = 0.0;
+    for (int i = 0; i < 4; i++) { if (x > 0.3) continue; x += 0.1; }
+    return vec3(x);
+    """)
+    assert "for (var i: i32 = 0; i < 4; i++) {" in text and "loop {" not in text
+
+
+def test_a_do_while_test_reads_the_outer_name_the_body_shadows(tmp_path):
+    """GLSL's do body is a scope of its own, ended before the test, and a for's step was
+    read before its body declared anything; WGSL's continuing block sees the body's
+    names, as does a test or step moved into the body: the body is a block there."""
+    text = plate_with(tmp_path, "", """
+    float x = 0.0;
+    int n = 0;
+    do { float x = 5.0; n++; } while (x < 1.0 && n < 3);
+    float m = 0.0;
+    do { float m = 4.0; x += m * 0.01; } while (++m < 3.0 && m < 2.0);
+    float w = 0.0;
+    for (int i = 0; i < 3; i++, w += 0.1) { float w = 0.5; x += w * 0.1; }
+    return vec3(float(n) * 0.25 + m * 0.1, x, w);
+    """)
+    assert "loop {\n        {\n" in text
+    body = text.split("fn plate")[1]
+    # the do-while testing last in a while (true), the for's step ending its body
+    assert body.count("while (true) {\n        {\n") == 1 and body.count("    {\n") >= 3
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_shift_by_a_constant_vectors_component_past_32_bits(tmp_path):
+    text = plate_with(tmp_path, "const ivec2 K = ivec2(3, 30);", """
+    uint c = 5u << K.y;
+    uvec2 d = uvec2(7u) << (ivec4(30, -9, 4, 31).wx & ivec2(31));
+    return vec3(float(c >> 28u) / 16.0, float(d.x >> 28u) / 16.0, float(d.y >> 28u) / 16.0);
+    """)
+    assert "let c: u32 = 1073741824u;" in text
+    assert "let d: vec2<u32> = vec2<u32>(2147483648u, 3221225472u);" in text
+    # a quotient of constant vectors, shifted past 32 bits (progen)
+    text = plate_with(tmp_path, "", """
+    uvec2 q = (uvec2(1u, 0x9E3779B9u) / uvec2(4u, 2u)) << ivec2(27, 24);
+    return vec3(float(q.x), float(q.y >> 24u) / 255.0, uv.x);
+    """)
+    assert "vec2<u32>(0u, 3690987520u)" in text
+    assert renders_as_gl(tmp_path)
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_case_that_falls_through_ends_with_the_next_ones_statements(tmp_path):
+    """WGSL's clauses never fall through: one that does ends with a copy of what it
+    falls into, along a chain, up to the break."""
+    text = plate_with(tmp_path, """
+    float f(int i) {
+        float r = 0.1;
+        switch (i) {
+        case 0: r += 0.2;
+        case 1: r += 0.3;
+        case 2: { r *= 2.0; } break;
+        case 3: r = 0.9;
+        default: r -= 0.05;
+        }
+        return r;
+    }
+    """, "return vec3(f(int(uv.x * 5.0)), f(int(uv.y * 5.0)) * 0.5, 0.0);")
+    fn = text.split("fn f(")[1].split("\n}")[0]
+    assert fn.count("r *= 2.0;") == 3 and fn.count("r += 0.3;") == 2 and fn.count("r -= 0.05;") == 2
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_less_than_before_a_greater_than_is_no_template_list(tmp_path):
+    """WGSL reads `g1 < ... g2 > ...` in one argument list as a template list (progen:
+    bvec2[2](lessThan(g1, k), greaterThan(g2, k)) failed to parse): a `<` after a name
+    that a `>` follows at its level has the name in parentheses."""
+    text = plate_with(tmp_path, """
+    ivec2 g1 = ivec2(12, 28);
+    ivec2 g2 = ivec2(-1, -2);
+    """, """
+    bvec2 l[2] = bvec2[2](lessThan(g1, ivec2(20, 33)), greaterThan(g2, ivec2(13, 33)));
+    uint a = uint(uv.x * 9.0);
+    uint b = 5u;
+    bool t = a < b >> 1u;
+    vec2 v = vec2(a < b ? 1.0 : 0.0, b > a ? 1.0 : 0.0);
+    return vec3(float(l[0].x) * 0.5 + float(l[1].y) * 0.25, float(t), v.x * 0.5 + v.y * 0.25);
+    """)
+    assert "array<vec2<bool>, 2>((g1) < vec2<i32>(20, 33), g2 > vec2<i32>(13, 33))" in text
+    assert "let t: bool = (a) < b >> 1u;" in text
+    assert "select(0.0, 1.0, a < b)" in text  # the last argument: nothing follows it
+    assert renders_as_gl(tmp_path)
+
+
+def test_comparisons_of_comparisons_are_grouped(tmp_path):
+    """equal(lessThan(v, w), greaterThan(v, w)) was `v < w == v > w`: a template list to
+    WGSL, and its comparisons do not chain."""
+    text = plate_with(tmp_path, "", """
+    vec2 v = uv;
+    vec2 w = vec2(0.5);
+    bvec2 r = equal(lessThan(v, w), greaterThan(v, w));
+    bvec2 n = notEqual(lessThanEqual(v, w), not(greaterThan(w, v)));
+    return vec3(float(r.x), float(r.y), float(n.x) * 0.5 + float(n.y) * 0.25);
+    """)
+    assert "let r: vec2<bool> = (v < w) == (v > w);" in text
+    assert "let n: vec2<bool> = (v <= w) != !(w > v);" in text
+    assert renders_as_gl(tmp_path)
+
+
+def test_a_constant_past_32_bits_through_a_feature_switch_keeps_the_switch(tmp_path):
+    """naga evaluates `F ? a : b` of a const switch when compiling; past 32 bits at one
+    setting (progen) it refused the port. Both settings are folded, so the user can
+    still flip the switch in the port."""
+    text = plate_with(tmp_path, """
+    const bool F_glow = true;  // {"FEATURE": "glow", "LABEL": "switch glow"}
+    """, """
+    uvec2 l = uvec2(2891336453u, 255u) << ((F_glow ? uvec2(255u, 747796405u) : uvec2(0u, 7u))
+                                          & uvec2(31u));
+    return vec3(float(l.x >> 28u) / 16.0, float(l.y >> 24u) / 255.0, uv.x);
+    """)
+    assert ("select(vec2<u32>(2891336453u, 32640u), vec2<u32>(2147483648u, 534773760u), "
+            "F_glow)") in text
+    assert renders_as_gl(tmp_path)
+    flipped = text.replace("const F_glow: bool = true;", "const F_glow: bool = false;")
+    assert flipped != text
+    webgpu.context().module(flipped, "flipped.wgsl")
+
+
+def test_a_vector_built_of_a_vector_is_flattened_for_nagas_select(tmp_path):
+    """naga 29 aborted the process (a panic in its constant evaluator) on select() of a
+    constant vector built of a vector (progen, a baked param): its scalars, in a child
+    process so a regression fails the test rather than the run."""
+    import subprocess
+    import sys
+    src = tmp_path / "w.glsl"
+    plate_src = "\n".join([
+        "#version 300 es", "precision highp float;", "precision highp int;",
+        '/*{"FORMA": 1, "PLATE": 991, "TITLE": "wgsl", "CREDIT": "test", "FORMULA": [],'
+        ' "PALETTE": "FRACTALS", "PHASE": 0.5}*/', kit_text("head").rstrip("\n"),
+        "vec3 plate(vec2 uv) {",
+        "    vec3 c = mix(vec3(vec2(-1.375, 1.625), 0.3), vec3(1.0, vec2(0.5)), bvec3(false, true, false));",
+        "    vec4 d = mix(vec4(vec3(vec2(0.5, 0.25), 0.75), 1.0), vec4(0.0), bvec4(false));",
+        "    return c * 0.25 + d.xyz * 0.5 + uv.x;", "}", kit_text("main").rstrip("\n"), ""])
+    src.write_text(plate_src, encoding="utf-8")
+    port = TARGETS["wgsl"].emit(load_plate(src))
+    assert "select(vec3<f32>(-1.375, 1.625, 0.3), vec3<f32>(1.0, 0.5, 0.5)" in port
+    assert "vec4<f32>(0.5, 0.25, 0.75, 1.0)" in port
+    (tmp_path / "w.wgsl").write_text(port, encoding="utf-8")
+    code = ("import sys; from harness import webgpu; "
+            "webgpu.context().module(open(sys.argv[1]).read(), 'w.wgsl')")
+    run = subprocess.run([sys.executable, "-c", code, str(tmp_path / "w.wgsl")], cwd=ROOT,
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr[-2000:]
     assert renders_as_gl(tmp_path)

@@ -8,14 +8,15 @@ one GLSL leaves undefined (a shift by 32 or more, INT_MIN / -1, which trapped th
 machine here) is refused by name, as is a float one WGSL evaluates past f32's range or
 outside a builtin's domain (1.0 / 0.0, sqrt(-1.0)). Expressions in range are left as
 written; a negative `%` (GLSL leaves its sign undefined) too. Integer vectors of literals
-likewise, component by component.
+likewise, component by component, and a component of one (`ivec4(28, 39).y`, `K[1]`), which naga
+evaluates too.
 """
 from __future__ import annotations
 
 import math
 
 from ... import ast as A
-from ...passes.base import Rewriter, refuse
+from ...passes.base import Rewriter, copy_expr, refuse
 from ...typecheck import int_literal_value
 from ...types import Type
 from . import table
@@ -61,6 +62,8 @@ def value(e, out: list):
             got = value(decl.init, [])
             return None if got is None else (got[1], got[1])
         return None
+    if isinstance(e, (A.Member, A.Index)):
+        return component(e, out)
     if isinstance(e, A.Unary) and e.op in ("-", "~", "+"):
         got = value(e.operand, out)
         if got is None:
@@ -73,6 +76,15 @@ def value(e, out: list):
     if isinstance(e, A.Call) and e.fn == "builtin" and e.name == "abs" and len(e.args) == 1:
         got = value(e.args[0], out)  # abs(INT_MIN) is INT_MIN in 32 bits
         return None if got is None else checked(abs(got[0]), abs(got[1]), s, out)
+    if isinstance(e, A.Call) and e.fn == "builtin" and e.name in PICKS and \
+            len(e.args) == PICKS[e.name][0]:
+        got = [value(a, out) for a in e.args]
+        if any(g is None for g in got):
+            return None
+        v = PICKS[e.name][1](*(w for _, w in got))  # one of its 32-bit arguments
+        return v, v
+    if isinstance(e, A.Ternary) and picked(e) is not None:  # naga's select of constants
+        return value(e.then if picked(e) else e.other, out)
     if isinstance(e, A.Call) and e.fn == "ctor" and len(e.args) == 1:
         got = value(e.args[0], out)
         return None if got is None else checked(got[0], got[1], s, out)
@@ -84,6 +96,67 @@ def value(e, out: list):
         amount = b[1] if e.op in ("<<", ">>") else b[0]
         return checked(binary(e.op, a[0], amount, s, exact=True), wrapped, s, out)
     return None
+
+
+LETTER = {c: i % 4 for i, c in enumerate("xyzwrgbastpq")}
+
+
+OWN: set = set()  # id() of the port's own declarators, while run() folds
+
+
+def truth(e):
+    """A bool literal's value, or a constant's the port declares: True, False or None
+    (a feature switch is declared apart, for its user to edit: never folded)."""
+    if isinstance(e, A.Paren):
+        return truth(e.inner)
+    decl = getattr(getattr(e, "sym", None), "decl", None)
+    if isinstance(e, A.Ident) and getattr(e.sym, "kind", None) == "const" and \
+            id(decl) in OWN and decl.init is not None:
+        return truth(decl.init)
+    if isinstance(e, A.Literal) and e.kind == "bool":
+        return e.text == "true"
+    return None
+
+
+def picked(e: A.Ternary):
+    """The side a select of constants takes: its condition's value, or the one a switch
+    is being folded at (Fold.switched)."""
+    return getattr(e, "forced", None) if truth(e.cond) is None else truth(e.cond)
+
+
+def switch_in(e):
+    """A ?: inside `e` on a feature switch (a const bool the port declares apart)."""
+    for n in e.walk():
+        if isinstance(n, A.Ternary) and isinstance(n.cond, A.Ident) and truth(n.cond) is None \
+                and getattr(n.cond.sym, "kind", None) == "const":
+            return n
+    return None
+
+
+# integer builtins naga evaluates when compiling that pick one of their arguments:
+# (arity, the pick); GLSL's clamp(x, lo, hi) is min(max(x, lo), hi) (ES 3.00 8.3)
+PICKS = {"min": (2, min), "max": (2, max), "clamp": (3, lambda x, lo, hi: min(max(x, lo), hi))}
+
+
+def component(e, out: list):
+    """One component of an integer vector of literals (`ivec4(28, 39).y`, `v[1]`), as
+    naga evaluates it when compiling; None where it is not one."""
+    base = e.base
+    if base.ty is None or not base.ty.is_vector:
+        return None
+    if isinstance(e, A.Member):
+        if len(e.name) != 1:
+            return None
+        k = LETTER.get(e.name, -1)
+    else:
+        got = value(e.index, [])
+        if got is None:
+            return None
+        k = got[1]
+    parts = components(base, out)
+    if parts is None or not 0 <= k < base.ty.size:
+        return None
+    return parts[0] if len(parts) == 1 else parts[k]
 
 
 def components(e, out: list):
@@ -98,6 +171,20 @@ def components(e, out: list):
     s = t.scalar
     if isinstance(e, A.Paren):
         return components(e.inner, out)
+    if isinstance(e, A.Member) and e.base.ty is not None and e.base.ty.is_vector:
+        parts = components(e.base, out)  # a swizzle of one: its components, in its order
+        if parts is None or any(LETTER.get(c, 4) >= e.base.ty.size for c in e.name):
+            return None
+        return [parts[LETTER[c]] for c in e.name]
+    if isinstance(e, A.Ternary) and picked(e) is not None:
+        return components(e.then if picked(e) else e.other, out)
+    if isinstance(e, A.Ident):  # a constant vector: its value, as naga has it
+        decl = getattr(e.sym, "decl", None)
+        if getattr(e.sym, "kind", None) == "const" and isinstance(decl, A.Declarator) \
+                and decl.init is not None:
+            got = components(decl.init, [])
+            return None if got is None else [(w, w) for _, w in got]
+        return None
     if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and \
             all(a.ty is not None and a.ty.is_scalar for a in e.args) and len(e.args) in (1, t.size):
         parts = [value(a, out) for a in e.args]
@@ -111,7 +198,7 @@ def components(e, out: list):
         if e.op == "~":
             return [checked(wrap(~w, s), ~w, s, out) for x, w in parts]
         return [checked(-x, -w, s, out) for x, w in parts]
-    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "<<", ">>", "&", "|", "^"):
+    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^"):
         a, b = components(e.left, out), components(e.right, out)
         if a is None or b is None:
             return None
@@ -203,10 +290,14 @@ class Fold(Rewriter):
             except Undefined as why:
                 raise refuse(e, str(why), T)
         if e.ty is not None and e.ty.is_vector and e.ty.scalar in BITS:
+            if switch_in(e) is not None and not isinstance(e, A.Ternary):
+                return self.switched(e, switch_in(e))
             return self.vector(e)
         s = scalar_of(e)
         if s is None or isinstance(e, (A.Literal, A.Ident)):
             return e
+        if switch_in(e) is not None:
+            return self.switched(e, switch_in(e))
         out: list = []
         try:
             got = value(e, out)
@@ -217,6 +308,30 @@ class Fold(Rewriter):
         if got is None or not out:
             return e
         return literal(got[1], s, e.pos)
+
+    def switched(self, e, switch: A.Ternary):
+        """An integer expression of constants through a feature switch's ?:, past 32 bits
+        at either setting: `switch ? <its value on> : <its value off>`, both 32-bit, so the
+        port still takes either setting of the switch."""
+        sides = []
+        for side in (True, False):
+            switch.forced, out = side, []
+            try:
+                got = components(e, out)
+            except (Undefined, _Skip):
+                got = None
+            del switch.forced
+            if got is None:
+                return e
+            sides.append((got, bool(out)))
+        if not (sides[0][1] or sides[1][1]):
+            return e
+        s = e.ty.scalar
+        lit = [literal(w, s, e.pos) for w in (p[1] for p in sides[0][0])], \
+            [literal(w, s, e.pos) for w in (p[1] for p in sides[1][0])]
+        on, off = (A.Call(e.ty.name, x, ty=e.ty, fn="ctor", pos=e.pos) if e.ty.is_vector else x[0]
+                   for x in lit)
+        return A.Ternary(copy_expr(switch.cond), on, off, ty=e.ty, pos=e.pos)
 
     def vector(self, e):
         """An integer vector of literals past 32 bits: a constructor of its 32-bit values."""
@@ -235,5 +350,10 @@ class Fold(Rewriter):
 
 
 def run(decls: list) -> None:
-    Fold().run(decls)
+    OWN.clear()
+    OWN.update(id(n) for d in decls for n in d.walk() if isinstance(n, A.Declarator))
+    try:
+        Fold().run(decls)
+    finally:
+        OWN.clear()
 

@@ -13,7 +13,8 @@ tree the writer prints (transpile/backends/wgsl/writer.py):
   v.x;
 - shifts: the amount is a u32 in WGSL;
 - switch: cases that share a body become one clause with several selectors; one that
-  falls through into another's statements is refused; a default is added if missing;
+  falls through into another's statements ends with a copy of them; a default is added
+  if missing;
 - statements WGSL has only as statements (an assignment, ++) are refused inside an
   expression, as is the comma operator.
 """
@@ -25,7 +26,7 @@ from ...passes.base import (Rewriter, all_of, copy_expr, decl_stmt, ident, is_si
                             refuse, root_symbol)
 from ...typecheck import FunctionInfo, int_literal_value
 from ...types import BOOL, INT, Type, vec
-from . import consts, table
+from . import consts, evaluator, table
 
 T = table.NAME
 
@@ -147,10 +148,8 @@ class Builtins(Rewriter):
             helper = f"forma_{name}_{table.mangle(ty)}"
             self.helpers[helper] = table.helper(name, ty)
             e.name, e.fn = helper, "helper"
-            if name == "modf":  # its whole part goes out through a pointer
-                if root_symbol(args[1]) is None or isinstance(args[1], A.Member):
-                    raise refuse(args[1], "modf into a vector component or an expression "
-                                 "(WGSL points at variables only)", T)
+            if name == "modf":  # its whole part goes out through a pointer, to a
+                # function's variable (passes/sequence.py copied anything else)
                 args[1] = A.Unary("&", args[1], ty=args[1].ty, pos=args[1].pos)
             return e
         if (name, len(args)) in table.RENAMED_BY_ARITY:
@@ -421,8 +420,6 @@ def clauses(s: A.Switch) -> list:
     for x in s.body.stmts:
         if isinstance(x, A.Case):
             if body is not None:  # a label after statements: the clause before ends here
-                if not ends(body):
-                    raise refuse(x, "a switch case that falls through into the next", T)
                 out.append((labels, body))
                 labels, body = [], None
             labels.append(x)
@@ -430,12 +427,36 @@ def clauses(s: A.Switch) -> list:
             body = (body or []) + [x]
     if labels:
         out.append((labels, body or []))
+    fall_through(out)
     for labels_, stmts in out:
         if stmts and isinstance(stmts[-1], A.Break):
             stmts.pop()  # a WGSL clause ends by itself (a break inside a block stays: legal)
     if not any(c.value is None for labels_, _ in out for c in labels_):
         out.append(([A.Case(None, pos=s.pos)], []))
     return out
+
+
+def fall_through(out: list) -> None:
+    """A clause that falls through runs the next one's statements (WGSL's clauses never
+    fall through, W 9.4.3): a copy of them ends it, the last clause first so a chain
+    carries. Refused where the next reads a name the one before declares (GLSL's switch
+    is one scope; WGSL's clauses are one each)."""
+    for i in range(len(out) - 2, -1, -1):
+        labels, body = out[i]
+        if ends(body):
+            continue
+        after = out[i + 1][1]
+        declared = top_names(body) - top_names(after)
+        for st in after:
+            for n in st.walk():
+                if isinstance(n, A.Ident) and n.name in declared:
+                    raise refuse(n, "a switch case that falls through into the next, which "
+                                 "reads a name the first declares", T)
+        body.extend(copy_expr(st) for st in after)
+
+
+def top_names(stmts: list) -> set:
+    return {x.name for st in stmts if isinstance(st, A.DeclStmt) for x in st.decl.declarators}
 
 
 def ends(stmts: list) -> bool:
@@ -532,5 +553,8 @@ def run(decls: list, namer, images: dict | None = None) -> dict:
     literals_and_names(decls)
     switches(decls)
     out_arguments(decls)
+    evaluator.flat_constructors(decls)
+    evaluator.concrete_arguments(decls)
+    evaluator.file_scope(decls)
     return b.helpers
 

@@ -4,9 +4,11 @@ expressions it writes differently (select, pointers, the params' struct)."""
 from __future__ import annotations
 
 from ... import ast as A
+from ...encode import line_comment
+from ...passes import sequence
 from ...errors import FormaError
 from ...typecheck import FunctionInfo, int_literal_value
-from ...writer import POSTFIX_PREC, UNARY_PREC
+from ...writer import POSTFIX_PREC, PREC, UNARY_PREC
 from ..common import PortWriter
 from . import table
 from .lowering import wgsl_type
@@ -21,6 +23,7 @@ class WGSLWriter(PortWriter):
         self.copies = copies          # id(param symbol) -> the name the value arrives as
         self.changed = changed        # id() of the variables the code writes
         self.file_scope = True
+        self.more_follows = False     # writing an argument that others follow
 
     # ---- types -----------------------------------------------------------------------
     def type_name(self, spec: A.TypeSpec) -> str:
@@ -56,10 +59,14 @@ class WGSLWriter(PortWriter):
             self.struct(d)
             return
         for x in d.declarators:
+            if self.file_scope and getattr(x, "deferred", False):
+                self.emit(line_comment(table.DEFERRED_NOTE))
             self.emit_wrapped(self.with_trailing(self.declaration(d, x), d))
 
     def declaration(self, d: A.VarDecl, x: A.Declarator) -> str:
         ty = self.decl_type(d.type, x.array)
+        if self.file_scope and getattr(x, "deferred", False):  # set by forma_globals()
+            return f"var<private> {x.name}: {ty};"
         is_array = d.type.array is not None or x.array is not None
         init = f" = {self.expr(x.init)}" if x.init is not None else ""
         if self.file_scope:
@@ -106,6 +113,18 @@ class WGSLWriter(PortWriter):
         self.emit(self.with_trailing("}", fn))
         self.file_scope = True
 
+    def globals_function(self, deferred: list):
+        """forma_globals(): each deferred file-scope value, in the plate's order."""
+        self.blank()
+        for line in table.GLOBALS_NOTE:
+            self.emit(line_comment(line))
+        self.emit("fn forma_globals() {")
+        self.file_scope, self.depth = False, 1
+        for x in deferred:
+            self.emit_wrapped(f"{x.name} = {self.expr(x.init)};")
+        self.file_scope, self.depth = True, 0
+        self.emit("}")
+
     def param(self, p: A.Param) -> str:
         ty = self.decl_type(p.type, p.array)
         if "out" in p.quals or "inout" in p.quals:
@@ -143,13 +162,29 @@ class WGSLWriter(PortWriter):
 
     def stmt_DoWhile(self, s: A.DoWhile):
         # WGSL has no do ... while: a loop whose continuing block tests the condition, so
-        # `continue` still reaches the test, as in GLSL
+        # `continue` still reaches the test, as in GLSL; a continuing block of statements
+        # (passes/sequence.py: a for's step, a test's side effects) runs before it
         self.emit("loop {")
         self.depth += 1
         body = s.body.stmts if isinstance(s.body, A.Block) else [s.body]
+        marked = bool(body) and getattr(body[-1], "continuing", False)
+        then, body = (body[-1].stmts, body[:-1]) if marked else ([], body)
+        endless = isinstance(s.cond, A.Literal) and s.cond.text == "true"
+        test = [] if endless else [f"break if !({self.expr(s.cond)});"]
+        body = sequence.scoped(body, then + [s.cond])  # the body's names are not the test's
         for x in body:
             self.stmt(x)
-        self.emit(f"continuing {{ break if !({self.expr(s.cond)}); }}")
+        if then:
+            self.emit("continuing {")
+            self.depth += 1
+            for x in then:
+                self.stmt(x)
+            for line in test:
+                self.emit(line)
+            self.depth -= 1
+            self.emit("}")
+        elif test:
+            self.emit(f"continuing {{ {test[0]} }}")
         self.depth -= 1
         self.emit(self.with_trailing("}", s))
 
@@ -180,7 +215,23 @@ class WGSLWriter(PortWriter):
     def expr_Binary(self, e: A.Binary) -> str:
         if e.op == "^^":
             e = A.Binary("!=", e.left, e.right, e.wrap, ty=e.ty, pos=e.pos)
-        return super().expr_Binary(e)
+        if e.op in COMPARISONS and (compares(e.left) or compares(e.right)):
+            # WGSL's comparisons do not chain (W 8.19: a relational expression's operands
+            # are shift expressions): `(a < b) == (c > d)`, as GLSL grouped them
+            e = A.Binary(e.op, paren_if(e.left), paren_if(e.right), e.wrap, ty=e.ty, pos=e.pos)
+        if e.op == "<" and ends_in_name(e.left) and (self.more_follows or closes(e.right)):
+            # WGSL reads `name <` as the start of a template list when a `>` follows at
+            # its level (W 3.9: `f(a < b, c > d)` is a<b, c> applied); after `)` it is not
+            e = A.Binary("<", A.Paren(e.left, ty=e.left.ty, pos=e.left.pos), e.right, e.wrap,
+                         ty=e.ty, pos=e.pos)
+        saved, p = self.more_follows, PREC[e.op]
+        # what the left operand is followed by: && and || end a template list's search
+        self.more_follows = e.op not in ("&&", "||") and (
+            saved or e.op in (">", ">>") or closes(e.right))
+        left = self.sub(e.left, p)
+        self.more_follows = saved
+        right = self.sub(e.right, p + 1)
+        return f"{left}{chr(10) if e.wrap else ' '}{e.op} {right}"
 
     def expr_Unary(self, e: A.Unary) -> str:
         if e.op == "+":
@@ -192,16 +243,40 @@ class WGSLWriter(PortWriter):
         return super().expr_Unary(e)
 
     def expr_Ternary(self, e: A.Ternary) -> str:
-        return f"select({self.sub(e.other, 0)}, {self.sub(e.then, 0)}, {self.sub(e.cond, 0)})"
+        other, then = self.argument(e.other, True), self.argument(e.then, True)
+        return f"select({other}, {then}, {self.argument(e.cond, False)})"
+
+    def argument(self, e: A.Expr, more: bool) -> str:
+        """An argument's text; `more`: others follow it in the list (a `<` in it must
+        not open a template list that a later `>` would close)."""
+        saved, self.more_follows = self.more_follows, more
+        text = self.sub(e, 0)
+        self.more_follows = saved
+        return text
+
+    def expr_Paren(self, e: A.Paren) -> str:
+        return self.nested(super().expr_Paren, e)
+
+    def expr_Index(self, e: A.Index) -> str:
+        return self.nested(super().expr_Index, e)
+
+    def nested(self, write, e) -> str:
+        """Inside ( ) or [ ] a template list cannot reach past the closing bracket."""
+        saved, self.more_follows = self.more_follows, False
+        text = write(e)
+        self.more_follows = saved
+        return text
 
     def expr_Call(self, e: A.Call) -> str:
+        last = len(e.args) - 1
         if e.array_ctor is not None:
-            return self.call_text(wgsl_type(e.ty), [self.sub(a, 0) for a in e.args], e.args)
+            return self.call_text(wgsl_type(e.ty), [self.argument(a, i < last)
+                                                    for i, a in enumerate(e.args)], e.args)
         args = []
         quals = e.fn.param_quals if isinstance(e.fn, FunctionInfo) else ["in"] * len(e.args)
-        for a, q in zip(e.args, quals):
+        for i, (a, q) in enumerate(zip(e.args, quals)):
             if q == "in":
-                args.append(self.sub(a, 0))
+                args.append(self.argument(a, i < last))
             elif isinstance(a, A.Ident) and pointer(a.sym):
                 args.append(a.name)  # already a pointer
             else:
@@ -223,3 +298,36 @@ def pointer(sym) -> bool:
     decl = getattr(sym, "decl", None)
     return getattr(sym, "kind", None) == "param" and isinstance(decl, A.Param) and (
         "out" in decl.quals or "inout" in decl.quals)
+
+
+def ends_in_name(e) -> bool:
+    """The expression's text may end in an identifier (a variable, a member or swizzle):
+    the last token before what follows it."""
+    if isinstance(e, (A.Ident, A.Member)):
+        return True
+    if isinstance(e, A.Binary):
+        return ends_in_name(e.right)
+    if isinstance(e, A.Unary):
+        return ends_in_name(e.operand)
+    return False
+
+
+def closes(e) -> bool:
+    """A `>` or `>>` at the expression's own level (not inside brackets), which would
+    close a template list a `<` before it opened."""
+    if isinstance(e, A.Binary):
+        return e.op in (">", ">>") or closes(e.left) or closes(e.right)
+    if isinstance(e, A.Unary):
+        return closes(e.operand)
+    return False
+
+
+COMPARISONS = ("==", "!=", "<", ">", "<=", ">=")
+
+
+def compares(e) -> bool:
+    return isinstance(e, A.Binary) and e.op in COMPARISONS
+
+
+def paren_if(e):
+    return A.Paren(e, ty=e.ty, pos=e.pos) if compares(e) else e
