@@ -11,9 +11,9 @@ import tempfile
 import nuke  # Nuke's own module
 
 KERNEL_NAME = 'Forma_wgsl_late_values'
-KERNEL = """// FORMA — PL. 956 · VALUES SET LATE, STEPS A CONTINUE REACHES — FORMA test plate
+KERNEL = """// FORMA -- PL. 956 . VALUES SET LATE, STEPS A CONTINUE REACHES -- FORMA test plate
 // file-scope constants of builtins no compiler evaluates ahead (mix, smoothstep, reflect, mod) and one reading another, modf into a global, a for step of several statements and a do-while test that assigns, each reached by a continue, a do body shadowing the name its test reads
-// Nuke port — a BlinkScript kernel. Paste into a BlinkScript node's Kernel
+// Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
 // gives the live range).
@@ -33,7 +33,7 @@ kernel Forma_wgsl_late_values : ImageComputationKernel<ePixelWise>
     Image<eWrite> dst;
 
 param:
-    float p_gain; // gain · live 0 .. 1
+    float p_gain; // gain . live 0 .. 1
 
     void define() {
         defineParam(p_gain, \"p_gain\", 0.4f);
@@ -56,16 +56,20 @@ local:
         whole = 0.0f;
     }
 
-    /* Blink's own min/max/clamp take no scalar bound against a vector, which GLSL
-       does; v * 0.0f + b is that bound at the vector's own width. A scalar takes the
-       float overload, which Blink's own functions serve whole, infinity included. */
+    /* GLSL's min/max/clamp, as GL gives them: the operand that is not NaN (IEEE
+       minNum/maxNum), written as comparisons so as not to depend on what Blink's own
+       give for a NaN; a vector's go component by component. The template clamp
+       takes a scalar bound against a vector: v * 0.0f + b is that bound at the
+       vector's own width. */
+    float forma_min(float a, float b){ return b < a || a != a ? b : a; }
+    float forma_max(float a, float b){ return a < b || a != a ? b : a; }
     template <class T, class L, class H> T forma_clamp(T v, L lo, H hi){ return clamp(v, v * 0.0f + lo, v * 0.0f + hi); }
-    float forma_clamp(float v, float lo, float hi){ return clamp(v, lo, hi); }
+    float forma_clamp(float v, float lo, float hi){ return forma_min(forma_max(v, lo), hi); }
 
     /* GLSL builtins Blink lacks, written as templates rather than overload sets.
        Blink's operators return expression templates (Swizzle<float,N>), so a call
        passing an expression cannot resolve against an overload set on float2
-       against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. */
     template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }
@@ -85,18 +89,39 @@ local:
         float2 p = (uv - 0.5f) * BEND;
         // the step runs on every continue, as the test of the do-while does
         float x = 0.0f;
-        for (int i = 0; i < 6; x += float(i++) * 0.04f) {
-            if (x > p.x + 0.3f) continue;
-            x += 0.01f;
+        {
+            int i = 0;
+            do {
+                if (!(i < 6)) break;
+                if (x > p.x + 0.3f) continue;
+                x += 0.01f;
+                {
+                    int forma_v0 = i;
+                    i++;
+                    x += float(forma_v0) * 0.04f;
+                }
+            } while (true);
         }
         float y = uv.y;
-        do {
-            y += 0.2f;
-            if (y > 1.0f) continue;
-            y += 0.05f;
-        } while ((y += 0.1f) < 1.5f);
+        while (true) {
+            while (true) {
+                y += 0.2f;
+                if (y > 1.0f) break;
+                y += 0.05f;
+                break;
+            }
+            y += 0.1f;
+            float forma_v1 = y;
+            if (!(forma_v1 < 1.5f)) break;
+        }
         float n = 0.0f;
-        do { float n = 4.0f; y -= n * 0.01f; } while (++n < 3.0f && n < 2.0f);
+        while (true) {
+            float n = 4.0f;
+            y -= n * 0.01f;
+            n += 1.0f;
+            float forma_v2 = n;
+            if (!(forma_v2 < 3.0f && n < 2.0f)) break;
+        }
         return TINT * (f * 0.5f + EDGE) + float3(x, y * 0.2f + whole * 0.05f, n * 0.1f);
     }
 
