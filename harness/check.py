@@ -233,15 +233,22 @@ def judge(plate: str, name: str, where: str, values: dict, canon, other,
                    "FAIL" if fails else "ok", "; ".join(fails))
     agreement = images.compare(canon, other, where=smap.stable)
     fails = agreement.failures(limits)
+    whole = None
     if smap.share > sensitivity.MOST_UNSTABLE:
-        fails.append(f"float32 cannot hold {smap.share:.3g} % of the pixels still: too few "
-                     "stable ones to judge a port by")
+        # too few stable pixels to judge by: the whole image must then agree at the
+        # plate's thresholds (a measured WHY where the plate loosens one), as before the map
+        whole = images.compare(canon, other).failures(limits)
+        if whole:
+            fails.append(f"float32 cannot hold {smap.share:.3g} % of the pixels still: too "
+                         "few stable ones to judge a port by, and the whole image fails too")
     metrics = dict(agreement.as_dict(), unstable=smap.share)
     share = f"{smap.share:.2g} % of pixels unstable in float32"
     if fails:
         note = "; ".join(fails) + (f" on the stable pixels ({share})" if smap.share else "")
     elif not smap.share:
         note = ""
+    elif whole is not None:
+        note = f"{share}: judged on the whole image, at the plate's thresholds"
     else:
         note = share + _where_differences(images.differing(canon, other), smap.unstable)
     return Row(plate, name, where, values, metrics, "FAIL" if fails else "ok", note)

@@ -90,8 +90,17 @@ def test_a_difference_only_where_float32_is_unstable_passes_and_says_so():
     assert row.verdict == "FAIL" and row.note.startswith("mean") and "px>16" in row.note
 
 
-def test_a_render_mostly_unstable_says_nothing_and_fails():
+def test_a_render_mostly_unstable_is_judged_on_the_whole_image():
+    """Too few stable pixels to judge by: the whole image must agree at the plate's
+    thresholds, as the check did before the map (isf_shake: its whole frame shakes by a
+    hash of time, with a measured WHY for its thresholds)."""
     canon = np.zeros((4, 4, 4), np.float32)
-    row = judge("p", "td", "#1", {}, canon, canon, sensitivity.Map(np.ones((4, 4), bool)),
-                images.THRESHOLDS)
+    everywhere = sensitivity.Map(np.ones((4, 4), bool))
+    row = judge("p", "td", "#1", {}, canon, canon, everywhere, images.THRESHOLDS)
+    assert row.verdict == "ok" and "judged on the whole image" in row.note
+    port = canon.copy()
+    port[0, 0, 0] = 0.5
+    row = judge("p", "td", "#1", {}, canon, port, everywhere, images.THRESHOLDS)
     assert row.verdict == "FAIL" and "too few stable ones" in row.note
+    loose = dict(images.THRESHOLDS, mean=10.0, **{"ch>1": 10.0, "px>16": 10.0})
+    assert judge("p", "td", "#1", {}, canon, port, everywhere, loose).verdict == "ok"
