@@ -222,10 +222,17 @@ def split_args(toks: list) -> list:
 
 
 def recursion(functions: list):
-    """A function that reaches itself through calls (by name and argument count)."""
+    """A function that reaches itself through calls (by name and argument count). Tokens
+    cannot tell overloads of one arity apart (egg(float2, float2) calling egg(float3,
+    float3)), so such a set is no node of the graph: the plate's own recursion is refused
+    before this by glslang, which resolves every call."""
     graph: dict = {}
+    count: dict = {}
     for f in functions:
-        graph.setdefault((f.name, len(f.params)), (f, set()))[1].update(f.calls)
+        key = (f.name, len(f.params))
+        count[key] = count.get(key, 0) + 1
+        graph.setdefault(key, (f, set()))[1].update(f.calls)
+    graph = {k: v for k, v in graph.items() if count[k] == 1}
     for key in graph:
         seen, todo = set(), list(graph[key][1])
         while todo:

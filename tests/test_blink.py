@@ -240,6 +240,9 @@ def test_the_check_passes_what_blink_has():
                  "    float s(float v){ return v; }\n"
                  "    float s(float2 v){ return v.x; }\n"
                  "    float s(float3 v){ return v.y; }\n"
+                 # one overload of an arity calling another is no recursion (mrange's egg)
+                 "    float e(float2 p, float2 d){ return p.x - d.x; }\n"
+                 "    float e(float3 p, float3 d){ return e(float2(p.x, p.y), float2(d.x, d.y)); }\n"
                  "    float f(float x){ float r; out2(twice(x), r); float3 q = float3(x);"
                  " return r + (h(float3(x)) + n(q) + n(float2(x + 1.0f)) + s(x * 2.0f)) * 0.0f; }")
     binary = harness_blink.compile_kernel(FUNCTIONS.replace("FUNCTIONS", functions), "K", "k.blink")
@@ -655,6 +658,19 @@ def test_ascii_comments_close_nothing_and_read_as_the_plate_wrote(tmp_path):
     text = blink.emit(aggregates_with(tmp_path, "unicode", body))
     assert text.isascii()
     assert "/* rotation by theta -- in degrees deg */" in text and "// 1/2 . x^2" in text
+
+
+def test_an_expression_the_plate_wrapped_keeps_its_line_breaks_in_ascii(tmp_path):
+    """A wrapped condition's line breaks are breaks in the kernel, not escapes: the trial's
+    ISF toon shader (`||` on new lines) printed `\\x0a` and did not compile."""
+    from forma.cli import main
+    out = tmp_path / "trial_isf_toon.glsl"
+    assert main(["import", "isf", str(ROOT / "tests" / "trial" / "originals" / "isf_toon.fs"),
+                 "--name", "trial_isf_toon", "--licence", "MIT", "-o", str(out)]) == 0
+    plate = load_plate(out)
+    text = blink.emit(plate)
+    assert "\\x0a" not in text and text.isascii()
+    harness_blink.compile_kernel(text, blink.kernel_name(plate), "trial_isf_toon.blink")
 
 
 def test_the_inverse_hyperbolic_helpers_are_accurate_near_0_near_1_and_far(tmp_path):

@@ -9,12 +9,18 @@ from ...writer import TRAIL
 from .table import REFUSED_TYPES, TYPES
 
 
+def _ascii_lines(text: str) -> str:
+    """ascii_text line by line: an entry may hold the line breaks of an expression the
+    plate wrapped, which stay breaks (and its tabs, whitespace, become spaces)."""
+    return "\n".join(ascii_text(x.expandtabs(4)) for x in text.split("\n"))
+
+
 class BlinkWriter(PortWriter):
     def text(self) -> str:
         """Every line in printable ASCII (encode.ascii_text), before trailing comments
         are aligned. Only a comment can hold anything else: names are ASCII by GLSL
         ES's grammar and strings go through cpp_string, so the code is unchanged."""
-        self.lines = [TRAIL.join(ascii_text(part) for part in line.split(TRAIL))
+        self.lines = [TRAIL.join(_ascii_lines(part) for part in line.split(TRAIL))
                       for line in self.lines]
         return super().text()
 
