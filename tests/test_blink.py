@@ -467,6 +467,23 @@ def aggregates_with(tmp_path, name: str, body: str):
     return load_plate(path)
 
 
+def test_a_continue_still_runs_a_step_with_side_effects(tmp_path):
+    """for (...; x += float(i++) * 0.04) with a continue taken: passes/sequence.py puts
+    the step in a `continuing` block, which Blink (no such block) runs after the body's
+    own loop (lowering/control.py), so the continue reaches it, as in GLSL; printed as
+    the body's last block, the continue skipped it and i never grew."""
+    body = ("vec3 plate(vec2 uv){\n    float x = 0.0;\n"
+            "    for (int i = 0; i < 6; x += float(i++) * 0.04) {\n"
+            "        if (i == 2 || uv.x > 0.5 && i == 4) continue;\n        x += 0.01;\n    }\n"
+            "    return vec3(x, uv);\n}\n\n")
+    plate = aggregates_with(tmp_path, "continuing", body)
+    canon, _ = render.render_canonical(plate, plate.defaults(), (16, 8))
+    for name in ("blink", "wgsl", "td"):
+        img, _ = TARGETS[name].render(plate, plate.defaults(), (16, 8))
+        agreement = images.compare(canon, img)  # float rounding only: a skipped step hangs
+        assert agreement.max < 0.1 and not agreement.failures(images.THRESHOLDS), name
+
+
 def test_struct_equality_and_a_struct_call_in_a_loop_condition_render_as_gl(tmp_path):
     """Whole-struct == (leaf by leaf in Blink, member by member in WGSL, which has none)
     and a while whose condition calls a function returning a struct (tested in the body)."""

@@ -91,16 +91,22 @@ local:
         float x = 0.0f;
         {
             int i = 0;
-            do {
-                if (!(i < 6)) break;
-                if (x > p.x + 0.3f) continue;
-                x += 0.01f;
+            while (true) {
+                bool forma_jump0 = false;
+                while (true) {
+                    if (!(i < 6)) { forma_jump0 = true; break; }
+                    if (x > p.x + 0.3f) break;
+                    x += 0.01f;
+                    break;
+                }
+                if (forma_jump0) break;
                 {
                     int forma_v0 = i;
                     i++;
                     x += float(forma_v0) * 0.04f;
                 }
-            } while (true);
+                if (!(true)) break;
+            }
         }
         float y = uv.y;
         while (true) {

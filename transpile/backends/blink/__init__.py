@@ -84,6 +84,9 @@ def lower(prep: Prepared) -> tuple[list, set, list]:
     decls = split_decls.run(control.run(decls, namer), namer)
     if table.SEQUENCE:
         decls = conditional.run(decls, namer, table)  # passes/sequence.py, and more
+        # a continue that reaches a step with side effects comes out of sequence as a
+        # do-while, which Blink's evidence lacks: lowered again (control.py)
+        decls = control.run(decls, namer)
     for p in (order, comparisons, booleans):
         decls = p.run(decls, namer)
     aggregates.run(decls, namer)

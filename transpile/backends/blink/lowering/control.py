@@ -122,13 +122,17 @@ class Control:
     def do_while(self, s: A.DoWhile) -> A.While:
         body = self.sub(s.body)
         stmts = body.stmts if isinstance(body, A.Block) else [body]
+        # what a continue must still run (passes/sequence.py's `continuing` block: a for
+        # step or a do-while test with side effects) stands after S's own loop
+        tail = stmts[-1:] if stmts and getattr(stmts[-1], "continuing", False) else []
+        stmts = stmts[:len(stmts) - len(tail)]
         if jumps(A.Block(stmts), A.Continue):  # S in a loop of its own, which continue leaves
             stmts = escape(stmts, A.Break, self.namer, A.Break)
             inner = next(x for x in stmts if isinstance(x, A.While))
             replace_jumps(inner.body, A.Continue, A.Break)
         test = A.If(A.Unary("!", A.Paren(s.cond, ty=BOOL), ty=BOOL, pos=s.cond.pos), A.Break(),
                     same_line=True, pos=s.cond.pos)
-        loop = A.While(true(), A.Block(stmts + [test], pos=s.pos), pos=s.pos)
+        loop = A.While(true(), A.Block(stmts + tail + [test], pos=s.pos), pos=s.pos)
         loop.comments, loop.blank, loop.trailing = s.comments, s.blank, s.trailing
         return loop
 
