@@ -241,13 +241,15 @@ local:
         float t = 0.03f;
         int n = 0;
         while (true) {
-            float forma_sdf_scene6_d;
-            int forma_sdf_scene6_id;
-            sdf_scene(p + l * t, forma_sdf_scene6_d, forma_sdf_scene6_id);
-            float d = forma_sdf_scene6_d;
-            k = forma_min(k, 10.0f * d / t);
-            t += forma_clamp(d, 0.02f, 0.4f);
-            n++;
+            {
+                float forma_sdf_scene6_d;
+                int forma_sdf_scene6_id;
+                sdf_scene(p + l * t, forma_sdf_scene6_d, forma_sdf_scene6_id);
+                float d = forma_sdf_scene6_d;
+                k = forma_min(k, 10.0f * d / t);
+                t += forma_clamp(d, 0.02f, 0.4f);
+                n++;
+            }
             if (!(n < 32 && t < 8.0f && k > 0.001f)) break;
         }
         return forma_clamp(k, 0.0f, 1.0f);

@@ -86,15 +86,17 @@ local:
         int k = 0;
         float odd = 0.0f;
         while (true) {
-            bool forma_jump0 = false;
-            while (true) {
-                k++;
-                if (k % 2 == 0) break;
-                odd += 0.1f;
-                if (odd > uv.x) { forma_jump0 = true; break; }
-                break;
+            {
+                bool forma_jump0 = false;
+                while (true) {
+                    k++;
+                    if (k % 2 == 0) break;
+                    odd += 0.1f;
+                    if (odd > uv.x) { forma_jump0 = true; break; }
+                    break;
+                }
+                if (forma_jump0) break;
             }
-            if (forma_jump0) break;
             if (!(k < 7)) break;
         }
         return float3(g, b + float(n) * 0.05f, odd);

@@ -92,14 +92,16 @@ local:
         {
             int i = 0;
             while (true) {
-                bool forma_jump0 = false;
-                while (true) {
-                    if (!(i < 6)) { forma_jump0 = true; break; }
-                    if (x > p.x + 0.3f) break;
-                    x += 0.01f;
-                    break;
+                {
+                    bool forma_jump0 = false;
+                    while (true) {
+                        if (!(i < 6)) { forma_jump0 = true; break; }
+                        if (x > p.x + 0.3f) break;
+                        x += 0.01f;
+                        break;
+                    }
+                    if (forma_jump0) break;
                 }
-                if (forma_jump0) break;
                 {
                     int forma_v0 = i;
                     i++;
@@ -122,8 +124,10 @@ local:
         }
         float n = 0.0f;
         while (true) {
-            float n = 4.0f;
-            y -= n * 0.01f;
+            {
+                float n = 4.0f;
+                y -= n * 0.01f;
+            }
             n += 1.0f;
             float forma_v2 = n;
             if (!(forma_v2 < 3.0f && n < 2.0f)) break;

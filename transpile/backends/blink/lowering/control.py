@@ -132,6 +132,8 @@ class Control:
             replace_jumps(inner.body, A.Continue, A.Break)
         test = A.If(A.Unary("!", A.Paren(s.cond, ty=BOOL), ty=BOOL, pos=s.cond.pos), A.Break(),
                     same_line=True, pos=s.cond.pos)
+        if any(isinstance(x, A.DeclStmt) for x in stmts):  # the test reads no name S declares
+            stmts = [A.Block(stmts, pos=s.body.pos)]
         loop = A.While(true(), A.Block(stmts + tail + [test], pos=s.pos), pos=s.pos)
         loop.comments, loop.blank, loop.trailing = s.comments, s.blank, s.trailing
         return loop
