@@ -2,11 +2,13 @@
 C++ against the strict emulation in harness/blink/, and run it pixelwise on all cores.
 
 The translation unit is blink.h, then `#line 1 "<port>"` and the kernel text, then
-runner.h; a compile error therefore points at the port's own line. Binaries are cached
-by the content hash of everything that goes into them.
+runner.h; a compile error therefore points at the port's own line. It is linked with
+runner.cpp, compiled once a compiler and flags. Binaries are cached by the content hash
+of everything that goes into them.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import shutil
@@ -63,37 +65,68 @@ def compile_kernel(kernel_text: str, kernel_name: str, file: str, double: bool =
     port (`port`) is held to the constructs it may use too (kernel_check.check)."""
     kernel_check.check(kernel_text, file, port)  # what C++ accepts and Blink would not
     tu = translation_unit(kernel_text, file)
-    cmd = compiler() + FLAGS + ["-isystem", str(HERE), f"-DFORMA_KERNEL={kernel_name}"] + (
-        ["-DFORMA_BLINK_DOUBLE"] if double else STRICT)
+    base = compiler() + FLAGS + ["-isystem", str(HERE)] + (["-DFORMA_BLINK_DOUBLE"] if double else [])
+    cmd = base + [f"-DFORMA_KERNEL={kernel_name}"] + ([] if double else STRICT)
     # the file name only labels diagnostics, and a failed compile caches nothing
-    key = hashlib.sha256("\0".join([translation_unit(kernel_text, "port"), *cmd,
-                                    (HERE / "blink.h").read_text(), (HERE / "runner.h").read_text(),
-                                    _compiler_version(cmd[0])]).encode()).hexdigest()
+    key = _key(cmd[0], translation_unit(kernel_text, "port"), *cmd, "runner.h", "runner.cpp")
     binary = cache.cache_dir() / "blink" / key[:24]
     if cache.cache_hit(binary):
         return binary
+    runner = runner_object(base)
     with cache.making(key):  # the kernel, .nk and Nuke script units compile one text
         if cache.cache_hit(binary):
             return binary
-        return _compile(cmd, tu, binary, file, kernel_text)
+        return _compile(cmd, tu, binary, file, kernel_text, runner)
 
 
-def _compile(cmd: list, tu: str, binary: Path, file: str, kernel_text: str) -> Path:
+def runner_object(base: list) -> Path:
+    """runner.cpp compiled once a compiler and flags: the part of every kernel's binary
+    that is not the kernel (its standard headers were most of a small kernel's compile)."""
+    key = _key(base[0], *base, "runner.cpp")
+    obj = cache.cache_dir() / "blink" / f"runner-{key[:24]}.o"
+    if cache.cache_hit(obj):
+        return obj
+    with cache.making(key):
+        if not cache.cache_hit(obj):
+            with tempfile.TemporaryDirectory() as tmp:
+                out = Path(tmp) / "runner.o"
+                proc = subprocess.run(base + ["-c", str(HERE / "runner.cpp"), "-o", str(out)],
+                                      capture_output=True, text=True)
+                if proc.returncode != 0:  # ours, not the port's
+                    raise RuntimeError(f"runner.cpp does not compile: {proc.stderr[:2000]}")
+                _store(out, obj)
+    return obj
+
+
+def _key(exe: str, *parts: str) -> str:
+    """A hash of these strings (the name of an emulation file: its text), blink.h and
+    the compiler's version: what a binary is made of."""
+    files = {n: (HERE / n).read_text() for n in ("blink.h", "runner.h", "runner.cpp")}
+    texts = [files.get(p, p) for p in parts] + [files["blink.h"], _compiler_version(exe)]
+    return hashlib.sha256("\0".join(texts).encode()).hexdigest()
+
+
+def _compile(cmd: list, tu: str, binary: Path, file: str, kernel_text: str, runner: Path) -> Path:
     cache.COUNT["compiles"] += 1
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "kernel.cpp"
         src.write_text(tu, encoding="utf-8")
         out = Path(tmp) / "kernel"
-        proc = subprocess.run(cmd + ["-x", "c++", str(src), "-o", str(out)],
-                              capture_output=True, text=True)
+        proc = subprocess.run(cmd + ["-x", "c++", str(src), "-x", "none", str(runner),
+                                     "-o", str(out)], capture_output=True, text=True)
         if proc.returncode != 0:
             raise compile_error(proc.stderr, file, kernel_text)
-        # a cache entry is whole or absent, and the cache may be on another file system
-        cache.cache_folder("blink", out.stat().st_size)
-        write_atomic(binary, lambda tmp: shutil.copyfile(out, tmp), mode=0o777)
+        _store(out, binary)
     return binary
 
 
+def _store(built: Path, entry: Path) -> None:
+    # a cache entry is whole or absent, and the cache may be on another file system
+    cache.cache_folder("blink", built.stat().st_size)
+    write_atomic(entry, lambda tmp: shutil.copyfile(built, tmp), mode=0o777)
+
+
+@functools.lru_cache(maxsize=None)
 def _compiler_version(exe: str) -> str:
     try:
         return subprocess.run([exe, "--version"], capture_output=True, text=True).stdout

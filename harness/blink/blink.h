@@ -247,7 +247,8 @@ inline void defineParam(int& v, const char* name, int def) {
 
 }  // namespace forma_blink
 
-// ---- while the kernel compiles -------------------------------------------------------
+// ---- while the kernel compiles (not in runner.cpp, which uses the types alone) ---------
+#ifndef FORMA_BLINK_API_ONLY
 using namespace forma_blink;
 #define kernel struct
 #define param public
@@ -273,3 +274,4 @@ using namespace forma_blink;
 #else
 #define double FORMA_BLINK_DOUBLES_ARE_UNVERIFIED
 #endif
+#endif  // FORMA_BLINK_API_ONLY

@@ -1,6 +1,8 @@
 #pragma GCC system_header
-// After the kernel: the runner that Nuke is, for a pixelwise kernel. It is compiled after
-// the kernel text, so nothing it includes is visible to the kernel.
+// After the kernel: the kernel's side of the runner that Nuke is, for a pixelwise kernel.
+// The rest (arguments, files, threads: runner.cpp) is compiled once a compiler and flags
+// and linked in, so a kernel's compile parses no standard header; nothing here is
+// visible to the kernel, which comes before it.
 #undef kernel
 #undef param
 #undef local
@@ -15,106 +17,24 @@
 #undef static
 #undef new
 #undef delete
-#include <atomic>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <thread>
-#include <vector>
-
-// usage: runner WIDTH HEIGHT OUT.raw [knob=value ...] [--input=FILE:W:H ...]; writes
-//        float32 RGBA, rows bottom-up; each --input is float32 RGBA, rows bottom-up, the
-//        kernel's inputs in order; runner --knobs: the knobs define() makes, a name a line
-int main(int argc, char** argv) {
-    if (argc == 2 && std::strcmp(argv[1], "--knobs") == 0) {  // what Nuke makes knobs of
-        forma_blink::Registry reg{};
-        forma_blink::registry() = &reg;
-        FORMA_KERNEL k;
-        k.define();
-        for (int i = 0; i < reg.n; i++) std::printf("%s\n", reg.knobs[i].name);
-        return 0;
-    }
-    if (argc < 4) { std::fprintf(stderr, "usage: WIDTH HEIGHT OUT [knob=value ...]\n"); return 2; }
-    const int w = std::atoi(argv[1]), h = std::atoi(argv[2]);
-    forma_blink::Registry reg{};
-    forma_blink::registry() = &reg;
-    forma_blink::Inputs ins{};
-    forma_blink::inputs() = &ins;
-    FORMA_KERNEL k;
-    k.dst.bounds = forma_blink::Bounds{0, 0, w, h};
-    k.define();
-    std::vector<std::vector<forma_blink::float4>> pixels;
-    for (int a = 4; a < argc; a++) {
-        if (std::strncmp(argv[a], "--input=", 8) == 0) {
-            char path[4096];
-            int iw = 0, ih = 0;
-            const char* spec = argv[a] + 8;
-            const char* c2 = std::strrchr(spec, ':');
-            const char* c1 = c2 ? c2 - 1 : 0;
-            while (c1 && c1 > spec && *c1 != ':') c1--;
-            if (!c2 || !c1 || c1 == c2 || (size_t)(c1 - spec) >= sizeof path) {
-                std::fprintf(stderr, "bad --input %s\n", spec); return 5; }
-            std::memcpy(path, spec, (size_t)(c1 - spec));
-            path[c1 - spec] = 0;
-            iw = std::atoi(c1 + 1);
-            ih = std::atoi(c2 + 1);
-            size_t j = pixels.size();
-            if ((int)j >= ins.n) { std::fprintf(stderr, "the kernel reads %d inputs\n", ins.n); return 5; }
-            std::vector<float> raw((size_t)iw * ih * 4);
-            FILE* f = std::fopen(path, "rb");
-            if (!f || std::fread(raw.data(), sizeof(float), raw.size(), f) != raw.size()) {
-                std::fprintf(stderr, "cannot read %s\n", path); return 5; }
-            std::fclose(f);
-            pixels.emplace_back((size_t)iw * ih);
-            for (size_t i = 0; i < pixels[j].size(); i++)
-                for (int c = 0; c < 4; c++) pixels[j][i][c] = (forma_real)raw[i * 4 + c];
-            ins.images[j]->data = pixels[j].data();
-            ins.images[j]->bounds = forma_blink::Bounds{0, 0, iw, ih};
-            continue;
-        }
-        const char* eq = std::strchr(argv[a], '=');
-        bool found = false;
-        for (int i = 0; eq && i < reg.n; i++) {
-            if (std::strncmp(reg.knobs[i].name, argv[a], eq - argv[a]) == 0 &&
-                reg.knobs[i].name[eq - argv[a]] == 0) {
-                if (reg.knobs[i].f) *reg.knobs[i].f = (forma_real)std::atof(eq + 1);
-                else *reg.knobs[i].i = std::atoi(eq + 1);
-                found = true;
-            }
-        }
-        if (!found) { std::fprintf(stderr, "no knob for %s\n", argv[a]); return 3; }
-    }
-    if ((int)pixels.size() != ins.n) {
-        std::fprintf(stderr, "the kernel reads %d inputs, given %d\n", ins.n, (int)pixels.size());
-        return 5;
-    }
-    k.init();
-    std::vector<forma_blink::float4> px((size_t)w * h);
-    // a thread a core, or FORMA_BLINK_THREADS (a check running rows in several processes
-    // gives each fewer); each takes the next row when done, so a thread the machine
-    // delays holds up no share of its own
-    unsigned n = std::thread::hardware_concurrency();
-    const char* threads = std::getenv("FORMA_BLINK_THREADS");
-    if (threads && std::atoi(threads) > 0) n = (unsigned)std::atoi(threads);
-    n = n ? n : 1;
-    std::atomic<int> next_row(0);
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < n; t++) {
-        pool.emplace_back([&] {
-            FORMA_KERNEL kk = k;  // each thread its own copy, as Nuke runs one per tile
-            for (int y = next_row++; y < h; y = next_row++)
-                for (int x = 0; x < w; x++) {
-                    kk.dst.at = &px[(size_t)y * w + x];
-                    kk.process(forma_blink::int2(x, y));
-                }
-        });
-    }
-    for (auto& th : pool) th.join();
-    std::vector<float> out((size_t)w * h * 4);
-    for (size_t i = 0; i < px.size(); i++)
-        for (int c = 0; c < 4; c++) out[i * 4 + c] = (float)px[i][c];
-    FILE* f = std::fopen(argv[3], "wb");
-    if (!f || std::fwrite(out.data(), sizeof(float), out.size(), f) != out.size()) return 4;
-    std::fclose(f);
-    return 0;
+namespace forma_runner {
+// a kernel made and define()d at this size (0 x 0 for its knobs), its knobs registered
+void* make(int w, int h) {
+    FORMA_KERNEL* k = new FORMA_KERNEL;
+    k->dst.bounds = forma_blink::Bounds{0, 0, w, h};
+    k->define();
+    return k;
 }
+void init(void* k) { static_cast<FORMA_KERNEL*>(k)->init(); }
+// each thread its own copy, as Nuke runs one per tile
+void* copy(const void* k) { return new FORMA_KERNEL(*static_cast<const FORMA_KERNEL*>(k)); }
+void drop(void* k) { delete static_cast<FORMA_KERNEL*>(k); }
+// one row: the pixel loop is here, so process() is inlined into it
+void row(void* k, forma_blink::float4* px, int y, int w) {
+    FORMA_KERNEL& kk = *static_cast<FORMA_KERNEL*>(k);
+    for (int x = 0; x < w; x++) {
+        kk.dst.at = &px[x];
+        kk.process(forma_blink::int2(x, y));
+    }
+}
+}  // namespace forma_runner

@@ -1,0 +1,119 @@
+// The runner that Nuke is, for a pixelwise kernel, less the kernel's own side
+// (runner.h, compiled with each kernel): arguments, knobs by name, the input and output
+// files, and a thread a core. Compiled once a compiler and flags (harness/blink.py) and
+// linked with each kernel, so no kernel's compile parses these standard headers.
+#define FORMA_BLINK_API_ONLY  // the types, not the macros a kernel compiles under
+#include <blink.h>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+namespace forma_runner {  // runner.h, after the kernel
+void* make(int w, int h);
+void init(void* k);
+void* copy(const void* k);
+void drop(void* k);
+void row(void* k, forma_blink::float4* px, int y, int w);
+}  // namespace forma_runner
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+// usage: runner WIDTH HEIGHT OUT.raw [knob=value ...] [--input=FILE:W:H ...]; writes
+//        float32 RGBA, rows bottom-up; each --input is float32 RGBA, rows bottom-up, the
+//        kernel's inputs in order; runner --knobs: the knobs define() makes, a name a line
+int main(int argc, char** argv) {
+    if (argc == 2 && std::strcmp(argv[1], "--knobs") == 0) {  // what Nuke makes knobs of
+        forma_blink::Registry reg{};
+        forma_blink::registry() = &reg;
+        forma_runner::make(0, 0);
+        for (int i = 0; i < reg.n; i++) std::printf("%s\n", reg.knobs[i].name);
+        return 0;
+    }
+    if (argc < 4) { std::fprintf(stderr, "usage: WIDTH HEIGHT OUT [knob=value ...]\n"); return 2; }
+    const int w = std::atoi(argv[1]), h = std::atoi(argv[2]);
+    forma_blink::Registry reg{};
+    forma_blink::registry() = &reg;
+    forma_blink::Inputs ins{};
+    forma_blink::inputs() = &ins;
+    void* k = forma_runner::make(w, h);
+    std::vector<std::vector<forma_blink::float4>> pixels;
+    for (int a = 4; a < argc; a++) {
+        if (std::strncmp(argv[a], "--input=", 8) == 0) {
+            char path[4096];
+            int iw = 0, ih = 0;
+            const char* spec = argv[a] + 8;
+            const char* c2 = std::strrchr(spec, ':');
+            const char* c1 = c2 ? c2 - 1 : 0;
+            while (c1 && c1 > spec && *c1 != ':') c1--;
+            if (!c2 || !c1 || c1 == c2 || (size_t)(c1 - spec) >= sizeof path) {
+                std::fprintf(stderr, "bad --input %s\n", spec); return 5; }
+            std::memcpy(path, spec, (size_t)(c1 - spec));
+            path[c1 - spec] = 0;
+            iw = std::atoi(c1 + 1);
+            ih = std::atoi(c2 + 1);
+            size_t j = pixels.size();
+            if ((int)j >= ins.n) { std::fprintf(stderr, "the kernel reads %d inputs\n", ins.n); return 5; }
+            std::vector<float> raw((size_t)iw * ih * 4);
+            FILE* f = std::fopen(path, "rb");
+            if (!f || std::fread(raw.data(), sizeof(float), raw.size(), f) != raw.size()) {
+                std::fprintf(stderr, "cannot read %s\n", path); return 5; }
+            std::fclose(f);
+            pixels.emplace_back((size_t)iw * ih);
+            for (size_t i = 0; i < pixels[j].size(); i++)
+                for (int c = 0; c < 4; c++) pixels[j][i][c] = (forma_real)raw[i * 4 + c];
+            ins.images[j]->data = pixels[j].data();
+            ins.images[j]->bounds = forma_blink::Bounds{0, 0, iw, ih};
+            continue;
+        }
+        const char* eq = std::strchr(argv[a], '=');
+        bool found = false;
+        for (int i = 0; eq && i < reg.n; i++) {
+            if (std::strncmp(reg.knobs[i].name, argv[a], eq - argv[a]) == 0 &&
+                reg.knobs[i].name[eq - argv[a]] == 0) {
+                if (reg.knobs[i].f) *reg.knobs[i].f = (forma_real)std::atof(eq + 1);
+                else *reg.knobs[i].i = std::atoi(eq + 1);
+                found = true;
+            }
+        }
+        if (!found) { std::fprintf(stderr, "no knob for %s\n", argv[a]); return 3; }
+    }
+    if ((int)pixels.size() != ins.n) {
+        std::fprintf(stderr, "the kernel reads %d inputs, given %d\n", ins.n, (int)pixels.size());
+        return 5;
+    }
+    forma_runner::init(k);
+    std::vector<forma_blink::float4> px((size_t)w * h);
+    // a thread a core, or FORMA_BLINK_THREADS (a check running rows in several processes
+    // gives each fewer); each takes the next row when done, so a thread the machine
+    // delays holds up no share of its own
+    unsigned n = std::thread::hardware_concurrency();
+    const char* threads = std::getenv("FORMA_BLINK_THREADS");
+    if (threads && std::atoi(threads) > 0) n = (unsigned)std::atoi(threads);
+    n = n ? n : 1;
+    std::atomic<int> next_row(0);
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < n; t++) {
+        pool.emplace_back([&] {
+            void* kk = forma_runner::copy(k);
+            for (int y = next_row++; y < h; y = next_row++)
+                forma_runner::row(kk, &px[(size_t)y * w], y, w);
+            forma_runner::drop(kk);
+        });
+    }
+    for (auto& th : pool) th.join();
+    std::vector<float> out((size_t)w * h * 4);
+    for (size_t i = 0; i < px.size(); i++)
+        for (int c = 0; c < 4; c++) out[i * 4 + c] = (float)px[i][c];
+    FILE* f = std::fopen(argv[3], "wb");
+    if (!f || std::fwrite(out.data(), sizeof(float), out.size(), f) != out.size()) return 4;
+    std::fclose(f);
+    return 0;
+}
