@@ -119,19 +119,28 @@ def truth(e):
     return None
 
 
+FORCED: dict = {}  # id() of a feature switch's symbol: the setting Fold.switched folds at
+
+
 def picked(e: A.Ternary):
-    """The side a select of constants takes: its condition's value, or the one a switch
-    is being folded at (Fold.switched)."""
-    return getattr(e, "forced", None) if truth(e.cond) is None else truth(e.cond)
+    """The side a select of constants takes: its condition's value, or the setting a
+    switch is being folded at (Fold.switched)."""
+    known = truth(e.cond)
+    if known is None and isinstance(e.cond, A.Ident):
+        return FORCED.get(id(e.cond.sym))
+    return known
 
 
-def switch_in(e):
-    """A ?: inside `e` on a feature switch (a const bool the port declares apart)."""
+def switches_in(e) -> list:
+    """The feature switches (const bools the port declares apart) a ?: inside `e` is on,
+    each once, in the order they first appear."""
+    out = []
     for n in e.walk():
         if isinstance(n, A.Ternary) and isinstance(n.cond, A.Ident) and truth(n.cond) is None \
-                and getattr(n.cond.sym, "kind", None) == "const":
-            return n
-    return None
+                and getattr(n.cond.sym, "kind", None) == "const" and \
+                all(s.sym is not n.cond.sym for s in out):
+            out.append(n.cond)
+    return out
 
 
 # integer builtins naga evaluates when compiling that pick one of their arguments:
@@ -314,14 +323,14 @@ class Fold(Rewriter):
             except Undefined as why:
                 raise refuse(e, str(why), T)
         if e.ty is not None and e.ty.is_vector and e.ty.scalar in BITS:
-            if switch_in(e) is not None and not isinstance(e, A.Ternary):
-                return self.switched(e, switch_in(e))
+            if switches_in(e) and not isinstance(e, A.Ternary):
+                return self.switched(e, switches_in(e))
             return self.vector(e)
         s = scalar_of(e)
         if s is None or isinstance(e, (A.Literal, A.Ident)):
             return e
-        if switch_in(e) is not None:
-            return self.switched(e, switch_in(e))
+        if switches_in(e):
+            return self.switched(e, switches_in(e))
         out: list = []
         try:
             got = value(e, out)
@@ -333,29 +342,39 @@ class Fold(Rewriter):
             return e
         return literal(got[1], s, e.pos)
 
-    def switched(self, e, switch: A.Ternary):
-        """An integer expression of constants through a feature switch's ?:, past 32 bits
-        at either setting: `switch ? <its value on> : <its value off>`, both 32-bit, so the
-        port still takes either setting of the switch."""
-        sides = []
-        for side in (True, False):
-            switch.forced, out = side, []
+    def switched(self, e, switches: list):
+        """An integer expression of constants through feature switches' ?:, past 32 bits
+        at some setting: `switch ? <its value on> : <its value off>` (nested, a switch a
+        level: a plate has a few), each 32-bit, so the port still takes every setting."""
+        out: list = []
+        folded = self.settings(e, switches, out)
+        return e if folded is None or not out else folded
+
+    def settings(self, e, switches: list, out: list):
+        """The value of `e` at every setting of `switches` as nested ?: of literals, or
+        None where it is not one at some setting; `out` collects whether any left 32 bits."""
+        if not switches:
             try:
                 got = components(e, out)
             except (Undefined, _Skip):
-                got = None
-            del switch.forced
+                return None
             if got is None:
-                return e
-            sides.append((got, bool(out)))
-        if not (sides[0][1] or sides[1][1]):
-            return e
-        s = e.ty.scalar
-        lit = [literal(w, s, e.pos) for w in (p[1] for p in sides[0][0])], \
-            [literal(w, s, e.pos) for w in (p[1] for p in sides[1][0])]
-        on, off = (A.Call(e.ty.name, x, ty=e.ty, fn="ctor", pos=e.pos) if e.ty.is_vector else x[0]
-                   for x in lit)
-        return A.Ternary(copy_expr(switch.cond), on, off, ty=e.ty, pos=e.pos)
+                return None
+            lit = [literal(w, e.ty.scalar, e.pos) for _, w in got]
+            return A.Call(e.ty.name, lit, ty=e.ty, fn="ctor", pos=e.pos) if e.ty.is_vector \
+                else lit[0]
+        sides = []
+        for side in (True, False):
+            FORCED[id(switches[0].sym)] = side
+            try:
+                sides.append(self.settings(e, switches[1:], out))
+            finally:
+                del FORCED[id(switches[0].sym)]
+        if any(s is None for s in sides):
+            return None
+        if sides[0] == sides[1]:  # the same at either setting: the switch need not be read
+            return sides[0]
+        return A.Ternary(copy_expr(switches[0]), sides[0], sides[1], ty=e.ty, pos=e.pos)
 
     def vector(self, e):
         """An integer vector of literals past 32 bits: a constructor of its 32-bit values."""
