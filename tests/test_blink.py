@@ -570,24 +570,26 @@ def test_geometric_builtins_of_a_float_render_as_gl(tmp_path):
     assert canon[..., 2].std() > 0.05  # refract bends and fails across the frame
 
 
-def test_a_vector_min_inside_a_condition_reads_components_or_is_refused_by_name(tmp_path):
+def test_a_vector_min_inside_a_condition_reads_components_or_goes_into_a_temporary(tmp_path):
     """min of a float vector goes component by component (NaN as GL gives it). Inside
-    ?: no temporary can be taken: an operand without side effects is read a component
-    at a time and renders as GL; one with a side effect is refused by name and line."""
+    ?: an operand without side effects is read a component at a time; one with a side
+    effect goes into a temporary, and the ?: becomes ifs so it runs only where GLSL runs
+    it; in a do-while's test, the test moves to the end of the body first. All render as
+    GL."""
     pure = ("vec3 plate(vec2 uv){\n    vec2 v = uv.x > 0.5 ? min(uv * 2.0, vec2(0.7)) : uv;\n"
             "    return vec3(v, 0.5);\n}\n\n")
-    plate = aggregates_with(tmp_path, "minpure", pure)
-    canon, _ = render.render_canonical(plate, plate.defaults())
-    img, _ = TARGETS["blink"].render(plate, plate.defaults())
-    assert images.compare(canon, img).max == 0.0
-    line = "    vec2 v = uv.x > 0.5 ? min(next() * 0.1, uv) : uv;"
-    effect = ("float cnt = 0.0;\nvec2 next() { cnt += 1.0; return vec2(cnt); }\n"
-              f"vec3 plate(vec2 uv){{\n{line}\n    return vec3(v, cnt);\n}}\n\n")
-    plate = aggregates_with(tmp_path, "mineffect", effect)
-    with pytest.raises(FormaError, match=r"min\(\) of a vector expression with a side effect "
-                       r"inside \?:") as e:
-        blink.emit(plate)
-    assert e.value.pos.line == plate.source.splitlines().index(line) + 1
+    head = "float cnt = 0.0;\nvec2 next() { cnt += 1.0; return vec2(cnt); }\n"
+    effect = (head + "vec3 plate(vec2 uv){\n    vec2 v = uv.x > 0.5 ? min(next() * 0.1, uv) : uv;\n"
+              "    return vec3(v, cnt);\n}\n\n")
+    looped = (head + "vec3 plate(vec2 uv){\n    do {\n        uv *= 0.5;\n"
+              "    } while (min(next() * 0.1, vec2(1.0)).x < 0.3);\n    return vec3(uv, cnt * 0.25);\n}\n\n")
+    for name, src in (("minpure", pure), ("mineffect", effect), ("minlooped", looped)):
+        plate = aggregates_with(tmp_path, name, src)
+        canon, _ = render.render_canonical(plate, plate.defaults())
+        img, _ = TARGETS["blink"].render(plate, plate.defaults())
+        assert images.compare(canon, img).max == 0.0, name
+        if name == "mineffect":
+            assert "if (uv.x > 0.5f) {" in blink.emit(plate)
 
 
 def test_the_emulation_min_gives_the_nan_first_operand_and_the_kernel_does_not_lean_on_it(tmp_path):

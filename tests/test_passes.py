@@ -334,14 +334,26 @@ def test_a_struct_assignment_that_reads_itself_goes_through_temporaries():
     ("struct S { float a; }; S g(float x) { return S(x); } float f(float x) { "
      "float r = 0.0; do { r += 1.0; } while (g(r).a < x); return r; }",
      "a call returning S inside a do-while condition or a for loop's step"),
-    ("struct S { float a; }; S g(float x) { return S(x); } float f(float x, bool c) { "
-     "return c ? g(x).a : 0.0; }", "a call returning S inside ?: or && / ||"),
 ])
 def test_what_cannot_become_members_is_refused_by_name_and_line(src, construct):
     with pytest.raises(FormaError) as e:
         members_of(src)
     assert e.value.message.startswith(construct)
     assert e.value.pos is not None and e.value.pos.line >= 2
+
+
+def test_a_call_returning_a_struct_inside_a_side_of_a_conditional_runs_only_there():
+    """Its leaves come back through out parameters, which need a statement: the ?: or
+    && becomes ifs, so the call runs only where GLSL runs it (a refusal before)."""
+    head = "struct S { float a; }; S g(float x) { return S(x); } float f(float x, bool c) { "
+    assert members_of(head + "return c ? g(x).a : 0.0; }")[1:] == [
+        "float f(float x, bool c) {", "float forma_t0;", "if (c) {", "float forma_g0_a;",
+        "g(x, forma_g0_a);", "forma_t0 = forma_g0_a;", "} else {", "forma_t0 = 0.0;", "}",
+        "return forma_t0;", "}"]
+    assert members_of(head + "return c && g(x).a > 0.0 ? 1.0 : 0.0; }")[1:] == [
+        "float f(float x, bool c) {", "bool forma_c0 = c;", "if (forma_c0) {",
+        "float forma_g0_a;", "g(x, forma_g0_a);", "forma_c0 = forma_g0_a > 0.0;", "}",
+        "return forma_c0 ? 1.0 : 0.0;", "}"]
 
 
 def test_a_vector_expression_passed_to_an_overload_set_is_constructed_first():

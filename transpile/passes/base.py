@@ -43,6 +43,12 @@ class Namer:
             self.symbols[name] = Symbol(name, ty, "local")
         return self.symbols[name]
 
+    def state(self) -> tuple:
+        return set(self.taken), dict(self.count), dict(self.symbols)
+
+    def restore(self, state: tuple) -> None:
+        self.taken, self.count, self.symbols = (type(x)(x) for x in state)
+
     def fresh(self, stem: str) -> str:
         while True:
             i = self.count.get(stem, 0)
@@ -272,14 +278,14 @@ class Rewriter:
         e = self.before(e)
         if isinstance(e, A.Ternary):
             e.cond = self.expr(e.cond)
-            self.conditional += 1
-            e.then, e.other = self.expr(e.then), self.expr(e.other)
-            self.conditional -= 1
+            (then, e.then), (other, e.other) = self.maybe(e.then), self.maybe(e.other)
+            if then or other:
+                return self.ternary_ifs(e, then, other)
         elif isinstance(e, A.Binary) and e.op in ("&&", "||"):
             e.left = self.expr(e.left)
-            self.conditional += 1
-            e.right = self.expr(e.right)
-            self.conditional -= 1
+            right, e.right = self.maybe(e.right)
+            if right:
+                return self.logical_ifs(e, right)
         else:
             for name in A.tree_fields(type(e)):
                 v = getattr(e, name)
@@ -292,6 +298,63 @@ class Rewriter:
     def before(self, e: A.Expr) -> A.Expr:
         return e
 
+    # ---- what is evaluated maybe: a side of ?:, the right of && or || -----------------
+    def maybe(self, e: A.Expr) -> tuple[tuple, A.Expr]:
+        """Lower `e`, which runs only if the condition says so; ((its statements before,
+        after), its value). As written where a pass can (a pure part read again where a
+        temporary would go); else with temporaries of its own, which run only where it
+        does, so the ?: or && / || becomes ifs (`ternary_ifs`, `logical_ifs`)."""
+        self.conditional += 1
+        if not self.hoistable or self.namer is None:
+            try:
+                return (), self.expr(e)
+            finally:
+                self.conditional -= 1
+        kept, names = copy_expr(e), self.namer.state()
+        try:
+            return (), self.expr(e)
+        except FormaError:  # a temporary it needs: lowered again (the first try undone)
+            self.namer.restore(names)
+        finally:
+            self.conditional -= 1
+        saved = (self.pre, self.post, self.post_ok)
+        self.pre, self.post, self.post_ok = [], [], True
+        e = self.expr(kept)
+        made = (self.pre, self.post) if self.pre or self.post else ()
+        self.pre, self.post, self.post_ok = saved
+        return made, e
+
+    def ternary_ifs(self, e: A.Ternary, then: tuple, other: tuple) -> A.Expr:
+        """`c ? a : b` whose sides need statements: `T t; if (c) { ..; t = a; } else {
+        ..; t = b; }` before the statement, one side evaluated as GLSL evaluates it."""
+        if e.ty.array is not None or e.ty.is_struct or e.ty.is_matrix or not (
+                e.ty.is_scalar or e.ty.is_vector):
+            raise refuse(e, "an expression that must be evaluated once, inside ?: of a "
+                         f"{e.ty} value,", self.target)  # its temporary would be one too
+        name = self.namer.fresh("t")
+        self.pre.append(decl_stmt(name, e.ty, None, e.pos, self.namer))
+        sides = [self.setting(name, e.ty, made, v) for made, v in ((then, e.then), (other, e.other))]
+        self.pre.append(A.If(e.cond, *sides, pos=e.pos))
+        return ident(name, e.ty, e.pos, self.namer)
+
+    def logical_ifs(self, e: A.Binary, right: tuple) -> A.Expr:
+        """`a && b` whose right needs statements: `bool c = a; if (c) { ..; c = b; }`
+        (for ||, `if (!c)`), b evaluated only where GLSL evaluates it."""
+        name = self.namer.fresh("c")
+        self.pre.append(decl_stmt(name, BOOL, e.left, e.pos, self.namer))
+        test = ident(name, BOOL, e.pos, self.namer)
+        if e.op == "||":
+            test = A.Unary("!", test, ty=BOOL, pos=e.pos)
+        self.pre.append(A.If(test, self.setting(name, BOOL, right, e.right), pos=e.pos))
+        return ident(name, BOOL, e.pos, self.namer)
+
+    def setting(self, name: str, ty: Type, made: tuple, value: A.Expr) -> A.Block:
+        """A block: a side's statements before, `name = value;`, its statements after."""
+        before, after = made or ([], [])
+        target = ident(name, ty, value.pos, self.namer)
+        assign = A.ExprStmt(A.Assign("=", target, value, ty=ty, pos=value.pos), pos=value.pos)
+        return A.Block(list(before) + [assign] + list(after), pos=value.pos)
+
     def rewrite(self, e: A.Expr) -> A.Expr:
         return e
 
@@ -302,8 +365,9 @@ class Rewriter:
     def temp(self, e: A.Expr, stem: str = "t") -> A.Ident:
         """Evaluate `e` once, before the statement, into a fresh variable."""
         if not self.can_hoist():
-            raise refuse(e, "an expression that must be evaluated once, inside a loop "
-                         "condition, ?: or && / ||,", self.target)
+            raise refuse(e, "an expression that must be evaluated once, where no statement "
+                         "can go before it (a for loop's step, a do-while's test, a "
+                         "file-scope initialiser),", self.target)
         name = self.namer.fresh(stem)
         self.pre.append(decl_stmt(name, e.ty, e, e.pos, self.namer))
         return ident(name, e.ty, e.pos, self.namer)
@@ -311,6 +375,19 @@ class Rewriter:
     def once(self, e: A.Expr) -> A.Expr:
         """`e` itself if it may be written twice, else a temporary holding it."""
         return e if is_simple(e) else self.temp(e)
+
+    def indexed_once(self, e: A.Expr) -> A.Expr:
+        """An lvalue that may be written twice (read, then written): each index that is
+        not a variable or a literal evaluated once first, into a temporary."""
+        if isinstance(e, A.Paren):
+            e.inner = self.indexed_once(e.inner)
+        elif isinstance(e, A.Member):
+            e.base = self.indexed_once(e.base)
+        elif isinstance(e, A.Index):
+            e.base = self.indexed_once(e.base)
+            if not isinstance(e.index, (A.Ident, A.Literal)):
+                e.index = self.temp(e.index, "i")
+        return e
 
     target = "the target"  # a pass for one target names it (its table's NAME)
 

@@ -54,10 +54,11 @@ REFUSED_TYPES: dict = {}
 # Forms refused, with the reason a user reads. A vector's min/max/clamp (NaN as GL
 # gives it, BOUNDS) and an int vector's abs/sign are written a component at a time, so
 # an operand that is neither a variable nor its own components is evaluated once first,
-# into a temporary; inside ?:, && / || or a loop condition no statement can go first,
-# so there an operand with a side effect (which each component would repeat) is refused.
-PER_COMPONENT_REFUSED = ("{name}() of a vector expression with a side effect inside ?:, "
-                         "&& / || or a loop condition (give it a variable first)")
+# into a temporary (inside ?: or && / ||, the ?: or && / || becomes ifs so it runs only
+# where GLSL runs it: passes/base.Rewriter.maybe); where no statement can go first at
+# all, an operand with a side effect (which each component would repeat) is refused.
+PER_COMPONENT_REFUSED = ("{name}() of a vector expression with a side effect where no "
+                         "statement can go before it (give it a variable first)")
 
 # Names a kernel cannot use for its own things: C++ keywords and alternative tokens,
 # Blink's own names (F; targets.md), the kernel's members, and the emulation's

@@ -51,8 +51,9 @@ class Integers(Rewriter):
         if isinstance(e, A.Unary) and e.op == "~" and e.ty.is_vector:
             return A.Paren(A.Binary("^", e.operand, lit_int(-1), ty=e.ty, pos=e.pos), ty=e.ty)
         if isinstance(e, A.Call) and e.fn == "builtin" and e.name in SCALAR_HELPED and (
-                e.ty.is_vector or e.args[0].ty.is_vector) and self.can_hoist():
+                e.ty.is_vector or e.args[0].ty.is_vector):
             # written a component at a time by passes/builtins, which takes variables
+            # (inside ?: or && / ||, the temporary makes ifs of it: base.Rewriter.maybe)
             e.args = [a if simple_parts(a) else self.temp(a, "arg") for a in e.args]
             return e
         if not (isinstance(e, A.Call) and e.fn == "builtin" and e.name in PER_COMPONENT):

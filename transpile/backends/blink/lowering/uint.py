@@ -20,7 +20,7 @@ from __future__ import annotations
 from .... import ast as A
 from ....typecheck import int_literal_value
 from ....types import BOOL, FLOAT, Type
-from ....passes.base import Rewriter, copy_expr, is_simple, refuse
+from ....passes.base import Rewriter, copy_expr, refuse
 from ..table import READS_BITS
 
 HELPER = {">>": "forma_shr", "/": "forma_udiv", "%": "forma_umod"}
@@ -58,8 +58,7 @@ class Uint(Rewriter):
         if isinstance(e, A.Binary):
             return self.binary(e)
         if isinstance(e, A.Assign) and e.op[:-1] in HELPER and is_uint(e.target.ty):
-            if not is_simple(e.target):
-                raise refuse(e, f"uint '{e.op}' on an expression with side effects", "Blink")
+            e.target = self.indexed_once(e.target)  # read and written: `a[t].x = f(a[t].x, v)`
             op = e.op[:-1]
             if e.target.ty.is_vector:  # a uvecN: the helper on each component
                 value = self.per_component(A.Binary(op, copy_expr(e.target), e.value, ty=e.ty, pos=e.pos))
