@@ -301,28 +301,38 @@ class Rewriter:
     # ---- what is evaluated maybe: a side of ?:, the right of && or || -----------------
     def maybe(self, e: A.Expr) -> tuple[tuple, A.Expr]:
         """Lower `e`, which runs only if the condition says so; ((its statements before,
-        after), its value). As written where a pass can (a pure part read again where a
-        temporary would go); else with temporaries of its own, which run only where it
-        does, so the ?: or && / || becomes ifs (`ternary_ifs`, `logical_ifs`)."""
+        after), its value). As written where the pass can lower it so (a pure part read
+        again where a temporary would go); else with temporaries of its own, which run
+        only where it does, so the ?: or && / || becomes ifs (`ternary_ifs`,
+        `logical_ifs`)."""
+        if self.can_hoist() and self.namer is not None and self.needs_statements(e):
+            saved = (self.pre, self.post, self.post_ok)
+            self.pre, self.post, self.post_ok = [], [], True
+            e = self.expr(e)
+            made = (self.pre, self.post) if self.pre or self.post else ()
+            self.pre, self.post, self.post_ok = saved
+            return made, e
         self.conditional += 1
-        if not self.hoistable or self.namer is None:
-            try:
-                return (), self.expr(e)
-            finally:
-                self.conditional -= 1
-        kept, names = copy_expr(e), self.namer.state()
         try:
             return (), self.expr(e)
-        except FormaError:  # a temporary it needs: lowered again (the first try undone)
-            self.namer.restore(names)
         finally:
             self.conditional -= 1
-        saved = (self.pre, self.post, self.post_ok)
-        self.pre, self.post, self.post_ok = [], [], True
-        e = self.expr(kept)
-        made = (self.pre, self.post) if self.pre or self.post else ()
-        self.pre, self.post, self.post_ok = saved
-        return made, e
+
+    def needs_statements(self, e: A.Expr) -> bool:
+        """Whether `e` cannot be lowered as written, with no statement before it: tried
+        on a copy, which is dropped, the fresh names it took given back. The tree itself
+        is lowered once, so what a pass keeps by a node's identity stays true of it."""
+        names, pre, post = self.namer.state(), len(self.pre), len(self.post)
+        self.conditional += 1
+        try:
+            self.expr(copy_expr(e))
+            return False
+        except FormaError:
+            return True
+        finally:
+            self.conditional -= 1
+            self.namer.restore(names)
+            del self.pre[pre:], self.post[post:]
 
     def ternary_ifs(self, e: A.Ternary, then: tuple, other: tuple) -> A.Expr:
         """`c ? a : b` whose sides need statements: `T t; if (c) { ..; t = a; } else {
