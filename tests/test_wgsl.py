@@ -130,6 +130,12 @@ def test_do_while_switch_and_vector_equality(tmp_path):
     ("", "mat2 m = mat2(1.0); return vec4(m).xyz;", "vec4() of a matrix"),
     ("const mat2 M = true ? mat2(1.0) : mat2(2.0);", "return vec3(M[0].x);",
      "a ?: of a struct, matrix or array in a file-scope initialiser"),
+    # a side that needs a temporary becomes ifs before the statement, which would run it
+    # before bump(), evaluated first; WGSL has no order pass to take bump() out first
+    ("float g = 0.0;\nfloat bump() { g += 1.0; return g; }\nfloat pick(float a, float b) "
+     "{ return a + b; }", "g = uv.x;\nfloat r = pick(bump(), uv.y > 0.5 ? "
+     "float(mat2(g) == mat2(uv.x + 1.0)) : 0.25);\nreturn vec3(r * 0.4, fract(g), 0.5);",
+     "inside ?: or && / || in a statement with another side effect"),
 ])
 def test_what_wgsl_cannot_carry_is_refused_by_name(tmp_path, functions, body, why):
     with pytest.raises(FormaError, match=re.escape(why)) as e:

@@ -136,6 +136,59 @@ def is_simple(e: A.Expr) -> bool:
     return False
 
 
+def _contents(obj) -> dict:
+    """What a pass holds, its lists, sets and dicts with their contents (_put_back)."""
+    return {k: (v, type(v)(v) if type(v) in (list, set, dict) else None)
+            for k, v in vars(obj).items()}
+
+
+def _put_back(obj, state: dict) -> None:
+    for k in [k for k in vars(obj) if k not in state]:
+        delattr(obj, k)
+    for k, (v, contents) in state.items():
+        setattr(obj, k, v)
+        if isinstance(contents, list):
+            v[:] = contents
+        elif contents is not None:
+            v.clear()
+            v.update(contents)
+
+
+def _children(n: A.Node) -> list:
+    out = []
+    for name in A.tree_fields(type(n)):
+        v = getattr(n, name)
+        if isinstance(v, A.Node):
+            out.append(v)
+        elif isinstance(v, list):
+            out.extend(x for x in v if isinstance(x, A.Node))
+    return out
+
+
+def _effect(n: A.Node) -> bool:
+    """A write, or a call of one of the plate's functions (which may write), at `n`."""
+    from ..typecheck import FunctionInfo
+    if isinstance(n, A.Assign) or (isinstance(n, (A.Unary, A.Postfix)) and n.op in ("++", "--", "&")):
+        return True
+    return isinstance(n, A.Call) and (isinstance(n.fn, FunctionInfo) or
+                                      any(q != "in" for q in arg_quals(n)))
+
+
+def roots(s: A.Stmt) -> list:
+    """The expressions a statement evaluates before its own (a loop's test: condition)."""
+    if isinstance(s, A.ExprStmt):
+        return [s.expr]
+    if isinstance(s, A.DeclStmt):
+        return [d.init for d in s.decl.declarators if d.init is not None]
+    if isinstance(s, A.Return):
+        return [s.value] if s.value is not None else []
+    if isinstance(s, A.If):
+        return [s.cond]
+    if isinstance(s, A.Switch):
+        return [s.expr]
+    return []
+
+
 class Rewriter:
     """Visit every statement and expression; subclasses override `rewrite` (post-order,
     on an expression whose children are done) and `before` (pre-order)."""
@@ -147,6 +200,7 @@ class Rewriter:
         self.conditional = 0    # inside ?:, the right of && or ||: evaluated maybe
         self.hoistable = True   # the statement can take statements before it
         self.post_ok = True     # ... and after it
+        self.roots: list = []   # the expressions the statement evaluates (movable)
 
     # ---- declarations ----------------------------------------------------------------
     def run(self, decls: list) -> list:
@@ -178,14 +232,14 @@ class Rewriter:
         return out
 
     def stmt(self, s: A.Stmt) -> list:
-        saved = (self.pre, self.post, self.hoistable, self.post_ok)
-        self.pre, self.post = [], []
+        saved = (self.pre, self.post, self.hoistable, self.post_ok, self.roots)
+        self.pre, self.post, self.roots = [], [], roots(s)
         # temporaries go before a statement; write-backs after it, which a return never has
         self.hoistable = isinstance(s, (A.ExprStmt, A.DeclStmt, A.Return))
         self.post_ok = isinstance(s, (A.ExprStmt, A.DeclStmt))
         result = self.visit(s)
         out = self.pre + result + self.post
-        self.pre, self.post, self.hoistable, self.post_ok = saved
+        self.pre, self.post, self.hoistable, self.post_ok, self.roots = saved
         return out
 
     def sub(self, s):
@@ -242,10 +296,11 @@ class Rewriter:
         test moves into the body, so they run before every test)."""
         if s.cond is None:
             return []
-        saved = self.pre
-        self.pre, self.hoistable = [], True
+        saved = self.pre, self.roots
+        self.pre, self.hoistable, self.roots = [], True, [s.cond]
         s.cond = self.expr(s.cond)
-        before, self.pre, self.hoistable = self.pre, saved, False
+        before, self.hoistable = self.pre, False
+        self.pre, self.roots = saved
         return before
 
     def test_in_body(self, s, before: list):
@@ -277,15 +332,19 @@ class Rewriter:
     def expr(self, e: A.Expr) -> A.Expr:
         e = self.before(e)
         if isinstance(e, A.Ternary):
+            mark = len(self.post)
             e.cond = self.expr(e.cond)
-            (then, e.then), (other, e.other) = self.maybe(e.then), self.maybe(e.other)
-            if then or other:
-                return self.ternary_ifs(e, then, other)
+            if self.branching(e, (e.then, e.other)):
+                (then, e.then), (other, e.other) = self.side(e.then), self.side(e.other)
+                return self.ternary_ifs(e, then, other, mark)
+            e.then, e.other = self.as_written(e.then), self.as_written(e.other)
         elif isinstance(e, A.Binary) and e.op in ("&&", "||"):
+            mark = len(self.post)
             e.left = self.expr(e.left)
-            right, e.right = self.maybe(e.right)
-            if right:
-                return self.logical_ifs(e, right)
+            if self.branching(e, (e.right,)):
+                right, e.right = self.side(e.right)
+                return self.logical_ifs(e, right, mark)
+            e.right = self.as_written(e.right)
         else:
             for name in A.tree_fields(type(e)):
                 v = getattr(e, name)
@@ -299,68 +358,114 @@ class Rewriter:
         return e
 
     # ---- what is evaluated maybe: a side of ?:, the right of && or || -----------------
-    def maybe(self, e: A.Expr) -> tuple[tuple, A.Expr]:
-        """Lower `e`, which runs only if the condition says so; ((its statements before,
-        after), its value). As written where the pass can lower it so (a pure part read
-        again where a temporary would go); else with temporaries of its own, which run
-        only where it does, so the ?: or && / || becomes ifs (`ternary_ifs`,
-        `logical_ifs`)."""
-        if self.can_hoist() and self.namer is not None and self.needs_statements(e):
-            saved = (self.pre, self.post, self.post_ok)
-            self.pre, self.post, self.post_ok = [], [], True
+    # A side is lowered as written where the pass can (a pure part read again where a
+    # temporary would go). Where it needs a temporary, it gets temporaries of its own,
+    # which run only where it does: the ?: or && / || becomes ifs before the statement
+    # (`ternary_ifs`, `logical_ifs`), where nothing else in the statement that GLSL would
+    # evaluate first has a side effect; else temp() refuses it by name, as before.
+    def branching(self, e: A.Expr, sides: tuple) -> bool:
+        if not (self.can_hoist() and self.namer is not None and
+                any(self.needs_statements(s) for s in sides)):
+            return False
+        if not self.movable(e):
+            raise refuse(e, "an expression that must be evaluated once, inside ?: or && / || "
+                         "in a statement with another side effect,", self.target)
+        return True
+
+    def side(self, e: A.Expr) -> tuple[tuple, A.Expr]:
+        """((its statements before, after), its value), lowered with its own statements."""
+        saved = (self.pre, self.post, self.post_ok)
+        self.pre, self.post, self.post_ok = [], [], True
+        try:
             e = self.expr(e)
-            made = (self.pre, self.post) if self.pre or self.post else ()
+            return (self.pre, self.post), e
+        finally:
             self.pre, self.post, self.post_ok = saved
-            return made, e
+
+    def as_written(self, e: A.Expr) -> A.Expr:
         self.conditional += 1
         try:
-            return (), self.expr(e)
+            return self.expr(e)
         finally:
             self.conditional -= 1
 
     def needs_statements(self, e: A.Expr) -> bool:
         """Whether `e` cannot be lowered as written, with no statement before it: tried
-        on a copy, which is dropped, the fresh names it took given back. The tree itself
-        is lowered once, so what a pass keeps by a node's identity stays true of it."""
-        names, pre, post = self.namer.state(), len(self.pre), len(self.post)
+        on a copy, then everything the try changed in the pass put back (its names, its
+        statements, what it keeps in lists, sets and dicts); the tree itself is lowered
+        once, so what a pass keeps by a node's identity stays true of it. The copy is
+        kept, so no later node takes an identity the try recorded."""
+        trial = copy_expr(e)
+        state, names = _contents(self), self.namer.state()
         self.conditional += 1
         try:
-            self.expr(copy_expr(e))
+            self.expr(trial)
             return False
         except FormaError:
             return True
         finally:
             self.conditional -= 1
+            _put_back(self, state)
             self.namer.restore(names)
-            del self.pre[pre:], self.post[post:]
+            # kept as long as the pass is: it may key a node by id(), and no later node
+            # may then take the identity of one the try recorded
+            self.__dict__.setdefault("_tried", []).append(trial)
 
-    def ternary_ifs(self, e: A.Ternary, then: tuple, other: tuple) -> A.Expr:
+    def movable(self, e: A.Expr) -> bool:
+        """Whether statements may stand in the place of `e` before the statement: nothing
+        else the statement evaluates writes, or calls one of the plate's functions (what
+        GLSL evaluates before `e` would then run after it)."""
+        for root in self.roots:
+            stack = [root]
+            while stack:
+                n = stack.pop()
+                if n is e:
+                    continue
+                if n is not root and _effect(n):
+                    return False
+                stack.extend(_children(n))
+        return True
+
+    def ternary_ifs(self, e: A.Ternary, then: tuple, other: tuple, mark: int) -> A.Expr:
         """`c ? a : b` whose sides need statements: `T t; if (c) { ..; t = a; } else {
-        ..; t = b; }` before the statement, one side evaluated as GLSL evaluates it."""
+        ..; t = b; }` before the statement, one side evaluated as GLSL evaluates it; what
+        the condition writes back (`mark`: the write-backs before it) first."""
         if e.ty.array is not None or e.ty.is_struct or e.ty.is_matrix or not (
                 e.ty.is_scalar or e.ty.is_vector):
             raise refuse(e, "an expression that must be evaluated once, inside ?: of a "
                          f"{e.ty} value,", self.target)  # its temporary would be one too
+        cond = e.cond
+        if len(self.post) > mark:
+            cond = self.temp(e.cond, "c")
+            self.written_back(mark)
         name = self.namer.fresh("t")
         self.pre.append(decl_stmt(name, e.ty, None, e.pos, self.namer))
         sides = [self.setting(name, e.ty, made, v) for made, v in ((then, e.then), (other, e.other))]
-        self.pre.append(A.If(e.cond, *sides, pos=e.pos))
+        self.pre.append(A.If(cond, *sides, pos=e.pos))
         return ident(name, e.ty, e.pos, self.namer)
 
-    def logical_ifs(self, e: A.Binary, right: tuple) -> A.Expr:
+    def logical_ifs(self, e: A.Binary, right: tuple, mark: int) -> A.Expr:
         """`a && b` whose right needs statements: `bool c = a; if (c) { ..; c = b; }`
-        (for ||, `if (!c)`), b evaluated only where GLSL evaluates it."""
+        (for ||, `if (!c)`), b evaluated only where GLSL evaluates it; what a writes back
+        (`mark`: the write-backs before it) between the two."""
         name = self.namer.fresh("c")
         self.pre.append(decl_stmt(name, BOOL, e.left, e.pos, self.namer))
+        self.written_back(mark)
         test = ident(name, BOOL, e.pos, self.namer)
         if e.op == "||":
             test = A.Unary("!", test, ty=BOOL, pos=e.pos)
         self.pre.append(A.If(test, self.setting(name, BOOL, right, e.right), pos=e.pos))
         return ident(name, BOOL, e.pos, self.namer)
 
+    def written_back(self, mark: int) -> None:
+        """The write-backs made since `mark` (an out argument's copy, a swizzle's), now:
+        the part of the statement they follow has run, in the statements before it."""
+        self.pre.extend(self.post[mark:])
+        del self.post[mark:]
+
     def setting(self, name: str, ty: Type, made: tuple, value: A.Expr) -> A.Block:
         """A block: a side's statements before, `name = value;`, its statements after."""
-        before, after = made or ([], [])
+        before, after = made
         target = ident(name, ty, value.pos, self.namer)
         assign = A.ExprStmt(A.Assign("=", target, value, ty=ty, pos=value.pos), pos=value.pos)
         return A.Block(list(before) + [assign] + list(after), pos=value.pos)
@@ -386,17 +491,18 @@ class Rewriter:
         """`e` itself if it may be written twice, else a temporary holding it."""
         return e if is_simple(e) else self.temp(e)
 
-    def indexed_once(self, e: A.Expr) -> A.Expr:
+    def indexed_once(self, e: A.Expr, lower: bool = False) -> A.Expr:
         """An lvalue that may be written twice (read, then written): each index that is
-        not a variable or a literal evaluated once first, into a temporary."""
+        not a variable or a literal evaluated once first, into a temporary; `lower`: a
+        pass calling this before it visits the lvalue (`before`) lowers the index first."""
         if isinstance(e, A.Paren):
-            e.inner = self.indexed_once(e.inner)
+            e.inner = self.indexed_once(e.inner, lower)
         elif isinstance(e, A.Member):
-            e.base = self.indexed_once(e.base)
+            e.base = self.indexed_once(e.base, lower)
         elif isinstance(e, A.Index):
-            e.base = self.indexed_once(e.base)
+            e.base = self.indexed_once(e.base, lower)
             if not isinstance(e.index, (A.Ident, A.Literal)):
-                e.index = self.temp(e.index, "i")
+                e.index = self.temp(self.expr(e.index) if lower else e.index, "i")
         return e
 
     target = "the target"  # a pass for one target names it (its table's NAME)

@@ -52,7 +52,7 @@ class Matrices(Rewriter):
     def before(self, e):
         if isinstance(e, A.Assign) and e.op != "=" and (is_mat(e.target.ty) or is_mat(e.value.ty)):
             # m += n, m *= s, v *= m: m = m + n ... (v *= m is v * m, a row vector times it)
-            e.target = self.indexed_once(e.target)  # read and written: `a[t] = a[t] * s`
+            e.target = self.indexed_once(e.target, lower=True)  # read and written: `a[t] = a[t] * s`
             if not is_simple(e.target if not isinstance(e.target, A.Member) else e.target.base):
                 raise refuse(e, f"'{e.op}' with a matrix on an expression with side effects", "Blink")
             product = A.Binary(e.op[:-1], copy_expr(e.target), e.value, ty=e.target.ty, pos=e.pos)

@@ -88,13 +88,13 @@ class Aliases(Rewriter):
     after the statement, as GLSL's copy-out is."""
     target = "Blink"
 
-    def __init__(self, namer, need: dict, added: dict):
+    def __init__(self, namer, need: dict):
         super().__init__(namer)
-        self.need, self.added = need, added   # callee -> threaded ids; call -> args added
+        self.need = need   # callee -> threaded ids
 
     def rewrite(self, e):
         if isinstance(e, A.Call) and isinstance(e.fn, FunctionInfo) and self.need.get(id(e.fn)):
-            own = len(e.args) - self.added.get(id(e), 0)
+            own = len(e.args) - getattr(e, "threaded", 0)
             for k, (a, q) in enumerate(zip(e.args[:own], e.fn.param_quals)):
                 if q != "in" and id(root_symbol(a)) in self.need[id(e.fn)]:
                     e.args[k] = self.copy(a, q)
@@ -208,14 +208,13 @@ def run(decls: list, namer) -> tuple[list, list]:
     rename_clashing(kept, syms, namer)
     names = element_names(syms, kept, namer)
     need = needs(kept, syms)
-    added = {}
     for f in (d for d in kept if isinstance(d, A.FunctionDef) and d.body is not None):
         extra = need.get(id(f.info), [])
         for n in f.body.walk():
             if isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo):
                 more = [a for s in need.get(id(n.fn), []) for a in threaded_args(syms[s][0], n.pos)]
                 n.args += more
-                added[id(n)] = len(more)
+                n.threaded = len(more)  # on the node, so a copy of it knows them too
         for s in extra:
             x, d = syms[s]
             for p in threaded_params(x, d, names):
@@ -224,5 +223,5 @@ def run(decls: list, namer) -> tuple[list, list]:
                 f.info.param_quals.append("inout")
             if size(x) is not None:
                 rebuild(f, x, names[s], namer)
-    Aliases(namer, {k: set(v) for k, v in need.items()}, added).run(kept)
+    Aliases(namer, {k: set(v) for k, v in need.items()}).run(kept)
     return kept, threaded
