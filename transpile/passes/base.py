@@ -174,6 +174,20 @@ def _effect(n: A.Node) -> bool:
                                       any(q != "in" for q in arg_quals(n)))
 
 
+def reads_back(held: list, sides: tuple) -> bool:
+    """Whether the sides read what the write-backs `held` write (a plate function's call
+    may read anything)."""
+    from ..typecheck import FunctionInfo
+    if not held:
+        return False
+    if not all(isinstance(s, A.ExprStmt) and isinstance(s.expr, A.Assign) for s in held):
+        return True
+    written = {id(root_symbol(s.expr.target)) for s in held}
+    return any((isinstance(n, A.Ident) and id(n.sym) in written) or
+               (isinstance(n, A.Call) and isinstance(n.fn, FunctionInfo))
+               for side in sides for n in side.walk())
+
+
 def roots(s: A.Stmt) -> list:
     """The expressions a statement evaluates before its own (a loop's test: condition)."""
     if isinstance(s, A.ExprStmt):
@@ -201,6 +215,7 @@ class Rewriter:
         self.hoistable = True   # the statement can take statements before it
         self.post_ok = True     # ... and after it
         self.roots: list = []   # the expressions the statement evaluates (movable)
+        self.beside = False     # inside a side left as written beside a side effect
 
     # ---- declarations ----------------------------------------------------------------
     def run(self, decls: list) -> list:
@@ -334,17 +349,19 @@ class Rewriter:
         if isinstance(e, A.Ternary):
             mark = len(self.post)
             e.cond = self.expr(e.cond)
-            if self.branching(e, (e.then, e.other)):
+            how = self.branching(e, (e.then, e.other), mark)
+            if how == "ifs":
                 (then, e.then), (other, e.other) = self.side(e.then), self.side(e.other)
                 return self.ternary_ifs(e, then, other, mark)
-            e.then, e.other = self.as_written(e.then), self.as_written(e.other)
+            e.then, e.other = self.as_written(e.then, how), self.as_written(e.other, how)
         elif isinstance(e, A.Binary) and e.op in ("&&", "||"):
             mark = len(self.post)
             e.left = self.expr(e.left)
-            if self.branching(e, (e.right,)):
+            how = self.branching(e, (e.right,), mark)
+            if how == "ifs":
                 right, e.right = self.side(e.right)
                 return self.logical_ifs(e, right, mark)
-            e.right = self.as_written(e.right)
+            e.right = self.as_written(e.right, how)
         else:
             for name in A.tree_fields(type(e)):
                 v = getattr(e, name)
@@ -363,31 +380,43 @@ class Rewriter:
     # which run only where it does: the ?: or && / || becomes ifs before the statement
     # (`ternary_ifs`, `logical_ifs`), where nothing else in the statement that GLSL would
     # evaluate first has a side effect; else temp() refuses it by name, as before.
-    def branching(self, e: A.Expr, sides: tuple) -> bool:
-        if not (self.can_hoist() and self.namer is not None and
-                any(self.needs_statements(s) for s in sides)):
-            return False
-        if not self.movable(e):
-            raise refuse(e, "an expression that must be evaluated once, inside ?: or && / || "
-                         "in a statement with another side effect,", self.target)
-        return True
+    def branching(self, e: A.Expr, sides: tuple, mark: int) -> str:
+        """"ifs" where a side needs statements and they may stand before the statement,
+        or where the condition (the left of && / ||) left write-backs (`mark`: those
+        before it) that a side reads: GLSL writes an out argument back as the call
+        returns, before the side runs. "beside" where a side needs statements but
+        something else the statement evaluates has a side effect (as written, then:
+        temp() refuses, naming that); else "written"."""
+        hoist = self.can_hoist() and self.namer is not None
+        if reads_back(self.post[mark:], sides):
+            if not (hoist and self.movable(e)):
+                raise refuse(e, "an out argument's write-back in the condition of ?: or the "
+                             "left of && / ||, which what follows reads, where no statement "
+                             "can go before it,", self.target)
+            return "ifs"
+        if not (hoist and any(self.needs_statements(s) for s in sides)):
+            return "written"
+        return "ifs" if self.movable(e) else "beside"
 
     def side(self, e: A.Expr) -> tuple[tuple, A.Expr]:
         """((its statements before, after), its value), lowered with its own statements."""
-        saved = (self.pre, self.post, self.post_ok)
-        self.pre, self.post, self.post_ok = [], [], True
+        saved = (self.pre, self.post, self.post_ok, self.roots)
+        self.pre, self.post, self.post_ok, self.roots = [], [], True, [e]
         try:
             e = self.expr(e)
             return (self.pre, self.post), e
         finally:
-            self.pre, self.post, self.post_ok = saved
+            self.pre, self.post, self.post_ok, self.roots = saved
 
-    def as_written(self, e: A.Expr) -> A.Expr:
+    def as_written(self, e: A.Expr, how: str = "written") -> A.Expr:
+        saved = self.beside
         self.conditional += 1
+        self.beside = saved or how == "beside"
         try:
             return self.expr(e)
         finally:
             self.conditional -= 1
+            self.beside = saved
 
     def needs_statements(self, e: A.Expr) -> bool:
         """Whether `e` cannot be lowered as written, with no statement before it: tried
@@ -435,7 +464,9 @@ class Rewriter:
             raise refuse(e, "an expression that must be evaluated once, inside ?: of a "
                          f"{e.ty} value,", self.target)  # its temporary would be one too
         cond = e.cond
-        if len(self.post) > mark:
+        if len(self.post) > mark or any(_effect(n) for n in cond.walk()):
+            # a declaration, which a later pass can put a write-back after (an if's
+            # condition cannot take one)
             cond = self.temp(e.cond, "c")
             self.written_back(mark)
         name = self.namer.fresh("t")
@@ -480,7 +511,9 @@ class Rewriter:
     def temp(self, e: A.Expr, stem: str = "t") -> A.Ident:
         """Evaluate `e` once, before the statement, into a fresh variable."""
         if not self.can_hoist():
-            raise refuse(e, "an expression that must be evaluated once, where no statement "
+            raise refuse(e, "an expression that must be evaluated once, inside ?: or && / "
+                         "|| in a statement with another side effect," if self.beside else
+                         "an expression that must be evaluated once, where no statement "
                          "can go before it (a for loop's step, a do-while's test, a "
                          "file-scope initialiser),", self.target)
         name = self.namer.fresh(stem)

@@ -53,7 +53,10 @@ class Integers(Rewriter):
         if isinstance(e, A.Call) and e.fn == "builtin" and e.name in SCALAR_HELPED and (
                 e.ty.is_vector or e.args[0].ty.is_vector):
             # written a component at a time by passes/builtins, which takes variables
-            # (inside ?: or && / ||, the temporary makes ifs of it: base.Rewriter.maybe)
+            # (inside ?: or && / ||, the temporary makes ifs of it: base.Rewriter.branching)
+            if not self.can_hoist() and not all(simple_parts(a) for a in e.args):
+                raise refuse(e, f"{e.name}() of a vector expression (give it a variable "
+                             "first)", "Blink")
             e.args = [a if simple_parts(a) else self.temp(a, "arg") for a in e.args]
             return e
         if not (isinstance(e, A.Call) and e.fn == "builtin" and e.name in PER_COMPONENT):
