@@ -32,7 +32,7 @@ vec3 plate(vec2 uv) {
     // a uint past 32 bits through two switches, once p_n is baked
     col.x += float((((F_glow ? 2891336453u : 3u) << ((F_tint ? p_n : p_n) & 31))) >> 24u) / 255.0;
     // an integer vector through three
-    uvec2 h = (F_warm ? uvec2(0x9E3779B9u, 7u) : uvec2(747796405u, 1u)) << uvec2((F_glow ? p_n : 1) + (F_tint ? 2 : 0));
+    uvec2 h = (F_warm ? uvec2(0x9E3779B9u, 7u) : uvec2(747796405u, 1u)) << uvec2(uint((F_glow ? p_n : 1) + (F_tint ? 2 : 0)));
     col.yz += vec2(h >> 28u) / 15.0;
     return fract(col);
 }
