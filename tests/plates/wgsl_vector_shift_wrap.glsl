@@ -8,7 +8,7 @@ precision highp int;
   "CREDIT": "FORMA test plate",
   "STANDING": "A test of the transpiler, not a plate of the atlas.",
   "FORMULA": [
-    "uvec2(ivec2(1, -7) & ivec2(65535)) << uvec2(3, 22): GLSL keeps the low 32 bits, WGSL's constant evaluation refuses a u32 shift that loses a set bit, so the port writes the conversion's value folded (the generator's seed 0, program 514, an invalid port); and the same for an ivec3 of a uvec3; and shifts whose amounts are abs, sign, clamp of constant vectors, which naga also evaluates (program 3534, the port naga refused: it had not folded them)"
+    "uvec2(ivec2(1, -7) & ivec2(65535)) << uvec2(3, 22): GLSL keeps the low 32 bits, WGSL's constant evaluation refuses a u32 shift that loses a set bit, so the port writes the conversion's value folded (the generator's seed 0, program 514, an invalid port); and the same for an ivec3 of a uvec3; and shifts whose amounts are abs, sign, clamp of constant vectors, which naga also evaluates (program 3534, the port naga refused: it had not folded them), or integer conversions of float constants (program 6341, likewise)"
   ],
   "PALETTE": "GEOMETRY",
   "PHASE": 0.5,
@@ -54,6 +54,10 @@ vec3 plate(vec2 uv) {
     uvec2 c = (~uvec2(1u, 0u)) << uvec2(abs(ivec2(-2, 16)) & ivec2(31));
     ivec2 d = ivec2(0x7FFFFFFF) << (clamp(ivec2(3, -4), 0, 2) + sign(ivec2(-9, 9)) + 1);
     g = fract(g + float((c.x ^ c.y ^ uint(d.x ^ d.y)) >> 28u) / 16.0);
+    // a shift by integer conversions of float constants, which naga evaluates too (program 6341)
+    uvec2 e = uvec2(7u, 0x9E3779B9u) << (ivec2(vec2(-1.5, -1.75) + 0.0625) & ivec2(31));
+    uint f = 3u << uint(int(1.5 + 29.75));
+    g = fract(g + float((e.x ^ e.y ^ f) >> 28u) / 16.0);
     return mix(vec3(r, g, 0.5), ramp(uv.x), p_mix * 0.5);
 }
 

@@ -15,7 +15,7 @@ GROUP_NAME = 'wgsl_vector_shift_wrap'
 TITLE = 'PL. 984 · A constant vector conversion shifted past 32 bits'
 KERNEL_NAME = 'Forma_wgsl_vector_shift_wrap'
 KERNEL = """// FORMA -- PL. 984 . A CONSTANT VECTOR CONVERSION SHIFTED PAST 32 BITS -- FORMA test plate
-// uvec2(ivec2(1, -7) & ivec2(65535)) << uvec2(3, 22): GLSL keeps the low 32 bits, WGSL's constant evaluation refuses a u32 shift that loses a set bit, so the port writes the conversion's value folded (the generator's seed 0, program 514, an invalid port); and the same for an ivec3 of a uvec3; and shifts whose amounts are abs, sign, clamp of constant vectors, which naga also evaluates (program 3534, the port naga refused: it had not folded them)
+// uvec2(ivec2(1, -7) & ivec2(65535)) << uvec2(3, 22): GLSL keeps the low 32 bits, WGSL's constant evaluation refuses a u32 shift that loses a set bit, so the port writes the conversion's value folded (the generator's seed 0, program 514, an invalid port); and the same for an ivec3 of a uvec3; and shifts whose amounts are abs, sign, clamp of constant vectors, which naga also evaluates (program 3534, the port naga refused: it had not folded them), or integer conversions of float constants (program 6341, likewise)
 // Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
@@ -111,6 +111,11 @@ local:
         int2 c = ((int2(1, 0) ^ -1)) << int2(int(forma_t3.x), int(forma_t3.y));
         int2 d = int2(0x7FFFFFFF) << (int2(forma_clamp(3, 0, 2), forma_clamp(-4, 0, 2)) + int2(int(sign(float(-9))), int(sign(float(9)))) + 1);
         g = forma_fract(g + forma_u2f(forma_shr((c.x ^ c.y ^ int(d.x ^ d.y)), 28)) / 16.0f);
+        float2 forma_t4 = float2(-1.5f, -1.75f) + 0.0625f;
+        // a shift by integer conversions of float constants, which naga evaluates too (program 6341)
+        int2 e = int2(7, (-1640531527)) << (int2(int(forma_t4.x), int(forma_t4.y)) & int2(31));
+        int f = 3 << int(int(1.5f + 29.75f));
+        g = forma_fract(g + forma_u2f(forma_shr((e.x ^ e.y ^ f), 28)) / 16.0f);
         return forma_mix(float3(r, g, 0.5f), ramp(uv.x), p_mix * 0.5f);
     }
 

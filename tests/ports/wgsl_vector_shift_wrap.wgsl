@@ -1,5 +1,5 @@
 // FORMA — PL. 984 · A CONSTANT VECTOR CONVERSION SHIFTED PAST 32 BITS — FORMA test plate
-// uvec2(ivec2(1, -7) & ivec2(65535)) << uvec2(3, 22): GLSL keeps the low 32 bits, WGSL's constant evaluation refuses a u32 shift that loses a set bit, so the port writes the conversion's value folded (the generator's seed 0, program 514, an invalid port); and the same for an ivec3 of a uvec3; and shifts whose amounts are abs, sign, clamp of constant vectors, which naga also evaluates (program 3534, the port naga refused: it had not folded them)
+// uvec2(ivec2(1, -7) & ivec2(65535)) << uvec2(3, 22): GLSL keeps the low 32 bits, WGSL's constant evaluation refuses a u32 shift that loses a set bit, so the port writes the conversion's value folded (the generator's seed 0, program 514, an invalid port); and the same for an ivec3 of a uvec3; and shifts whose amounts are abs, sign, clamp of constant vectors, which naga also evaluates (program 3534, the port naga refused: it had not folded them), or integer conversions of float constants (program 6341, likewise)
 // WebGPU port — a WGSL shader module. Create a render pipeline with vs_main and
 // fs_main (no vertex buffers: draw 3 vertices) and bind a uniform buffer holding
 // Params at group 0, binding 0: u_res (two f32) at byte 0, then each member below
@@ -43,6 +43,10 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let c: vec2<u32> = vec2<u32>(4294967288u, 4294901760u);
     let d: vec2<i32> = vec2<i32>(bitcast<i32>(4294967292u), bitcast<i32>(4294967292u));
     g = fract(g + f32((c.x ^ c.y ^ u32(d.x ^ d.y)) >> 28u) / 16.0);
+    // a shift by integer conversions of float constants, which naga evaluates too (program 6341)
+    let e: vec2<u32> = vec2<u32>(2147483648u, 2147483648u);
+    let f: u32 = 2147483648u;
+    g = fract(g + f32((e.x ^ e.y ^ f) >> 28u) / 16.0);
     return mix(vec3<f32>(r, g, 0.5), ramp(uv.x), params.p_mix * 0.5);
 }
 

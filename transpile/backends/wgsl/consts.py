@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from ... import ast as A
 from ...passes.base import Rewriter, copy_expr, refuse
 from ...typecheck import int_literal_value
@@ -87,6 +89,9 @@ def value(e, out: list):
     if isinstance(e, A.Ternary) and picked(e) is not None:  # naga's select of constants
         return value(e.then if picked(e) else e.other, out)
     if isinstance(e, A.Call) and e.fn == "ctor" and len(e.args) == 1:
+        floats = float_components(e.args[0])
+        if floats is not None and len(floats) == 1:  # int(1.5 + 30.0): naga evaluates it
+            return converted(floats[0], s, out)
         got = value(e.args[0], out)
         return None if got is None else checked(got[0], got[1], s, out)
     if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "/", "%", "<<", ">>", "&", "|", "^"):
@@ -203,6 +208,11 @@ def components(e, out: list):
             return None
         return [checked(x, w, s, out) for x, w in parts] * (t.size if len(parts) == 1 else 1)
     if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and len(e.args) == 1 \
+            and e.args[0].ty is not None and e.args[0].ty.is_vector and e.args[0].ty.size == t.size \
+            and e.args[0].ty.scalar == "float":
+        floats = float_components(e.args[0])  # ivec2(vec2(-1.5, -1.75) + 0.0625)
+        return None if floats is None else [converted(f, s, out) for f in floats]
+    if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and len(e.args) == 1 \
             and e.args[0].ty is not None and e.args[0].ty.is_vector and e.args[0].ty.size == t.size:
         parts = components(e.args[0], out)  # a conversion, uvec2(ivec2(...)): each component's
         return None if parts is None else [checked(x, w, s, out) for x, w in parts]
@@ -279,6 +289,53 @@ FLT_MAX = 3.4028234663852886e38
 FLOAT_BUILTINS = {"sqrt": math.sqrt, "inversesqrt": lambda x: 1.0 / math.sqrt(x),
                   "log": math.log, "log2": math.log2, "exp": math.exp, "exp2": lambda x: 2.0 ** x,
                   "pow": math.pow}
+
+
+def float_components(e):
+    """The f32 components of a float scalar or vector expression of literals, as naga
+    evaluates it when compiling (a scalar: one), or None where it is not one."""
+    t = e.ty
+    if t is None or t.scalar != "float" or not (t.is_scalar or t.is_vector):
+        return None
+    if isinstance(e, A.Literal):
+        return [np.float32(float(e.text.rstrip("fF")))]
+    if isinstance(e, A.Paren):
+        return float_components(e.inner)
+    if isinstance(e, A.Unary) and e.op in ("-", "+"):
+        v = float_components(e.operand)
+        return None if v is None else [-x if e.op == "-" else x for x in v]
+    if isinstance(e, A.Call) and e.fn == "ctor" and e.array_ctor is None and \
+            all(a.ty is not None and a.ty == Type("float") for a in e.args) and \
+            len(e.args) in (1, t.size):
+        parts = [float_components(a) for a in e.args]
+        if any(p is None for p in parts):
+            return None
+        return [p[0] for p in parts] * (t.size if len(parts) == 1 else 1)
+    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "/"):
+        a, b = float_components(e.left), float_components(e.right)
+        if a is None or b is None:
+            return None
+        n = max(len(a), len(b))
+        a, b = a * (n if len(a) == 1 else 1), b * (n if len(b) == 1 else 1)
+        with np.errstate(all="ignore"):
+            out = [{"+": x + y, "-": x - y, "*": x * y, "/": x / y if y else np.float32("nan")}[e.op]
+                   for x, y in zip(a, b)]
+        if not all(np.isfinite(v) for v in out):
+            raise Undefined(table.CONST_UNDEFINED["float"])
+        return out
+    return None
+
+
+def converted(f, s: str, out: list):
+    """A float constant converted to int or uint as GLSL does, toward zero; outside the
+    type's range GLSL leaves it undefined."""
+    if not np.isfinite(f):
+        raise Undefined(table.CONST_UNDEFINED["convert"])
+    v = int(f)  # toward zero
+    lo, hi = BITS[s]
+    if not lo <= v <= hi:
+        raise Undefined(table.CONST_UNDEFINED["convert"])
+    return v, v
 
 
 def float_value(e):

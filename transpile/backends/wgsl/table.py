@@ -105,6 +105,8 @@ CONST_UNDEFINED = {
     # gives an infinity or leaves it undefined, and WGSL's constant evaluation refuses it
     "float": "a float constant expression past f32's range, dividing by zero or outside "
              "its builtin's domain (WGSL evaluates it when compiling and refuses it)",
+    "convert": "a float constant converted to an integer outside its range (GLSL leaves "
+               "it undefined)",
 }
 
 # The builtins naga's constant evaluator carries, by their WGSL names: found by trying
