@@ -55,7 +55,7 @@ REFUSED_TYPES: dict = {}
 # gives it, BOUNDS) and an int vector's abs/sign are written a component at a time, so
 # an operand that is neither a variable nor its own components is evaluated once first,
 # into a temporary (inside ?: or && / ||, the ?: or && / || becomes ifs so it runs only
-# where GLSL runs it: passes/base.Rewriter.maybe); where no statement can go first at
+# where GLSL runs it: passes/base.Rewriter.branching); where no statement can go first at
 # all, an operand with a side effect (which each component would repeat) is refused.
 PER_COMPONENT_REFUSED = ("{name}() of a vector expression with a side effect where no "
                          "statement can go before it (give it a variable first)")
