@@ -79,6 +79,11 @@ def _copied(v, memo: dict):
     return copy.deepcopy(v, memo)
 
 
+def children(node: "Node") -> list:
+    """A node's child nodes, in field order (what walk() visits below it)."""
+    return _kids(node)
+
+
 def _kids(node: "Node") -> list:
     out = []
     d = node.__dict__

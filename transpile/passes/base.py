@@ -154,17 +154,6 @@ def _put_back(obj, state: dict) -> None:
             v.update(contents)
 
 
-def _children(n: A.Node) -> list:
-    out = []
-    for name in A.tree_fields(type(n)):
-        v = getattr(n, name)
-        if isinstance(v, A.Node):
-            out.append(v)
-        elif isinstance(v, list):
-            out.extend(x for x in v if isinstance(x, A.Node))
-    return out
-
-
 def _effect(n: A.Node) -> bool:
     """A write, or a call of one of the plate's functions (which may write), at `n`."""
     from ..typecheck import FunctionInfo
@@ -452,7 +441,7 @@ class Rewriter:
                     continue
                 if n is not root and _effect(n):
                     return False
-                stack.extend(_children(n))
+                stack.extend(A.children(n))
         return True
 
     def ternary_ifs(self, e: A.Ternary, then: tuple, other: tuple, mark: int) -> A.Expr:
