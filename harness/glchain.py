@@ -191,15 +191,15 @@ class Chain:
         hand-on texture; another, its RGBA32F target rounded as inputs.as_input rounds."""
         self.gl.current()
         w, h = self.size
-        half = np.empty((h, w, 4), np.float16)
         full = np.empty((h, w, 4), np.float32)
         for k, p in enumerate(self.mp.passes):
             if self.slots[p.name]:
-                self.now[p.name][1].read_into(half, components=4, dtype="f2")
+                # read as float32: the driver widens each float16 exactly, no numpy pass
+                self.now[p.name][1].read_into(full, components=4, dtype="f4")
             else:
                 self.target[p.name].read_into(full, components=4, dtype="f4")
-                half[...] = full
-            out[k] = half[::-1]
+                full[...] = full.astype(np.float16)
+            out[k] = full[::-1]
 
     def release(self) -> None:
         self.gl.current()
