@@ -8,6 +8,7 @@ of everything that goes into them.
 """
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import os
@@ -161,16 +162,84 @@ def _run(binary: Path, size: tuple[int, int], knobs: dict, inputs: list = ()) ->
     w, h = size
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out.raw"
-        args = [str(binary), str(w), str(h), str(out)] + [f"{k}={float(v)!r}" for k, v in knobs.items()]
+        args = [str(w), str(h), str(out)] + [f"{k}={float(v)!r}" for k, v in knobs.items()]
         for i, img in enumerate(inputs):  # Nuke's rows run bottom-up
             raw = Path(tmp) / f"input{i}.raw"
             np.ascontiguousarray(img[::-1], dtype="<f4").tofile(raw)
             args.append(f"--input={raw}:{img.shape[1]}:{img.shape[0]}")
-        proc = subprocess.run(args, capture_output=True, text=True)
-        if proc.returncode != 0:
-            raise FormaError(f"the Blink kernel failed to run: {proc.stderr.strip()}")
+        server = _SERVERS.get(binary) if _SERVERS is not None else None
+        if _SERVERS is not None and server is None:
+            server = _SERVERS[binary] = Server(binary)
+        failed = server.render(args) if server else _process(binary, args)
+        if failed:
+            raise FormaError(f"the Blink kernel failed to run: {failed}")
         img = np.fromfile(out, dtype="f4").reshape(h, w, 4)
     return img[::-1].copy()
+
+
+def _process(binary: Path, args: list) -> str | None:
+    """One render, a process of its own: None, or what it said on failing."""
+    proc = subprocess.run([str(binary)] + args, capture_output=True, text=True)
+    return None if proc.returncode == 0 else proc.stderr.strip() or f"exit {proc.returncode}"
+
+
+_SERVERS: dict | None = None  # binary -> Server, while serving()
+
+
+@contextlib.contextmanager
+def serving():
+    """Every render of a kernel in this block made by one process of that binary
+    (`runner --serve`, harness/blink/runner.cpp), the same render a process of its own
+    makes, less the process's start: a multipass chain renders a pass a frame, and its
+    start was most of that. Each process ends with the block."""
+    global _SERVERS
+    if _SERVERS is not None:  # already inside one
+        yield
+        return
+    _SERVERS = {}
+    try:
+        yield
+    finally:
+        servers, _SERVERS = _SERVERS, None
+        for server in servers.values():
+            server.close()
+
+
+class Server:
+    """One `runner --serve` process: a render's arguments a line in, its exit status a
+    line out; what it says on failing goes to a file, read back on a failure."""
+
+    def __init__(self, binary: Path):
+        self.log = tempfile.TemporaryFile()
+        self.proc = subprocess.Popen([str(binary), "--serve"], stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, stderr=self.log)
+
+    def render(self, args: list) -> str | None:
+        if any("\t" in a or "\n" in a for a in args):  # tabs part the arguments
+            raise FormaError(f"a Blink render's argument holds a tab or a line break: {args}")
+        start = self.log.tell()
+        try:
+            self.proc.stdin.write(("\t".join(args) + "\n").encode())
+            self.proc.stdin.flush()
+            reply = self.proc.stdout.readline()
+        except BrokenPipeError:
+            reply = b""
+        if reply.strip() == b"0":
+            return None
+        self.log.seek(start)
+        said = self.log.read().decode(errors="replace").strip()
+        if not reply:  # it ended: a crash, as a process of its own would
+            return said or f"exit {self.proc.wait()}"
+        return said or f"exit {reply.decode().strip()}"
+
+    def close(self) -> None:
+        try:
+            self.proc.stdin.close()
+        except BrokenPipeError:
+            pass
+        self.proc.wait()
+        self.proc.stdout.close()
+        self.log.close()
 
 
 def run_kernel_timed(binary: Path, size: tuple[int, int], knobs: dict, repeat: int = 1,

@@ -10,7 +10,8 @@ The GL paths (the canonical source, the TD emulation: a RenderPath with a shader
 the chain on the GPU (harness/glchain.py): a program a pass built once a run, RGBA32F
 framebuffers, textures bound straight to the next passes, read back at the checked
 frames only. Blink and WGSL render each pass with their single-pass render
-(harness/targets.py) and hand its output on as an image input through the CPU.
+(harness/targets.py) and hand its output on as an image input through the CPU; Blink's
+binaries, a pass each, stay running for the run (blink.serving).
 
 Either way a pass hands on its output rounded to float16 (float32 holding float16
 values, harness/inputs.py; glchain.py's ROUND on the GPU, the same numbers bit for bit):
@@ -22,6 +23,7 @@ framebuffers, rounding each buffer to float16 as it is written: the same values.
 """
 from __future__ import annotations
 
+import contextlib
 import os
 from pathlib import Path
 
@@ -53,8 +55,8 @@ class RenderPath:
     -> image; `shader`, on a GL path, a pass's harness/gl.py Shader (plate, size, t), and
     then the chain is drawn on the GPU (harness/glchain.py)."""
 
-    def __init__(self, name: str, draw, shader=None):
-        self.name, self.draw, self.shader = name, draw, shader
+    def __init__(self, name: str, draw, shader=None, session=None):
+        self.name, self.draw, self.shader, self.session = name, draw, shader, session
 
     def __call__(self, plate, size, t, inputs):
         return self.draw(plate, size, t, inputs)
@@ -72,7 +74,7 @@ def port(target) -> RenderPath:
         return target.render(plate, plate.defaults(), size, t, inputs=inputs)[0]
     shader = None if target.shader is None else \
         (lambda plate, size, t: target.shader(plate, plate.defaults(), size, t))
-    return RenderPath(target.name, draw, shader)
+    return RenderPath(target.name, draw, shader, target.session)
 
 
 def per_pass(path: RenderPath) -> RenderPath:
@@ -112,8 +114,9 @@ def at_times(mp: Multipass, draw, size=SIZE, times=(0.0,)) -> dict:
     if shader is not None:
         from . import glchain
         out = glchain.run(mp, shader, size, steps, checked)
-    else:
-        out = _per_pass(mp, draw, size, steps, checked)
+    else:  # a render a pass, in the path's session where it has one (blink.serving)
+        with (getattr(draw, "session", None) or contextlib.nullcontext)():
+            out = _per_pass(mp, draw, size, steps, checked)
     return {t: out[f] for t, f in wanted.items()}
 
 

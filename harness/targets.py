@@ -37,6 +37,9 @@ class Target:
     # on a GL path, the render of `plate` less its images (a harness/gl.py Shader), for a
     # multipass chain drawn on the GPU (harness/glchain.py); None elsewhere
     shader: Callable | None = None
+    # a context in which many renders (a chain's frames) cost less than each alone (the
+    # Blink binary kept running: blink.serving); None where there is none
+    session: Callable | None = None
 
     @property
     def name(self) -> str:
@@ -110,8 +113,10 @@ def _render_wgsl(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, r
 
 RENDERS = {"td": _render_td, "blink": _render_blink, "wgsl": _render_wgsl}
 SHADERS = {"td": _td_shader}
+SESSIONS = {"blink": blink.serving}
 TARGETS: dict[str, Target] = {n: Target(b, RENDERS.get(n) if b.renders else None,
-                                        SHADERS.get(n) if b.renders else None)
+                                        SHADERS.get(n) if b.renders else None,
+                                        SESSIONS.get(n) if b.renders else None)
                               for n, b in registry().items()}
 # every render path: the page's own source, then each port that renders
 PATHS = ("canonical",) + tuple(n for n, t in TARGETS.items() if t.render is not None)

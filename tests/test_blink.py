@@ -291,6 +291,30 @@ def test_the_emulation_compiles_what_blink_has():
     assert img[0, 0, 1] == pytest.approx((20 + 4 + 3.4 + 14) / 100)
 
 
+def test_a_served_render_is_the_render_of_a_process_of_its_own_and_survives_a_failed_one(
+        bulb, monkeypatch):
+    """blink.serving: one process a binary for every render in the block, the same
+    bytes a process of its own writes, knobs set afresh each time (a render leaves
+    nothing to the next), and a failing render says why and does not end the rest."""
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")  # else the second render is the first's
+    binary = harness_blink.compile_kernel(blink.emit(bulb), "Forma_mandelbulb", "mandelbulb.blink")
+    knobs = [{}, {"p_power": 5.0}, {}]
+    alone = [harness_blink.run_kernel(binary, (24, 16), k) for k in knobs]
+    started = []
+    monkeypatch.setattr(harness_blink, "Server", lambda b, made=harness_blink.Server:
+                        started.append(b) or made(b))
+    with harness_blink.serving():
+        served = [harness_blink.run_kernel(binary, (24, 16), k) for k in knobs]
+        with pytest.raises(FormaError, match="no knob for p_nothing"):
+            harness_blink.run_kernel(binary, (24, 16), {"p_nothing": 1.0})
+        again = harness_blink.run_kernel(binary, (24, 16), {})
+    assert started == [binary]
+    assert not np.array_equal(alone[0], alone[1])  # the knob moved the picture
+    for a, b in zip(alone + alone[:1], served + [again]):
+        assert np.array_equal(a, b, equal_nan=True)
+    assert harness_blink._SERVERS is None  # every process ended with the block
+
+
 def test_compiles_are_cached_by_content(bulb):
     text = blink.emit(bulb)
     a = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink")

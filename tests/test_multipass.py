@@ -513,6 +513,22 @@ def test_the_gl_chain_on_the_gpu_is_the_per_pass_chain_bit_for_bit(path):
                     (mp.name, t, p.name)
 
 
+def test_the_blink_chain_served_by_one_process_a_pass_is_the_chain_of_a_process_a_render(
+        monkeypatch):
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")  # else the second chain is the first's renders
+    draw = chain.port(TARGETS["blink"])
+    assert draw.session is not None
+    # feedback (trail), an image channel (hue_rounding), alpha passes (alpha)
+    for name in ("trail", "hue_rounding", "alpha"):
+        mp = load(EXPORTS / "plates" / f"{name}.passes.json")
+        served = chain.at_times(mp, draw, SMALL, mp.times)
+        alone = chain.at_times(mp, chain.per_pass(draw), SMALL, mp.times)
+        for t in mp.times:
+            for p in mp.passes:
+                assert np.array_equal(served[t][p.name], alone[t][p.name], equal_nan=True), \
+                    (mp.name, t, p.name)
+
+
 def test_the_gpu_hands_on_float16_rounded_as_numpy_rounds_it():
     # glchain.ROUND on the values where rounding is decided: every float16, the
     # midpoints between neighbours and a float32 step either side, subnormal float16s,

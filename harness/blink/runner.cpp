@@ -4,12 +4,6 @@
 // linked with each kernel, so no kernel's compile parses these standard headers.
 #define FORMA_BLINK_API_ONLY  // the types, not the macros a kernel compiles under
 #include <blink.h>
-#include <atomic>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <thread>
-#include <vector>
 
 namespace forma_runner {  // runner.h, after the kernel
 void* make(int w, int h);
@@ -23,20 +17,15 @@ void row(void* k, forma_blink::float4* px, int y, int w);
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <thread>
 #include <vector>
 
-// usage: runner WIDTH HEIGHT OUT.raw [knob=value ...] [--input=FILE:W:H ...]; writes
-//        float32 RGBA, rows bottom-up; each --input is float32 RGBA, rows bottom-up, the
-//        kernel's inputs in order; runner --knobs: the knobs define() makes, a name a line
-int main(int argc, char** argv) {
-    if (argc == 2 && std::strcmp(argv[1], "--knobs") == 0) {  // what Nuke makes knobs of
-        forma_blink::Registry reg{};
-        forma_blink::registry() = &reg;
-        forma_runner::make(0, 0);
-        for (int i = 0; i < reg.n; i++) std::printf("%s\n", reg.knobs[i].name);
-        return 0;
-    }
+namespace {
+// One render, as a process of its own makes it: a kernel made and define()d afresh,
+// its knobs set, its inputs read, every row on the threads, the image written.
+// argv[0] is not read; the exit status of a process of its own.
+int render(int argc, char** argv) {
     if (argc < 4) { std::fprintf(stderr, "usage: WIDTH HEIGHT OUT [knob=value ...]\n"); return 2; }
     const int w = std::atoi(argv[1]), h = std::atoi(argv[2]);
     forma_blink::Registry reg{};
@@ -44,6 +33,7 @@ int main(int argc, char** argv) {
     forma_blink::Inputs ins{};
     forma_blink::inputs() = &ins;
     void* k = forma_runner::make(w, h);
+    struct Dropped { void* k; ~Dropped() { forma_runner::drop(k); } } dropped{k};
     std::vector<std::vector<forma_blink::float4>> pixels;
     for (int a = 4; a < argc; a++) {
         if (std::strncmp(argv[a], "--input=", 8) == 0) {
@@ -113,7 +103,48 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < px.size(); i++)
         for (int c = 0; c < 4; c++) out[i * 4 + c] = (float)px[i][c];
     FILE* f = std::fopen(argv[3], "wb");
-    if (!f || std::fwrite(out.data(), sizeof(float), out.size(), f) != out.size()) return 4;
-    std::fclose(f);
+    if (!f) return 4;
+    const bool written = std::fwrite(out.data(), sizeof(float), out.size(), f) == out.size();
+    return std::fclose(f) == 0 && written ? 0 : 4;
+}
+
+// --serve: renders one after another in one process (a multipass chain's frames, where
+// starting a process a pass a frame was most of the time): a render's arguments a
+// line on stdin, tab-separated, and its exit status a line on stdout when it is done
+int serve() {
+    std::string line;
+    for (int c; (c = std::getchar()) != EOF;) {
+        if (c != '\n') { line += (char)c; continue; }
+        std::vector<std::string> args{"runner"};
+        for (size_t a = 0, b; a <= line.size(); a = b + 1) {
+            b = line.find('\t', a);
+            if (b == std::string::npos) b = line.size();
+            args.push_back(line.substr(a, b - a));
+        }
+        std::vector<char*> argv;
+        for (auto& a : args) argv.push_back(&a[0]);
+        const int rc = render((int)argv.size(), argv.data());
+        std::fflush(stderr);
+        std::printf("%d\n", rc);
+        std::fflush(stdout);
+        line.clear();
+    }
     return 0;
+}
+}  // namespace
+
+// usage: runner WIDTH HEIGHT OUT.raw [knob=value ...] [--input=FILE:W:H ...]; writes
+//        float32 RGBA, rows bottom-up; each --input is float32 RGBA, rows bottom-up, the
+//        kernel's inputs in order; runner --knobs: the knobs define() makes, a name a
+//        line; runner --serve: those renders a line on stdin (serve(), above)
+int main(int argc, char** argv) {
+    if (argc == 2 && std::strcmp(argv[1], "--knobs") == 0) {  // what Nuke makes knobs of
+        forma_blink::Registry reg{};
+        forma_blink::registry() = &reg;
+        forma_runner::drop(forma_runner::make(0, 0));
+        for (int i = 0; i < reg.n; i++) std::printf("%s\n", reg.knobs[i].name);
+        return 0;
+    }
+    if (argc == 2 && std::strcmp(argv[1], "--serve") == 0) return serve();
+    return render(argc, argv);
 }
