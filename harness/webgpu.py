@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import struct
+from collections import OrderedDict
 import tempfile
 import time
 from functools import lru_cache
@@ -22,6 +23,8 @@ from transpile.backends import wgsl as wgsl_port
 from transpile.errors import FormaError
 
 from . import cache
+
+PIPELINES = 32  # the texts whose pipelines a device keeps (a chain's passes, a check's ports)
 
 BITS_ENTRY = """
 // harness only: the port's colour as its float bits, for a target that can hold them
@@ -56,6 +59,7 @@ class WebGPU:
                              "or Vulkan driver (mesa-vulkan-drivers)")
         self.device = self.adapter.request_device_sync()
         self.float_target = self._renders_float()
+        self.pipelines: OrderedDict = OrderedDict()  # port text -> its pipeline (pipeline())
 
     def _renders_float(self) -> bool:
         fmt = self.wgpu.TextureFormat.rgba32float
@@ -100,17 +104,35 @@ class WebGPU:
                 out.append({"binding": sb, "resource": smp})
         return out
 
+    def pipeline(self, text: str, file: str):
+        """The port's render pipeline, made once a text (naga's compile and the driver's
+        were most of a render's time: a multipass chain renders a pass a frame) and kept
+        for the last PIPELINES texts; it is immutable, so any render may use it."""
+        if text in self.pipelines:
+            self.pipelines.move_to_end(text)
+            return self.pipelines[text]
+        wgpu = self.wgpu
+        module = self.module(text if self.float_target else text + BITS_ENTRY, file)
+        entry = "fs_main" if self.float_target else "forma_bits"
+        made = self.device.create_render_pipeline(
+            layout="auto",
+            vertex={"module": module, "entry_point": "vs_main"},
+            fragment={"module": module, "entry_point": entry, "targets": [{"format": self.format}]},
+            primitive={"topology": wgpu.PrimitiveTopology.triangle_list})
+        self.pipelines[text] = made
+        if len(self.pipelines) > PIPELINES:
+            self.pipelines.popitem(last=False)
+        return made
+
+    @property
+    def format(self):
+        fmt = self.wgpu.TextureFormat
+        return fmt.rgba32float if self.float_target else fmt.rgba32uint
+
     def render(self, text: str, size, values: list, file: str, repeat: int = 1, bound=()):
         w, h = size
         wgpu = self.wgpu
-        module = self.module(text if self.float_target else text + BITS_ENTRY, file)
-        fmt = wgpu.TextureFormat.rgba32float if self.float_target else wgpu.TextureFormat.rgba32uint
-        entry = "fs_main" if self.float_target else "forma_bits"
-        pipeline = self.device.create_render_pipeline(
-            layout="auto",
-            vertex={"module": module, "entry_point": "vs_main"},
-            fragment={"module": module, "entry_point": entry, "targets": [{"format": fmt}]},
-            primitive={"topology": wgpu.PrimitiveTopology.triangle_list})
+        pipeline, fmt = self.pipeline(text, file), self.format
         data = pack(values)
         ubo = self.device.create_buffer_with_data(data=data, usage=wgpu.BufferUsage.UNIFORM)
         group = self.device.create_bind_group(layout=pipeline.get_bind_group_layout(0), entries=[

@@ -207,6 +207,28 @@ def test_both_ways_of_reading_back_render_the_same():
     assert ran  # at least one adapter; on a machine with lavapipe, both ways
 
 
+def test_a_pipeline_made_once_a_text_renders_each_render_its_own_values(tmp_path):
+    """webgpu.WebGPU.pipeline: one pipeline a port text, kept; every render its own
+    uniforms (a later render is not the earlier one's picture); a text naga refuses is
+    refused each time, never kept."""
+    text = plate_with(tmp_path, "", "return vec3(p_a, uv.x * p_a, 0.25);")
+    ctx = webgpu.context()
+    layout = wgsl.layout(load_plate(tmp_path / "w.glsl"))
+
+    def drawn(a):
+        values = [(n, ty, off, (8.0, 4.0) if n == "u_res" else a if n == "p_a" else 0.0)
+                  for n, ty, off in layout]
+        return ctx.render(text, (8, 4), values, "w.wgsl")[0]
+    first, other, again = drawn(0.5), drawn(0.75), drawn(0.5)
+    assert list(ctx.pipelines).count(text) == 1
+    assert np.array_equal(first, again) and first[0, 0, 0] == 0.5 and other[0, 0, 0] == 0.75
+    bad = "fn f() -> f32 {\n    let y: i32 = 1.5;\n    return 1.0;\n}\n"
+    for _ in range(2):
+        with pytest.raises(FormaError, match="i32"):
+            ctx.pipeline(bad, "bad.wgsl")
+    assert bad not in ctx.pipelines
+
+
 def test_isnan_and_isinf_read_the_bits_and_render_as_gl(tmp_path):
     """WGSL has no isnan or isinf and may assume no NaN: the helpers read the bits, so a
     NaN and an infinity made at run time are told apart as on the GL device."""
