@@ -59,8 +59,14 @@ def test_right_ports_of_the_chaotic_plates_pass_with_no_hand_threshold(hashed, t
     rows = [r for r in checker.report.rows if r.tuple.startswith("#")]
     assert rows and all(r.verdict == "ok" for r in rows), [r.note for r in rows]
     assert any(r.target == "blink" and r.note.endswith("all differences there") for r in rows)
-    every = PLATES + TEST_PLATES + PUBLIC_PLATES + sorted((ROOT / "tests" / "imported").glob("*.glsl"))
-    assert not [p.name for p in every if "THRESHOLDS" in load_plate(p).header]
+    every = PLATES + TEST_PLATES + PUBLIC_PLATES
+    assert every and not [p.name for p in every if "THRESHOLDS" in load_plate(p).header]
+    # of the imported, only the two docs/checking.md names, each loosening with its WHY: a
+    # product's rounding (film grain), a frame that is a hash of time (shake)
+    imported = sorted((ROOT / "tests" / "imported" / "plates").glob("*.glsl"))
+    assert len(imported) > 10
+    assert [p.stem for p in imported if "THRESHOLDS" in load_plate(p).header] == \
+        ["isf_shake", "noby_film_grain"]
 
 
 def test_a_wrong_port_of_the_chaotic_plate_fails(hashed):
