@@ -168,7 +168,9 @@ def _run(binary: Path, size: tuple[int, int], knobs: dict, inputs: list = ()) ->
             np.ascontiguousarray(img[::-1], dtype="<f4").tofile(raw)
             args.append(f"--input={raw}:{img.shape[1]}:{img.shape[0]}")
         server = _SERVERS.get(binary) if _SERVERS is not None else None
-        if _SERVERS is not None and server is None:
+        if _SERVERS is not None and (server is None or server.ended):
+            if server is not None:
+                server.close()  # a crashed one is not asked again
             server = _SERVERS[binary] = Server(binary)
         failed = server.render(args) if server else _process(binary, args)
         if failed:
@@ -210,6 +212,7 @@ class Server:
     line out; what it says on failing goes to a file, read back on a failure."""
 
     def __init__(self, binary: Path):
+        self.ended = False  # it exited (a crash): the next render starts another
         self.log = tempfile.TemporaryFile()
         self.proc = subprocess.Popen([str(binary), "--serve"], stdin=subprocess.PIPE,
                                      stdout=subprocess.PIPE, stderr=self.log)
@@ -219,7 +222,7 @@ class Server:
             raise FormaError(f"a Blink render's argument holds a tab or a line break: {args}")
         start = self.log.tell()
         try:
-            self.proc.stdin.write(("\t".join(args) + "\n").encode())
+            self.proc.stdin.write(b"\t".join(map(os.fsencode, args)) + b"\n")
             self.proc.stdin.flush()
             reply = self.proc.stdout.readline()
         except BrokenPipeError:
@@ -229,13 +232,14 @@ class Server:
         self.log.seek(start)
         said = self.log.read().decode(errors="replace").strip()
         if not reply:  # it ended: a crash, as a process of its own would
+            self.ended = True
             return said or f"exit {self.proc.wait()}"
         return said or f"exit {reply.decode().strip()}"
 
     def close(self) -> None:
         try:
             self.proc.stdin.close()
-        except BrokenPipeError:
+        except OSError:  # BrokenPipeError: it had ended
             pass
         self.proc.wait()
         self.proc.stdout.close()

@@ -9,12 +9,14 @@ of them and keeps the others on the way.
 The GL paths (the canonical source, the TD emulation: a RenderPath with a shader) draw
 the chain on the GPU (harness/glchain.py): a program a pass built once a run, RGBA32F
 framebuffers, textures bound straight to the next passes, read back at the checked
-frames only. Blink and WGSL render each pass with their single-pass render
-(harness/targets.py) and hand its output on as an image input through the CPU; Blink's
-binaries, a pass each, stay running for the run (blink.serving).
+frames only. WGSL draws it on the device likewise, through wgpu (harness/wgpuchain.py).
+Blink renders each pass with its single-pass render (harness/targets.py) and hands its
+output on as an image input through the CPU, its binaries, a pass each, running for the
+whole run (blink.serving); `per_pass` gives any path that way of drawing.
 
 Either way a pass hands on its output rounded to float16 (float32 holding float16
-values, harness/inputs.py; glchain.py's ROUND on the GPU, the same numbers bit for bit):
+values, harness/inputs.py; glchain.py's and wgpuchain.py's ROUND on the device, the
+same numbers bit for bit):
 the texels every path's GL upload, WebGPU's RGBA16F texture and Blink's reader see
 alike. So buffers are written at Shadertoy's 32F but read, and compared, at float16;
 glchain.py says why this and not 32F hand-on everywhere.
@@ -55,8 +57,9 @@ class RenderPath:
     -> image; `shader`, on a GL path, a pass's harness/gl.py Shader (plate, size, t), and
     then the chain is drawn on the GPU (harness/glchain.py)."""
 
-    def __init__(self, name: str, draw, shader=None, session=None):
+    def __init__(self, name: str, draw, shader=None, session=None, chain=None):
         self.name, self.draw, self.shader, self.session = name, draw, shader, session
+        self.chain = chain  # (mp, size, steps, checked) -> frames: drawn on the device
 
     def __call__(self, plate, size, t, inputs):
         return self.draw(plate, size, t, inputs)
@@ -74,7 +77,7 @@ def port(target) -> RenderPath:
         return target.render(plate, plate.defaults(), size, t, inputs=inputs)[0]
     shader = None if target.shader is None else \
         (lambda plate, size, t: target.shader(plate, plate.defaults(), size, t))
-    return RenderPath(target.name, draw, shader, target.session)
+    return RenderPath(target.name, draw, shader, target.session, target.chain)
 
 
 def per_pass(path: RenderPath) -> RenderPath:
@@ -110,10 +113,12 @@ def at_times(mp: Multipass, draw, size=SIZE, times=(0.0,)) -> dict:
     last = budgeted(mp, max(wanted, key=wanted.get))
     steps = list(range(last + 1)) if mp.feedback else sorted(set(wanted.values()))
     checked = set(wanted.values())
-    shader = getattr(draw, "shader", None)
+    shader, on_device = getattr(draw, "shader", None), getattr(draw, "chain", None)
     if shader is not None:
         from . import glchain
         out = glchain.run(mp, shader, size, steps, checked)
+    elif on_device is not None:  # WGSL's, through wgpu (harness/wgpuchain.py)
+        out = on_device(mp, size, steps, checked)
     else:  # a render a pass, in the path's session where it has one (blink.serving)
         with (getattr(draw, "session", None) or contextlib.nullcontext)():
             out = _per_pass(mp, draw, size, steps, checked)
@@ -242,9 +247,10 @@ def bench(mp: Multipass, single, targets: list, size=SIZE, frames: int = 8) -> d
     cache), each path's compiles inside its first frame. The chain: one run to frame N,
     every pass compared at each of frames 1..N as a check compares its times, over the
     frames it draws (with feedback 0..N, N + 1 of them; without, 1..N); the single: a
-    render a frame, 1..N. Then the same again, warm ("_warm": every program built); and
-    a GL path's chain warm a render a pass ("chain_per_pass_warm_s", the path it had
-    before it was drawn on the GPU)."""
+    render a frame, 1..N, in the path's session as the chain's (Blink's served). Then
+    the same again, warm ("_warm": every program built); and a GL path's chain warm a
+    render a pass ("chain_per_pass_warm_s", the path it had before it was drawn on the
+    GPU)."""
     import time
     old = os.environ.get("FORMA_NO_CACHE")
     os.environ["FORMA_NO_CACHE"] = "1"
@@ -255,6 +261,13 @@ def bench(mp: Multipass, single, targets: list, size=SIZE, frames: int = 8) -> d
         t0 = time.perf_counter()
         at_times(mp, path, size, times)
         return (time.perf_counter() - t0) / drawn
+    # the devices opened first: a check opens each once whatever it checks, so a path's
+    # cold figure is its programs' compiles and its frames, not wgpu's first device
+    from . import webgpu
+    from .gl import context
+    context()
+    if any(t.chain is not None for t in targets):
+        webgpu.context()
     try:
         out = {}
         for path in [canonical] + [port(t) for t in targets]:
@@ -262,8 +275,9 @@ def bench(mp: Multipass, single, targets: list, size=SIZE, frames: int = 8) -> d
             for when in ("", "_warm"):  # then again, everything compiled
                 chain = per_frame(path)
                 t0 = time.perf_counter()
-                for t in times:
-                    path(single, size, t, [])
+                with (path.session or contextlib.nullcontext)():  # as the chain is served
+                    for t in times:
+                        path(single, size, t, [])
                 one = (time.perf_counter() - t0) / len(times)
                 row.update({f"chain{when}_s": chain, f"single{when}_s": one,
                             f"ratio{when}": chain / one})

@@ -14,7 +14,7 @@ from transpile.backends.common import Options
 from transpile.plate import Plate
 from transpile.project import active
 
-from . import blink, nuke_paste, nuke_run, render, setup_run, webgpu
+from . import blink, nuke_paste, nuke_run, render, setup_run, webgpu, wgpuchain
 from .inputs import for_plate
 
 
@@ -40,6 +40,9 @@ class Target:
     # a context in which many renders (a chain's frames) cost less than each alone (the
     # Blink binary kept running: blink.serving); None where there is none
     session: Callable | None = None
+    # a multipass chain drawn on the device, its buffers kept there (mp, size, steps,
+    # checked) -> {frame: {pass: image}}: WGSL's (harness/wgpuchain.py); None elsewhere
+    chain: Callable | None = None
 
     @property
     def name(self) -> str:
@@ -114,9 +117,11 @@ def _render_wgsl(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, r
 RENDERS = {"td": _render_td, "blink": _render_blink, "wgsl": _render_wgsl}
 SHADERS = {"td": _td_shader}
 SESSIONS = {"blink": blink.serving}
+CHAINS = {"wgsl": wgpuchain.run}
 TARGETS: dict[str, Target] = {n: Target(b, RENDERS.get(n) if b.renders else None,
                                         SHADERS.get(n) if b.renders else None,
-                                        SESSIONS.get(n) if b.renders else None)
+                                        SESSIONS.get(n) if b.renders else None,
+                                        CHAINS.get(n) if b.renders else None)
                               for n, b in registry().items()}
 # every render path: the page's own source, then each port that renders
 PATHS = ("canonical",) + tuple(n for n, t in TARGETS.items() if t.render is not None)

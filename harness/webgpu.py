@@ -59,7 +59,7 @@ class WebGPU:
                              "or Vulkan driver (mesa-vulkan-drivers)")
         self.device = self.adapter.request_device_sync()
         self.float_target = self._renders_float()
-        self.pipelines: OrderedDict = OrderedDict()  # port text -> its pipeline (pipeline())
+        self.pipelines: OrderedDict = OrderedDict()  # (text, target) -> pipeline (pipeline())
 
     def _renders_float(self) -> bool:
         fmt = self.wgpu.TextureFormat.rgba32float
@@ -86,40 +86,58 @@ class WebGPU:
         """Bind group entries for (texture binding, sampler binding, image, wrap): each
         an rgba16float texture, bottom row first as GL's, a linear sampler clamped to the
         edge or repeating."""
-        wgpu = self.wgpu
         out = []
         for tb, sb, img, wrap in bound:
-            h, w = img.shape[:2]
-            tex = self.device.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.rgba16float,
-                                             usage=wgpu.TextureUsage.TEXTURE_BINDING | wgpu.TextureUsage.COPY_DST)
-            data = np.ascontiguousarray(img[::-1], dtype=np.float16)
-            self.device.queue.write_texture({"texture": tex}, data.tobytes(),
-                                            {"bytes_per_row": w * 8, "rows_per_image": h}, (w, h, 1))
-            out.append({"binding": tb, "resource": tex.create_view()})
+            out.append({"binding": tb, "resource": self.upload(img).create_view()})
             if sb is not None:  # a texture only fetched from has no sampler
-                mode = "repeat" if wrap == "repeat" else "clamp-to-edge"
-                smp = self.device.create_sampler(mag_filter="linear", min_filter="linear",
-                                                 mipmap_filter="nearest", address_mode_u=mode,
-                                                 address_mode_v=mode)
-                out.append({"binding": sb, "resource": smp})
+                out.append({"binding": sb, "resource": self.sampler(wrap)})
         return out
 
-    def pipeline(self, text: str, file: str):
+    def upload(self, img: np.ndarray):
+        """An image as an rgba16float texture, bottom row first as GL's."""
+        wgpu = self.wgpu
+        h, w = img.shape[:2]
+        tex = self.device.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.rgba16float,
+                                         usage=wgpu.TextureUsage.TEXTURE_BINDING | wgpu.TextureUsage.COPY_DST)
+        data = np.ascontiguousarray(img[::-1], dtype=np.float16)
+        self.device.queue.write_texture({"texture": tex}, data.tobytes(),
+                                        {"bytes_per_row": w * 8, "rows_per_image": h}, (w, h, 1))
+        return tex
+
+    def sampler(self, wrap: str):
+        """The plate's filter (linear) with the input's wrap: repeating or clamped."""
+        mode = "repeat" if wrap == "repeat" else "clamp-to-edge"
+        return self.device.create_sampler(mag_filter="linear", min_filter="linear",
+                                          mipmap_filter="nearest", address_mode_u=mode,
+                                          address_mode_v=mode)
+
+    def pixels(self, raw, size) -> np.ndarray:
+        """A target's bytes read back, as float32 RGBA (bits reinterpreted, not converted)."""
+        w, h = size
+        img = np.frombuffer(raw, dtype=np.uint32 if not self.float_target else np.float32)
+        img = img.reshape(h, w, 4)
+        return np.array(img.view(np.float32), dtype=np.float32)
+
+    def pipeline(self, text: str, file: str, target=None):
         """The port's render pipeline, made once a text (naga's compile and the driver's
         were most of a render's time: a multipass chain renders a pass a frame) and kept
-        for the last PIPELINES texts; it is immutable, so any render may use it."""
-        if text in self.pipelines:
-            self.pipelines.move_to_end(text)
-            return self.pipelines[text]
+        for the last PIPELINES texts; it is immutable, so any render may use it. Drawn
+        into the adapter's own target (`format`: where that is the bits, through
+        BITS_ENTRY), or, for a harness shader of its own, its fs_main into `target`."""
+        key = (text, target)
+        if key in self.pipelines:
+            self.pipelines.move_to_end(key)
+            return self.pipelines[key]
         wgpu = self.wgpu
-        module = self.module(text if self.float_target else text + BITS_ENTRY, file)
-        entry = "fs_main" if self.float_target else "forma_bits"
+        bits = target is None and not self.float_target
+        module = self.module(text + BITS_ENTRY if bits else text, file)
         made = self.device.create_render_pipeline(
             layout="auto",
             vertex={"module": module, "entry_point": "vs_main"},
-            fragment={"module": module, "entry_point": entry, "targets": [{"format": self.format}]},
+            fragment={"module": module, "entry_point": "forma_bits" if bits else "fs_main",
+                      "targets": [{"format": target or self.format}]},
             primitive={"topology": wgpu.PrimitiveTopology.triangle_list})
-        self.pipelines[text] = made
+        self.pipelines[key] = made
         if len(self.pipelines) > PIPELINES:
             self.pipelines.popitem(last=False)
         return made
@@ -156,11 +174,7 @@ class WebGPU:
             raw = self.device.queue.read_texture({"texture": tex}, {"bytes_per_row": w * 16},
                                                  (w, h, 1))
             times.append(time.perf_counter() - start)
-        img = np.frombuffer(raw, dtype=np.uint32 if not self.float_target else np.float32)
-        img = img.reshape(h, w, 4)
-        if not self.float_target:
-            img = img.view(np.float32)
-        return np.array(img, dtype=np.float32), times
+        return self.pixels(raw, size), times
 
 
 def pack(values: list) -> bytes:
@@ -201,16 +215,19 @@ def validate(text: str, file: str) -> None:
     marker.touch()
 
 
+def params(plate, values: dict, size, t: float, options=None) -> list:
+    """[(name, WGSL type, offset, value)] of the port's Params struct at `values`, for pack."""
+    u = {"u_res": (float(size[0]), float(size[1])), "u_t": float(t)}
+    return [(name, ty, off, u[name] if name in u else values.get(name, plate.param(name).default))
+            for name, ty, off in wgsl_port.layout(plate, options)]
+
+
 def render(plate, text: str, values: dict, size, t: float, repeat: int = 1, options=None,
            inputs: list | None = None):
     """The WGSL port of `plate` at `values`: (image, seconds per frame). `inputs`: an
     image per image input of the plate (default: each one's DEFAULT)."""
     from .inputs import digest, for_plate
-    u = {"u_res": (float(size[0]), float(size[1])), "u_t": float(t)}
-    filled = []
-    for name, ty, off in wgsl_port.layout(plate, options):
-        v = u[name] if name in u else values.get(name, plate.param(name).default)
-        filled.append((name, ty, off, v))
+    filled = params(plate, values, size, t, options)
     images = inputs if inputs is not None else for_plate(plate)
     bound = [(tb, sb, images[im.index], im.wrap)
              for im, tb, sb in wgsl_port.image_bindings(plate, options)]

@@ -326,6 +326,50 @@ def test_a_served_render_is_the_render_of_a_process_of_its_own_and_survives_a_fa
     assert harness_blink._SERVERS is None  # every process ended with the block
 
 
+PROBE = """kernel Probe : ImageComputationKernel<ePixelWise>
+{
+    Image<eRead, eAccessRandom, eEdgeNone> src;
+    Image<eWrite> dst;
+param:
+    float p_a;
+    int p_far;
+local:
+    float kept;
+    void define() {
+        defineParam(p_a, "p_a", 0.0f);
+        defineParam(p_far, "p_far", 0);
+    }
+    void init() {
+        if (p_a > 0.0f) kept = p_a;
+    }
+    void process(int2 pos) {
+        float4 s = src(pos.x + p_far * 100000000, pos.y);
+        dst() = float4(kept, s.x, 0.0f, 1.0f);
+    }
+};
+"""
+
+
+def test_a_served_render_keeps_nothing_of_the_last_and_a_crash_ends_only_its_own(monkeypatch):
+    """A member init() leaves unset is 0 at every render, served or not (the kernel is
+    value-initialised), and a render that crashes the served process fails alone: the
+    next starts another process and renders as a process of its own would."""
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    binary = harness_blink.compile_kernel(PROBE, "Probe", "probe.blink")
+    src = [np.full((4, 4, 4), 0.5, np.float32)]
+    alone = [harness_blink.run_kernel(binary, (4, 4), k, src) for k in ({"p_a": 7.0}, {})]
+    assert alone[0][0, 0, 0] == 7.0 and alone[1][0, 0, 0] == 0.0
+    with harness_blink.serving():
+        served = [harness_blink.run_kernel(binary, (4, 4), k, src) for k in ({"p_a": 7.0}, {})]
+        first = harness_blink._SERVERS[binary]
+        with pytest.raises(FormaError, match="failed to run"):
+            harness_blink.run_kernel(binary, (4, 4), {"p_far": 1}, src)  # far off its input
+        after = harness_blink.run_kernel(binary, (4, 4), {}, src)
+        assert first.ended and harness_blink._SERVERS[binary] is not first
+    for a, b in zip(alone + alone[1:], served + [after]):
+        assert np.array_equal(a, b)
+
+
 def test_compiles_are_cached_by_content(bulb):
     text = blink.emit(bulb)
     a = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink")

@@ -497,12 +497,13 @@ def test_an_image_channel_is_an_in_top_of_the_network_and_the_nuke_chain_takes_i
     assert nodes["hue_rounding_buffer_a"]["inputs"] == ["Read1"]  # the selection, as alone
 
 
-@pytest.mark.parametrize("path", ["canonical", "td"])
-def test_the_gl_chain_on_the_gpu_is_the_per_pass_chain_bit_for_bit(path):
+@pytest.mark.parametrize("path", ["canonical", "td", "wgsl"])
+def test_the_chain_on_the_device_is_the_per_pass_chain_bit_for_bit(path):
     # every committed chain: ping-pong (trail, cellular_fractal), an image channel
-    # (hue_rounding), alpha passes, a later buffer's last frame; TD's sampler array
-    draw = chain.canonical if path == "canonical" else chain.port(TARGETS["td"])
-    assert draw.shader is not None
+    # (hue_rounding), alpha passes, a later buffer's last frame; TD's sampler array;
+    # WGSL's through wgpu (harness/wgpuchain.py), the GL paths' through moderngl
+    draw = chain.canonical if path == "canonical" else chain.port(TARGETS[path])
+    assert (draw.shader if path != "wgsl" else draw.chain) is not None
     for manifest in sorted((EXPORTS / "plates").glob("*.passes.json")):
         mp = load(manifest)
         gpu = chain.at_times(mp, draw, SMALL, mp.times)
@@ -529,6 +530,22 @@ def test_the_blink_chain_served_by_one_process_a_pass_is_the_chain_of_a_process_
                     (mp.name, t, p.name)
 
 
+def rounding_cases() -> np.ndarray:
+    """Where rounding to float16 is decided: every float16, the midpoints between
+    neighbours and a float32 step either side, subnormal float16s, overflow, infinities,
+    NaN; and random float32 bits."""
+    halves = np.unique(np.arange(65536, dtype=np.uint16).view(np.float16).astype(np.float64))
+    halves = halves[np.isfinite(halves)]
+    mid = ((halves[:-1] + halves[1:]) / 2).astype(np.float32)
+    return np.concatenate([
+        halves.astype(np.float32), mid, np.nextafter(mid, np.float32(np.inf)),
+        np.nextafter(mid, np.float32(-np.inf)),
+        np.random.default_rng(3).integers(0, 2 ** 32, 100_000, dtype=np.uint64)
+        .astype(np.uint32).view(np.float32),
+        np.array([65504, 65519.996, 65520, 1e30, np.inf, -np.inf, np.nan, 2 ** -25, -2 ** -25,
+                  2 ** -26, 1e-40, -1e-40, 0.0, -0.0], np.float32)])
+
+
 def test_the_gpu_hands_on_float16_rounded_as_numpy_rounds_it():
     # glchain.ROUND on the values where rounding is decided: every float16, the
     # midpoints between neighbours and a float32 step either side, subnormal float16s,
@@ -536,16 +553,7 @@ def test_the_gpu_hands_on_float16_rounded_as_numpy_rounds_it():
     # of a float written to RGBA16F truncates toward zero: hence ROUND.)
     from harness import glchain
     from harness.gl import ES_VERTEX, context
-    halves = np.unique(np.arange(65536, dtype=np.uint16).view(np.float16).astype(np.float64))
-    halves = halves[np.isfinite(halves)]
-    mid = ((halves[:-1] + halves[1:]) / 2).astype(np.float32)
-    values = np.concatenate([
-        halves.astype(np.float32), mid, np.nextafter(mid, np.float32(np.inf)),
-        np.nextafter(mid, np.float32(-np.inf)),
-        np.random.default_rng(3).integers(0, 2 ** 32, 100_000, dtype=np.uint64)
-        .astype(np.uint32).view(np.float32),
-        np.array([65504, 65519.996, 65520, 1e30, np.inf, -np.inf, np.nan, 2 ** -25, -2 ** -25,
-                  2 ** -26, 1e-40, -1e-40, 0.0, -0.0], np.float32)])
+    values = rounding_cases()
     w = 512
     v = np.zeros(-(-len(values) // (4 * w)) * 4 * w, np.float32)
     v[:len(values)] = values
@@ -566,6 +574,45 @@ def test_the_gpu_hands_on_float16_rounded_as_numpy_rounds_it():
     finally:
         for obj in (vao, fbo, dst, src):
             obj.release()
+    with np.errstate(over="ignore"):
+        want = v.astype(np.float16)
+    nan = np.isnan(v)
+    assert np.isnan(got.view(np.float16)[nan]).all()
+    assert np.array_equal(got[~nan], want.view(np.uint16)[~nan])
+
+
+def test_the_wgpu_chain_hands_on_float16_rounded_as_numpy_rounds_it():
+    # wgpuchain.ROUND on the same values as glchain.ROUND's test above, read from the
+    # adapter's own target format (float32, or its bits as uint), row order flipped
+    from harness import webgpu, wgpuchain
+    values = rounding_cases()
+    w = 512
+    v = np.zeros(-(-len(values) // (4 * w)) * 4 * w, np.float32)
+    v[:len(values)] = values
+    h = len(v) // (4 * w)
+    ctx = webgpu.context()
+    wgpu, dev = ctx.wgpu, ctx.device
+    use = wgpu.TextureUsage
+    src = dev.create_texture(size=(w, h, 1), format=ctx.format, usage=use.TEXTURE_BINDING | use.COPY_DST)
+    dev.queue.write_texture({"texture": src}, v.tobytes(), {"bytes_per_row": w * 16, "rows_per_image": h},
+                            (w, h, 1))
+    dst = dev.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.rgba16float,
+                             usage=use.RENDER_ATTACHMENT | use.COPY_SRC)
+    pipeline = ctx.pipeline(wgpuchain.round_source(ctx.float_target), "round.wgsl",
+                            wgpu.TextureFormat.rgba16float)
+    group = dev.create_bind_group(layout=pipeline.get_bind_group_layout(0),
+                                  entries=[{"binding": 0, "resource": src.create_view()}])
+    enc = dev.create_command_encoder()
+    rp = enc.begin_render_pass(color_attachments=[{
+        "view": dst.create_view(), "load_op": wgpu.LoadOp.clear, "store_op": wgpu.StoreOp.store,
+        "clear_value": (0, 0, 0, 0)}])
+    rp.set_pipeline(pipeline)
+    rp.set_bind_group(0, group)
+    rp.draw(3)
+    rp.end()
+    dev.queue.submit([enc.finish()])
+    raw = dev.queue.read_texture({"texture": dst}, {"bytes_per_row": w * 8}, (w, h, 1))
+    got = np.frombuffer(raw, np.uint16).reshape(h, w * 4)[::-1].reshape(-1)
     with np.errstate(over="ignore"):
         want = v.astype(np.float16)
     nan = np.isnan(v)

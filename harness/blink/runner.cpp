@@ -53,9 +53,9 @@ int render(int argc, char** argv) {
             if ((int)j >= ins.n) { std::fprintf(stderr, "the kernel reads %d inputs\n", ins.n); return 5; }
             std::vector<float> raw((size_t)iw * ih * 4);
             FILE* f = std::fopen(path, "rb");
-            if (!f || std::fread(raw.data(), sizeof(float), raw.size(), f) != raw.size()) {
-                std::fprintf(stderr, "cannot read %s\n", path); return 5; }
-            std::fclose(f);
+            const bool read = f && std::fread(raw.data(), sizeof(float), raw.size(), f) == raw.size();
+            if (f) std::fclose(f);  // closed either way: a served process reads many
+            if (!read) { std::fprintf(stderr, "cannot read %s\n", path); return 5; }
             pixels.emplace_back((size_t)iw * ih);
             for (size_t i = 0; i < pixels[j].size(); i++)
                 for (int c = 0; c < 4; c++) pixels[j][i][c] = (forma_real)raw[i * 4 + c];

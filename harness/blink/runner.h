@@ -20,7 +20,9 @@
 namespace forma_runner {
 // a kernel made and define()d at this size (0 x 0 for its knobs), its knobs registered
 void* make(int w, int h) {
-    FORMA_KERNEL* k = new FORMA_KERNEL;
+    // value-initialised: a member define() and init() leave unset is 0 at every render,
+    // as in a process of its own, not what the last render (runner --serve) left there
+    FORMA_KERNEL* k = new FORMA_KERNEL();
     k->dst.bounds = forma_blink::Bounds{0, 0, w, h};
     k->define();
     return k;

@@ -1,0 +1,187 @@
+"""A multipass chain drawn through wgpu with its buffers kept on the device: the WGSL
+path's render of a multipass plate, as glchain.py is the GL paths'. Each pass's port is
+one pipeline a run (webgpu.WebGPU.pipeline), drawn every frame into a target of the
+adapter's own (rgba32float, or the float bits in rgba32uint on wgpu's GL back end); what
+a pass hands on is rounded on the device into an rgba16float texture (ROUND below),
+bound straight to the passes that read it with the input's wrap and the plate's linear
+filter, as the per-pass path uploads each output (webgpu.upload): the same texels, so
+the same picture bit for bit (tests/test_multipass.py compares the two). A pass read as
+a previous frame has two textures (ping-pong), both zero before frame 0, as WebGPU
+clears a new texture. Only the checked frames come back.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from transpile.backends import registry, wgsl as wgsl_port
+from transpile.backends.common import Options
+
+from . import cache, webgpu
+from .inputs import GENERATED, as_input, digest
+
+# Each channel rounded to float16 (to nearest, ties to even; overflow to infinity) and
+# back to float32, in integer arithmetic: glchain.ROUND in WGSL. A driver's own
+# conversion on writing a float to rgba16float is its own choice (llvmpipe's truncates);
+# a value this makes is a float16, so that write keeps it. The row is flipped: a target
+# comes back top row first, and a texture a pass reads is bottom row first, as GL's.
+ROUND = """
+@group(0) @binding(0) var src: texture_2d<SCALAR>;
+
+@vertex
+fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let p = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    return vec4<f32>(p * 2.0 - 1.0, 0.0, 1.0);
+}
+
+@fragment
+fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    let height = i32(textureDimensions(src).y);
+    let b = BITS(textureLoad(src, vec2<i32>(i32(pos.x), height - 1 - i32(pos.y)), 0));
+    let a = b & vec4<u32>(0x7fffffffu);
+    // a normal float16: the low 13 of float32's 23 bits rounded off
+    let normal = (a + vec4<u32>(0xfffu) + ((a >> vec4<u32>(13u)) & vec4<u32>(1u))) & vec4<u32>(~0x1fffu);
+    // under 2^-14 a float16 is q * 2^-24: the significand shifted k places, rounded
+    let k = vec4<u32>(clamp(vec4<i32>(126) - vec4<i32>(a >> vec4<u32>(23u)), vec4<i32>(14), vec4<i32>(25)));
+    let m = (a & vec4<u32>(0x7fffffu)) | vec4<u32>(0x800000u);
+    var q = m >> k;
+    let h = vec4<u32>(1u) << (k - vec4<u32>(1u));
+    let r = m & (h + h - vec4<u32>(1u));
+    q += select(vec4<u32>(0u), vec4<u32>(1u), r > h) | (select(vec4<u32>(0u), vec4<u32>(1u), r == h) & q & vec4<u32>(1u));
+    let small = bitcast<vec4<u32>>(vec4<f32>(q) * 5.9604644775390625e-8);
+    var x = select(small, normal, a >= vec4<u32>(0x38800000u));
+    x = select(x, vec4<u32>(0x7f800000u), a >= vec4<u32>(0x477ff000u));  // 65520 and up
+    x = select(x, a, a >= vec4<u32>(0x7f800000u));                         // as they are
+    return bitcast<vec4<f32>>((b & vec4<u32>(0x80000000u)) | x);
+}
+"""
+
+
+def round_source(float_target: bool) -> str:
+    """ROUND reading the adapter's target: float32 texels, or their bits as uint."""
+    scalar, bits = ("f32", "bitcast<vec4<u32>>") if float_target else ("u32", "")
+    return ROUND.replace("SCALAR", scalar).replace("BITS", bits)
+
+
+def port(plate):
+    """The pass plate's WGSL port as the per-pass path renders it (its default options)."""
+    return registry()["wgsl"].port(plate, Options()).text
+
+
+def run(mp, size, steps: list, checked: set) -> dict:
+    """{frame: {pass: its output}} for each frame of `checked`, stepping `steps` in order,
+    as glchain.run; cached like a render."""
+    ctx = webgpu.context()
+    frames = sorted(checked)
+    images = sorted({c.name for p in mp.passes for c in p.channels if c.source == "image"})
+    parts = ["wgpu-chain", ctx.name, list(size), mp.fps, list(steps), frames,
+             [[p.name, port(p.plate), [list(x) for x in webgpu.params(p.plate, p.plate.defaults(), size, 0.0)],
+               [(tb, sb, im.index, im.wrap) for im, tb, sb in wgsl_port.image_bindings(p.plate)],
+               [(c.source, c.name, c.previous) for c in p.channels]] for p in mp.passes],
+             images, digest([GENERATED[n]() for n in images])]
+    n = len(mp.passes)
+
+    def compute():
+        out = np.empty((len(frames) * n, size[1], size[0], 4), np.float32)
+        chain = Chain(mp, size)
+        for f in steps:
+            chain.frame(f / mp.fps, every=f in checked)
+            if f in checked:
+                chain.read(out[frames.index(f) * n:][:n])
+        return out
+    stack = cache.image(parts, compute)
+    return {f: {p.name: stack[i * n + k] for k, p in enumerate(mp.passes)}
+            for i, f in enumerate(frames)}
+
+
+class Pass:
+    """One pass's device objects: its pipeline, Params buffer, target and hand-on
+    textures (none where no channel reads it, two where one reads its last frame)."""
+
+    def __init__(self, ctx, p, size, slots: int):
+        wgpu, dev = ctx.wgpu, ctx.device
+        self.p, self.plate = p, p.plate
+        self.pipeline = ctx.pipeline(port(p.plate), f"{p.plate.name}.wgsl")
+        self.bindings = wgsl_port.image_bindings(p.plate)
+        nbytes = len(webgpu.pack(webgpu.params(p.plate, p.plate.defaults(), size, 0.0)))
+        self.ubo = dev.create_buffer(size=nbytes, usage=wgpu.BufferUsage.UNIFORM | wgpu.BufferUsage.COPY_DST)
+        use = wgpu.TextureUsage
+        self.target = dev.create_texture(size=(size[0], size[1], 1), format=ctx.format,
+                                         usage=use.RENDER_ATTACHMENT | use.TEXTURE_BINDING | use.COPY_SRC)
+        self.slots = [dev.create_texture(size=(size[0], size[1], 1),
+                                         format=wgpu.TextureFormat.rgba16float,
+                                         usage=use.RENDER_ATTACHMENT | use.TEXTURE_BINDING | use.COPY_SRC)
+                      for _ in range(slots)]
+
+
+class Chain:
+    """The device objects of one run, and a frame's passes drawn in order."""
+
+    def __init__(self, mp, size):
+        self.ctx = ctx = webgpu.context()
+        self.mp, self.size = mp, tuple(size)
+        read_last = {c.name for p in mp.passes for c in p.channels
+                     if c.source == "pass" and c.previous}
+        self.read_by = mp.read
+        self.passes = {p.name: Pass(ctx, p, size, 0 if p.name not in self.read_by else
+                                    2 if p.name in read_last else 1) for p in mp.passes}
+        self.last = {name: s.slots[0] for name, s in self.passes.items() if s.slots}
+        self.now: dict = {}
+        self.images = {c.name: ctx.upload(GENERATED[c.name]()) for p in mp.passes
+                       for c in p.channels if c.source == "image"}
+        self.round = ctx.pipeline(round_source(ctx.float_target), "float16 hand-on",
+                                  ctx.wgpu.TextureFormat.rgba16float)
+
+    def frame(self, t: float, every: bool = True) -> None:
+        """The passes at time t, in order, as glchain.Chain.frame; one submission."""
+        dev = self.ctx.device
+        enc = dev.create_command_encoder()
+        self.now = {}
+        for p in self.mp.passes:
+            if not every and p.name not in self.read_by:
+                continue
+            s = self.passes[p.name]
+            dev.queue.write_buffer(s.ubo, 0, webgpu.pack(
+                webgpu.params(s.plate, s.plate.defaults(), self.size, t)))
+            entries = [{"binding": 0, "resource": {"buffer": s.ubo, "offset": 0, "size": s.ubo.size}}]
+            for im, tb, sb in s.bindings:
+                c = p.channels[im.index]
+                tex = (self.images[c.name] if c.source == "image" else
+                       (self.last if c.previous else self.now)[c.name])
+                entries.append({"binding": tb, "resource": tex.create_view()})
+                if sb is not None:
+                    entries.append({"binding": sb, "resource": self.ctx.sampler(im.wrap)})
+            self.draw(enc, s.pipeline, entries, s.target)
+            if not s.slots:
+                continue
+            # hand on, into the slot the last frame's is not
+            slot = s.slots[1] if len(s.slots) > 1 and self.last[p.name] is s.slots[0] else s.slots[0]
+            self.draw(enc, self.round, [{"binding": 0, "resource": s.target.create_view()}], slot)
+            self.now[p.name] = slot
+        dev.queue.submit([enc.finish()])
+        self.last = {**self.last, **self.now}
+
+    def draw(self, enc, pipeline, entries: list, target) -> None:
+        group = self.ctx.device.create_bind_group(layout=pipeline.get_bind_group_layout(0),
+                                                  entries=entries)
+        rp = enc.begin_render_pass(color_attachments=[{
+            "view": target.create_view(), "load_op": self.ctx.wgpu.LoadOp.clear,
+            "store_op": self.ctx.wgpu.StoreOp.store, "clear_value": (0, 0, 0, 0)}])
+        rp.set_pipeline(pipeline)
+        rp.set_bind_group(0, group)
+        rp.draw(3)
+        rp.end()
+
+    def read(self, out: np.ndarray) -> None:
+        """Every pass's output of the frame drawn last into out[k], top row first: a pass
+        handed on, its float16 texture; another, its target rounded as inputs.as_input."""
+        w, h = self.size
+        queue = self.ctx.device.queue
+        for k, p in enumerate(self.mp.passes):
+            s = self.passes[p.name]
+            if s.slots:
+                raw = queue.read_texture({"texture": self.now[p.name]}, {"bytes_per_row": w * 8},
+                                         (w, h, 1))
+                out[k] = np.frombuffer(raw, np.float16).reshape(h, w, 4)[::-1]
+            else:
+                raw = queue.read_texture({"texture": s.target}, {"bytes_per_row": w * 16}, (w, h, 1))
+                out[k] = as_input(self.ctx.pixels(raw, self.size))
