@@ -6,7 +6,8 @@ Blink vectors have .x .y .z .w and nothing else (multi-component swizzles fail w
 swizzles but cannot write several components at once or point at one. So:
 - read:   `v.xz`             -> `vec2(v.x, v.z)`
 - build:  `vec3(v.xy, 1.0)`  -> `vec3(v.x, v.y, 1.0)`; `vec3(iv)` -> `vec3(float(iv.x), ...)`
-- write:  `p.xz = e;`        -> `p.x = e.x; p.z = e.y;` (through a temporary unless e is simple)
+- write:  `p.xz = e;`        -> `p.x = e.x; p.z = e.y;` (through a temporary unless e is simple;
+                                 an index of p not a name or literal, through one first)
           `p.xy += s;`       -> `p.x += s; p.y += s;`
 - out:    `f(p.xz)`          -> `vec2 t; f(t); p.x = t.x; p.z = t.y;` (inout: t starts as p.xz)
 A temporary holds an operand that has side effects or would be evaluated twice. `.r`,
@@ -77,7 +78,12 @@ class Swizzles(Rewriter):
         a = s.expr
         target = a.target
         if not is_simple(target.base):
-            raise refuse(a, f"a write to .{target.name} of an expression with side effects", self.target)
+            # `l[i & 3].xy = e;`: each index not a name or a literal into a temporary first,
+            # so every component's write finds one element; the target before the value,
+            # as GLSL's implementations evaluate an assignment (Mesa's ast_to_hir: the
+            # left operand's instructions first); the front end refuses an index the
+            # value's side effects could change (transpile/unsequenced.py)
+            target.base = self.indexed_once(target.base, lower=True)
         op, value = a.op, a.value
         if op == "*=" and value.ty is not None and value.ty.is_matrix:
             # v.yz *= m is v.yz = v.yz * m, the row vector times the matrix, not a
