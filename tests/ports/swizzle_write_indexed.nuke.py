@@ -15,7 +15,7 @@ GROUP_NAME = 'swizzle_write_indexed'
 TITLE = 'PL. 997 · A swizzle written into an element an expression indexes'
 KERNEL_NAME = 'Forma_swizzle_write_indexed'
 KERNEL = """// FORMA -- PL. 997 . A SWIZZLE WRITTEN INTO AN ELEMENT AN EXPRESSION INDEXES -- FORMA test plate
-// A write to several components of an array element, a matrix column or a struct's array member whose index is an expression, not a name (the generator's long run: `l8[(32 * g1) & 3].xy = ...`), which Blink and WGSL write a component at a time: each index goes into a temporary first, so every component finds one element and the index is evaluated once, before the value, as Mesa evaluates an assignment (an index that steps a counter the value reads shows it). Refused as 'an expression with side effects' before; exact on every target now
+// A write to several components of an array element, a matrix column or a struct's array member whose index is an expression, not a name (the generator's long run: `l8[(32 * g1) & 3].xy = ...`), which Blink and WGSL write a component at a time: each index goes into a temporary first, so every component finds one element and the index is evaluated once, before the value, as Mesa evaluates an assignment (an index that steps a counter the value reads shows it). Refused as 'an expression with side effects' before; exact on every target now. A swizzle of a swizzle written to, assigned, stepped or passed out (`l[i].zyx.xy += e`, which a review found: the Blink and WGSL ports did not compile, nor did `v.zyx.xy += e` before), is the one swizzle it names (`.zy`)
 // Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
@@ -58,6 +58,16 @@ local:
        template or a float function, never both: smoothstep and exp2 are float
        functions, a vector's written a component at a time. */
     template <class T> T forma_fract(T v){ return v - floor(v); }
+
+    float setx(float& x) {
+        x = 0.25f;
+        return 1.0f;
+    }
+
+    float setxy(float2& x) {
+        x += 0.5f;
+        return 1.0f;
+    }
 
     int next(int& steps) {
         steps += 1;
@@ -105,7 +115,19 @@ local:
         float2 forma_t4 = float2(uv.y, uv.x) * b_w;
         (forma_i4 == 0 ? b_arr_0 : forma_i4 == 1 ? b_arr_1 : b_arr_2).y -= forma_t4.x;
         (forma_i4 == 0 ? b_arr_0 : forma_i4 == 1 ? b_arr_1 : b_arr_2).z -= forma_t4.y;
-        float3 col = float3(l[0].x + l[1].y, l[2].z + l[3].w, l[(g + 3) & 3].y);
+        int forma_i5 = (g * 3) & 3;
+        float2 forma_t5 = uv * 0.4f;
+        // a swizzle of a swizzle written to is the one swizzle it names (.zyx.xy is .zy)
+        l[forma_i5].z += forma_t5.x;
+        l[forma_i5].y += forma_t5.y;
+        l[1].w = uv.y;
+        l[2].x += 1.0f;
+        float s = setx(l[3].z);
+        float2 forma_t6 = float2(l[2].w, l[2].x);
+        s += setxy(forma_t6);
+        l[2].w = forma_t6.x;
+        l[2].x = forma_t6.y;
+        float3 col = float3(l[0].x + l[1].y, l[2].z + l[3].w, l[(g + 3) & 3].y) + s * 0.1f;
         col += m_c0 * 0.3f + float3(m_c1.z, m_c1.x, m_c1.y) * 0.2f + b_arr_0 + b_arr_1 * 0.5f + b_arr_2 * 0.25f;
         return forma_fract(col);
     }

@@ -12,7 +12,7 @@ from td import op, baseCOMP, glslTOP, outTOP  # TouchDesigner's own module
 
 WHERE = '/project1'  # the COMP to build in
 PIXEL = """// FORMA — PL. 997 · A SWIZZLE WRITTEN INTO AN ELEMENT AN EXPRESSION INDEXES — FORMA test plate
-// A write to several components of an array element, a matrix column or a struct's array member whose index is an expression, not a name (the generator's long run: `l8[(32 * g1) & 3].xy = ...`), which Blink and WGSL write a component at a time: each index goes into a temporary first, so every component finds one element and the index is evaluated once, before the value, as Mesa evaluates an assignment (an index that steps a counter the value reads shows it). Refused as 'an expression with side effects' before; exact on every target now
+// A write to several components of an array element, a matrix column or a struct's array member whose index is an expression, not a name (the generator's long run: `l8[(32 * g1) & 3].xy = ...`), which Blink and WGSL write a component at a time: each index goes into a temporary first, so every component finds one element and the index is evaluated once, before the value, as Mesa evaluates an assignment (an index that steps a counter the value reads shows it). Refused as 'an expression with side effects' before; exact on every target now. A swizzle of a swizzle written to, assigned, stepped or passed out (`l[i].zyx.xy += e`, which a review found: the Blink and WGSL ports did not compile, nor did `v.zyx.xy += e` before), is the one swizzle it names (`.zy`)
 // TouchDesigner port — paste into a GLSL TOP's pixel shader. Set the
 // resolution on the TOP's Common page. As pasted it renders the published
 // constants; this plate does not read time, so it is a still frame.
@@ -30,6 +30,16 @@ struct Bag {
 };
 
 int steps = 0;
+
+float setx(out float x) {
+    x = 0.25;
+    return 1.0;
+}
+
+float setxy(inout vec2 x) {
+    x += 0.5;
+    return 1.0;
+}
 
 int next() {
     steps += 1;
@@ -49,7 +59,13 @@ vec3 plate(vec2 uv) {
     m[(g + 2) % 3].zx = uv * 0.75;
     Bag b = Bag(vec3[3](vec3(uv, 0.0), vec3(0.1), vec3(0.2)), p_a);
     b.arr[(g + k) % 3].yz -= uv.yx * b.w;
-    vec3 col = vec3(l[0].x + l[1].y, l[2].z + l[3].w, l[(g + 3) & 3].y);
+    // a swizzle of a swizzle written to is the one swizzle it names (.zyx.xy is .zy)
+    l[(g * 3) & 3].zyx.xy += uv * 0.4;
+    l[1].wzyx.x = uv.y;
+    l[2].zyx.z++;
+    float s = setx(l[3].wzy.y);
+    s += setxy(l[2].xzw.zx);
+    vec3 col = vec3(l[0].x + l[1].y, l[2].z + l[3].w, l[(g + 3) & 3].y) + s * 0.1;
     col += m[0] * 0.3 + m[1].zxy * 0.2 + b.arr[0] + b.arr[1] * 0.5 + b.arr[2] * 0.25;
     return fract(col);
 }

@@ -1,5 +1,5 @@
 // FORMA — PL. 997 · A SWIZZLE WRITTEN INTO AN ELEMENT AN EXPRESSION INDEXES — FORMA test plate
-// A write to several components of an array element, a matrix column or a struct's array member whose index is an expression, not a name (the generator's long run: `l8[(32 * g1) & 3].xy = ...`), which Blink and WGSL write a component at a time: each index goes into a temporary first, so every component finds one element and the index is evaluated once, before the value, as Mesa evaluates an assignment (an index that steps a counter the value reads shows it). Refused as 'an expression with side effects' before; exact on every target now
+// A write to several components of an array element, a matrix column or a struct's array member whose index is an expression, not a name (the generator's long run: `l8[(32 * g1) & 3].xy = ...`), which Blink and WGSL write a component at a time: each index goes into a temporary first, so every component finds one element and the index is evaluated once, before the value, as Mesa evaluates an assignment (an index that steps a counter the value reads shows it). Refused as 'an expression with side effects' before; exact on every target now. A swizzle of a swizzle written to, assigned, stepped or passed out (`l[i].zyx.xy += e`, which a review found: the Blink and WGSL ports did not compile, nor did `v.zyx.xy += e` before), is the one swizzle it names (`.zy`)
 // WebGPU port — a WGSL shader module. Create a render pipeline with vs_main and
 // fs_main (no vertex buffers: draw 3 vertices) and bind a uniform buffer holding
 // Params at group 0, binding 0: u_res (two f32) at byte 0, then each member below
@@ -27,6 +27,16 @@ struct Bag {
 }
 
 var<private> steps: i32 = 0;
+
+fn setx(x: ptr<function, f32>) -> f32 {
+    (*x) = 0.25;
+    return 1.0;
+}
+
+fn setxy(x: ptr<function, vec2<f32>>) -> f32 {
+    (*x) += 0.5;
+    return 1.0;
+}
 
 fn next() -> i32 {
     steps += 1;
@@ -65,7 +75,23 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let forma_t4: vec2<f32> = uv.yx * b.w;
     b.arr[forma_i5].y -= forma_t4.x;
     b.arr[forma_i5].z -= forma_t4.y;
-    var col: vec3<f32> = vec3<f32>(l[0].x + l[1].y, l[2].z + l[3].w, l[(g + 3) & 3].y);
+    let forma_i6: i32 = (g * 3) & 3;
+    let forma_t5: vec2<f32> = uv * 0.4;
+    // a swizzle of a swizzle written to is the one swizzle it names (.zyx.xy is .zy)
+    l[forma_i6].z += forma_t5.x;
+    l[forma_i6].y += forma_t5.y;
+    l[1].w = uv.y;
+    l[2].x += 1.0;
+    var forma_p0: f32;
+    let forma_v1: f32 = setx(&forma_p0);
+    l[3].z = forma_p0;
+    var s: f32 = forma_v1;
+    var forma_p1: vec2<f32> = l[2].xzw.zx;
+    let forma_v2: f32 = setxy(&forma_p1);
+    l[2].w = forma_p1.x;
+    l[2].x = forma_p1.y;
+    s += forma_v2;
+    var col: vec3<f32> = vec3<f32>(l[0].x + l[1].y, l[2].z + l[3].w, l[(g + 3) & 3].y) + s * 0.1;
     col += m[0] * 0.3 + m[1].zxy * 0.2 + b.arr[0] + b.arr[1] * 0.5 + b.arr[2] * 0.25;
     return fract(col);
 }

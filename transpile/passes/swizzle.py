@@ -32,6 +32,23 @@ def is_multi(e) -> bool:
     return is_swizzle(e) and len(e.name) > 1
 
 
+def flat(e: A.Expr) -> A.Expr:
+    """A swizzle of a swizzle written to (`v.zyx.xy = e`, `f(v.wzy.y)`) as the one swizzle
+    of the vector it writes (`v.zy`): the components it names, picked in turn; a
+    target cannot write through the inner swizzle, which it reads into a new value."""
+    if not is_swizzle(e):
+        return e
+    base = e.base
+    while isinstance(base, A.Paren):
+        base = base.inner
+    if not is_swizzle(base):
+        return e
+    inner = flat(base)
+    picked = swizzle_indices(inner.name)
+    name = "".join(XYZW[picked[i]] for i in swizzle_indices(e.name))
+    return A.Member(inner.base, name, ty=e.ty, pos=e.pos)
+
+
 def scalar_ctor(e: A.Expr) -> bool:
     """vec3(a, b, c) or vec3(s) of simple scalars: its components are its arguments."""
     return (isinstance(e, A.Call) and e.fn == "ctor" and e.ty.is_vector and
@@ -70,8 +87,10 @@ class Swizzles(Rewriter):
 
     # ---- statement level: writes and out arguments ----------------------------------
     def visit(self, s):
-        if isinstance(s, A.ExprStmt) and isinstance(s.expr, A.Assign) and is_multi(s.expr.target):
-            return self.write(s)
+        if isinstance(s, A.ExprStmt) and isinstance(s.expr, A.Assign):
+            s.expr.target = flat(s.expr.target)
+            if is_multi(s.expr.target):
+                return self.write(s)
         return super().visit(s)
 
     def write(self, s: A.ExprStmt) -> list:
@@ -109,9 +128,15 @@ class Swizzles(Rewriter):
         return out
 
     def before(self, e):
-        if isinstance(e, A.Assign) and is_multi(e.target):
-            raise refuse(e, f"an assignment to .{e.target.name} inside an expression", self.target)
+        if isinstance(e, A.Assign):
+            e.target = flat(e.target)
+            if is_multi(e.target):
+                raise refuse(e, f"an assignment to .{e.target.name} inside an expression",
+                             self.target)
+        if isinstance(e, (A.Unary, A.Postfix)) and e.op in ("++", "--"):
+            e.operand = flat(e.operand)
         if isinstance(e, A.Call):  # a function's out argument, or a builtin's (modf)
+            e.args = [flat(a) if q != "in" else a for a, q in zip(e.args, arg_quals(e))]
             e.args = [self.out_arg(a, q) if q != "in" and self.needs_temp(a) else a
                       for a, q in zip(e.args, arg_quals(e))]
         return e
