@@ -55,7 +55,9 @@ def frame_of(mp: Multipass, t: float) -> int:
 class RenderPath:
     """A render path as a chain sees it: called, one pass's render (plate, size, t, inputs)
     -> image; `shader`, on a GL path, a pass's harness/gl.py Shader (plate, size, t), and
-    then the chain is drawn on the GPU (harness/glchain.py)."""
+    then the chain is drawn on the GPU (harness/glchain.py); `chain`, a path's own chain
+    on the device (WGSL's, harness/wgpuchain.py); `session`, a context the renders a
+    pass run in (Blink's served binaries, blink.serving)."""
 
     def __init__(self, name: str, draw, shader=None, session=None, chain=None):
         self.name, self.draw, self.shader, self.session = name, draw, shader, session
