@@ -30,7 +30,7 @@ import numpy as np
 
 from . import cache
 from .gl import ES_VERTEX, Shader, assign_units, context, sampled
-from .inputs import GENERATED, digest
+from .inputs import GENERATED, as_input, digest
 
 ROUND = """#version 300 es
 precision highp float;
@@ -81,11 +81,18 @@ def run(mp, shader, size, steps: list, checked: set) -> dict:
                [(c.source, c.name, c.previous) for c in p.channels]]
               for p, s in zip(mp.passes, drawn.values())],
              images, digest([GENERATED[n]() for n in images])]
-    n = len(mp.passes)
+    return stepped(mp, size, steps, checked, parts, lambda: Chain(mp, drawn, size))
+
+
+def stepped(mp, size, steps: list, checked: set, parts: list, make) -> dict:
+    """A device chain's run (this module's, harness/wgpuchain.py's), cached like a render
+    under `parts`: `make()` its Chain, drawn at each of `steps`, read at the `checked`
+    frames, released at the end; {frame: {pass: its output}}."""
+    frames, n = sorted(checked), len(mp.passes)
 
     def compute():
         out = np.empty((len(frames) * n, size[1], size[0], 4), np.float32)
-        chain = Chain(mp, drawn, size)
+        chain = make()
         try:
             for f in steps:
                 chain.frame(f / mp.fps, every=f in checked)
@@ -97,6 +104,11 @@ def run(mp, shader, size, steps: list, checked: set) -> dict:
     stack = cache.image(parts, compute)
     return {f: {p.name: stack[i * n + k] for k, p in enumerate(mp.passes)}
             for i, f in enumerate(frames)}
+
+
+def next_slot(slots: list, last):
+    """Where a pass hands on this frame: the slot its last frame's is not (ping-pong)."""
+    return slots[1] if len(slots) > 1 and last is slots[0] else slots[0]
 
 
 class Chain:
@@ -175,7 +187,7 @@ class Chain:
             if not slots:
                 continue
             # hand on, into the slot the last frame's is not
-            slot = slots[1] if len(slots) > 1 and self.last[p.name] is slots[0] else slots[0]
+            slot = next_slot(slots, self.last[p.name])
             # unit 0 with no pass's sampler (this one's, or the last pass's left bound):
             # ROUND reads texels whole, and a linear float sampler needs an extension
             self.gl.ctx.clear_samplers(0, 1)
@@ -198,7 +210,7 @@ class Chain:
                 self.now[p.name][1].read_into(full, components=4, dtype="f4")
             else:
                 self.target[p.name].read_into(full, components=4, dtype="f4")
-                full[...] = full.astype(np.float16)
+                full = as_input(full)
             out[k] = full[::-1]
 
     def release(self) -> None:

@@ -16,7 +16,7 @@ import numpy as np
 from transpile.backends import registry, wgsl as wgsl_port
 from transpile.backends.common import Options
 
-from . import cache, webgpu
+from . import glchain, webgpu
 from .inputs import GENERATED, as_input, digest
 
 # Each channel rounded to float16 (to nearest, ties to even; overflow to infinity) and
@@ -78,19 +78,7 @@ def run(mp, size, steps: list, checked: set) -> dict:
                [(tb, sb, im.index, im.wrap) for im, tb, sb in wgsl_port.image_bindings(p.plate)],
                [(c.source, c.name, c.previous) for c in p.channels]] for p in mp.passes],
              images, digest([GENERATED[n]() for n in images])]
-    n = len(mp.passes)
-
-    def compute():
-        out = np.empty((len(frames) * n, size[1], size[0], 4), np.float32)
-        chain = Chain(mp, size)
-        for f in steps:
-            chain.frame(f / mp.fps, every=f in checked)
-            if f in checked:
-                chain.read(out[frames.index(f) * n:][:n])
-        return out
-    stack = cache.image(parts, compute)
-    return {f: {p.name: stack[i * n + k] for k, p in enumerate(mp.passes)}
-            for i, f in enumerate(frames)}
+    return glchain.stepped(mp, size, steps, checked, parts, lambda: Chain(mp, size))
 
 
 class Pass:
@@ -154,11 +142,14 @@ class Chain:
             if not s.slots:
                 continue
             # hand on, into the slot the last frame's is not
-            slot = s.slots[1] if len(s.slots) > 1 and self.last[p.name] is s.slots[0] else s.slots[0]
+            slot = glchain.next_slot(s.slots, self.last[p.name])
             self.draw(enc, self.round, [{"binding": 0, "resource": s.target.create_view()}], slot)
             self.now[p.name] = slot
         dev.queue.submit([enc.finish()])
         self.last = {**self.last, **self.now}
+
+    def release(self) -> None:
+        """Nothing to do: wgpu-py releases a device object when the last reference goes."""
 
     def draw(self, enc, pipeline, entries: list, target) -> None:
         group = self.ctx.device.create_bind_group(layout=pipeline.get_bind_group_layout(0),
