@@ -2,9 +2,10 @@
 C++ against the strict emulation in harness/blink/, and run it pixelwise on all cores.
 
 The translation unit is blink.h, then `#line 1 "<port>"` and the kernel text, then
-runner.h; a compile error therefore points at the port's own line. It is linked with
-runner.cpp, compiled once a compiler and flags. Binaries are cached by the content hash
-of everything that goes into them.
+runner.h; a compile error therefore points at the port's own line. Its object is linked
+with runner.cpp's, compiled once a compiler and flags; a multipass chain's binary links
+its passes' objects together (compile_chain). Objects and binaries are cached by the
+content hash of everything that goes into them.
 """
 from __future__ import annotations
 
@@ -64,26 +65,81 @@ def compile_kernel(kernel_text: str, kernel_name: str, file: str, double: bool =
                    port: bool = False) -> Path:
     """The binary for this kernel text (compiled once per text, flags and compiler); a
     port (`port`) is held to the constructs it may use too (kernel_check.check)."""
+    obj = kernel_object(kernel_text, kernel_name, file, double, port)
+    return linked([obj], _flags(double), "")
+
+
+def compile_chain(kernels: list, double: bool = False) -> Path:
+    """One binary of several kernels, (text, kernel name, file) each, in order: a
+    multipass chain's passes, run by `runner --chain` (harness/blinkchain.py). Each is
+    the object its binary alone is linked from; the list of them is a few lines of C++
+    naming each kernel's table (runner.h)."""
+    from concurrent.futures import ThreadPoolExecutor
+    with ThreadPoolExecutor(min(len(kernels), os.cpu_count() or 1)) as pool:  # side by side
+        objs = list(pool.map(lambda k: kernel_object(k[0], k[1], k[2], double, True), kernels))
+    for _, name, _ in kernels:
+        if not name.isidentifier():  # the back end's own name for the kernel
+            raise FormaError(f"not a kernel name: {name!r}")
+    tables = ", ".join(f"&forma_table_{name}" for _, name, _ in kernels)
+    listing = ("#define FORMA_BLINK_API_ONLY\n#include <blink.h>\n#include <table.h>\n" +
+               "".join(f"extern const forma_runner::Table forma_table_{name};\n"
+                       for _, name, _ in kernels) +
+               f"extern const forma_runner::Table* const forma_kernels[] = {{{tables}}};\n"
+               f"extern const int forma_kernel_count = {len(kernels)};\n")
+    return linked(objs, _flags(double), listing)
+
+
+def _flags(double: bool) -> list:
+    return compiler() + FLAGS + ["-isystem", str(HERE)] + (["-DFORMA_BLINK_DOUBLE"] if double else [])
+
+
+def kernel_object(kernel_text: str, kernel_name: str, file: str, double: bool = False,
+                  port: bool = False) -> Path:
+    """The kernel's translation unit compiled (once per text, flags and compiler)."""
     kernel_check.check(kernel_text, file, port)  # what C++ accepts and Blink would not
     tu = translation_unit(kernel_text, file)
-    base = compiler() + FLAGS + ["-isystem", str(HERE)] + (["-DFORMA_BLINK_DOUBLE"] if double else [])
+    base = _flags(double)
     cmd = base + [f"-DFORMA_KERNEL={kernel_name}"] + ([] if double else STRICT)
     # the file name only labels diagnostics, and a failed compile caches nothing
-    key = _key(cmd[0], translation_unit(kernel_text, "port"), *cmd, "runner.h", "runner.cpp")
+    key = _key(cmd[0], translation_unit(kernel_text, "port"), *cmd, "runner.h", "table.h")
+    obj = cache.cache_dir() / "blink" / f"{key[:24]}.o"
+    if cache.cache_hit(obj):
+        return obj
+    with cache.making(key):  # the kernel, .nk and Nuke script units compile one text
+        if cache.cache_hit(obj):
+            return obj
+        return _compile(cmd, tu, obj, file, kernel_text)
+
+
+def linked(objs: list, base: list, listing: str) -> Path:
+    """The binary of these kernel objects, runner.cpp's and `listing` (C++, or ""),
+    linked once."""
+    runner = runner_object(base)
+    key = _key(base[0], *base, *[o.name for o in objs], listing, "runner.cpp", "table.h")
     binary = cache.cache_dir() / "blink" / key[:24]
     if cache.cache_hit(binary):
         return binary
-    runner = runner_object(base)
-    with cache.making(key):  # the kernel, .nk and Nuke script units compile one text
+    with cache.making(key):
         if cache.cache_hit(binary):
             return binary
-        return _compile(cmd, tu, binary, file, kernel_text, runner)
+        with tempfile.TemporaryDirectory() as tmp:
+            extra = []
+            if listing:
+                (Path(tmp) / "kernels.cpp").write_text(listing, encoding="utf-8")
+                extra = ["-x", "c++", str(Path(tmp) / "kernels.cpp"), "-x", "none"]
+            out = Path(tmp) / "kernel"
+            proc = subprocess.run(base + extra + [str(o) for o in objs] + [str(runner), "-o", str(out)],
+                                  capture_output=True, text=True)
+            if proc.returncode != 0:  # ours, not a port's: its object compiled
+                raise RuntimeError(f"a Blink binary does not link: {proc.stderr[:2000]}")
+            _store(out, binary)
+    return binary
 
 
 def runner_object(base: list) -> Path:
     """runner.cpp compiled once a compiler and flags: the part of every kernel's binary
     that is not the kernel (its standard headers were most of a small kernel's compile)."""
-    key = _key(base[0], *base, "runner.cpp")
+    key = _key(base[0], *base, "runner.cpp", "table.h")
     obj = cache.cache_dir() / "blink" / f"runner-{key[:24]}.o"
     if cache.cache_hit(obj):
         return obj
@@ -102,23 +158,23 @@ def runner_object(base: list) -> Path:
 def _key(exe: str, *parts: str) -> str:
     """A hash of these strings (the name of an emulation file: its text), blink.h and
     the compiler's version: what a binary is made of."""
-    files = {n: (HERE / n).read_text() for n in ("blink.h", "runner.h", "runner.cpp")}
+    files = {n: (HERE / n).read_text() for n in ("blink.h", "runner.h", "runner.cpp", "table.h")}
     texts = [files.get(p, p) for p in parts] + [files["blink.h"], _compiler_version(exe)]
     return hashlib.sha256("\0".join(texts).encode()).hexdigest()
 
 
-def _compile(cmd: list, tu: str, binary: Path, file: str, kernel_text: str, runner: Path) -> Path:
+def _compile(cmd: list, tu: str, obj: Path, file: str, kernel_text: str) -> Path:
     cache.COUNT["compiles"] += 1
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "kernel.cpp"
         src.write_text(tu, encoding="utf-8")
-        out = Path(tmp) / "kernel"
-        proc = subprocess.run(cmd + ["-x", "c++", str(src), "-x", "none", str(runner),
-                                     "-o", str(out)], capture_output=True, text=True)
+        out = Path(tmp) / "kernel.o"
+        proc = subprocess.run(cmd + ["-c", "-x", "c++", str(src), "-o", str(out)],
+                              capture_output=True, text=True)
         if proc.returncode != 0:
             raise compile_error(proc.stderr, file, kernel_text)
-        _store(out, binary)
-    return binary
+        _store(out, obj)
+    return obj
 
 
 def _store(built: Path, entry: Path) -> None:

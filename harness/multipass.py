@@ -9,14 +9,15 @@ of them and keeps the others on the way.
 The GL paths (the canonical source, the TD emulation: a RenderPath with a shader) draw
 the chain on the GPU (harness/glchain.py): a program a pass built once a run, RGBA32F
 framebuffers, textures bound straight to the next passes, read back at the checked
-frames only. WGSL draws it on the device likewise, through wgpu (harness/wgpuchain.py).
-Blink renders each pass with its single-pass render (harness/targets.py) and hands its
-output on as an image input through the CPU, its binaries, a pass each, running for the
-whole run (blink.serving); `per_pass` gives any path that way of drawing.
+frames only. WGSL draws it on the device likewise, through wgpu (harness/wgpuchain.py);
+Blink in one process, each pass its kernel rendered as alone and handed on in memory
+(harness/blinkchain.py). `per_pass` gives any path the chain a render a pass, each
+output handed on as an image input through the CPU (Blink's binaries served for the
+whole run, blink.serving): what the chains on a device are tested against.
 
 Either way a pass hands on its output rounded to float16 (float32 holding float16
 values, harness/inputs.py; glchain.py's and wgpuchain.py's ROUND on the device, the
-same numbers bit for bit):
+same numbers bit for bit; blinkchain.py's in C++, runner.cpp's half()):
 the texels every path's GL upload, WebGPU's RGBA16F texture and Blink's reader see
 alike. So buffers are written at Shadertoy's 32F but read, and compared, at float16;
 glchain.py says why this and not 32F hand-on everywhere.
@@ -56,12 +57,13 @@ class RenderPath:
     """A render path as a chain sees it: called, one pass's render (plate, size, t, inputs)
     -> image; `shader`, on a GL path, a pass's harness/gl.py Shader (plate, size, t), and
     then the chain is drawn on the GPU (harness/glchain.py); `chain`, a path's own chain
-    on the device (WGSL's, harness/wgpuchain.py); `session`, a context the renders a
-    pass run in (Blink's served binaries, blink.serving)."""
+    (WGSL's on the device, harness/wgpuchain.py; Blink's in one process,
+    harness/blinkchain.py); `session`, a context the renders a pass run in (Blink's
+    served binaries, blink.serving)."""
 
     def __init__(self, name: str, draw, shader=None, session=None, chain=None):
         self.name, self.draw, self.shader, self.session = name, draw, shader, session
-        self.chain = chain  # (mp, size, steps, checked) -> frames: drawn on the device
+        self.chain = chain  # (mp, size, steps, checked) -> frames: a chain of its own
 
     def __call__(self, plate, size, t, inputs):
         return self.draw(plate, size, t, inputs)

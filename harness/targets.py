@@ -14,7 +14,7 @@ from transpile.backends.common import Options
 from transpile.plate import Plate
 from transpile.project import active
 
-from . import blink, nuke_paste, nuke_run, render, setup_run, webgpu, wgpuchain
+from . import blink, blinkchain, nuke_paste, nuke_run, render, setup_run, webgpu, wgpuchain
 from .inputs import for_plate
 
 
@@ -117,7 +117,7 @@ def _render_wgsl(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, r
 RENDERS = {"td": _render_td, "blink": _render_blink, "wgsl": _render_wgsl}
 SHADERS = {"td": _td_shader}
 SESSIONS = {"blink": blink.serving}
-CHAINS = {"wgsl": wgpuchain.run}
+CHAINS = {"blink": blinkchain.run, "wgsl": wgpuchain.run}
 TARGETS: dict[str, Target] = {n: Target(b, RENDERS.get(n) if b.renders else None,
                                         SHADERS.get(n) if b.renders else None,
                                         SESSIONS.get(n) if b.renders else None,

@@ -118,6 +118,7 @@ class Chain:
                        for c in p.channels if c.source == "image"}
         self.round = ctx.pipeline(round_source(ctx.float_target), "float16 hand-on",
                                   ctx.wgpu.TextureFormat.rgba16float)
+        self.staging = None  # read(): every pass's texels, made at the first
 
     def frame(self, t: float, every: bool = True) -> None:
         """The passes at time t, in order, as glchain.Chain.frame; one submission."""
@@ -164,15 +165,36 @@ class Chain:
 
     def read(self, out: np.ndarray) -> None:
         """Every pass's output of the frame drawn last into out[k], top row first: a pass
-        handed on, its float16 texture; another, its target rounded as inputs.as_input."""
+        handed on, its float16 texture; another, its target rounded as inputs.as_input.
+        One copy a pass into one buffer, one submission, one map: a read_texture a pass
+        waited for the device four times a frame."""
         w, h = self.size
-        queue = self.ctx.device.queue
-        for k, p in enumerate(self.mp.passes):
+        wgpu, dev = self.ctx.wgpu, self.ctx.device
+        layout = []  # (pass, texture, texel bytes, row stride, offset)
+        offset = 0
+        for p in self.mp.passes:
             s = self.passes[p.name]
-            if s.slots:
-                raw = queue.read_texture({"texture": self.now[p.name]}, {"bytes_per_row": w * 8},
-                                         (w, h, 1))
-                out[k] = np.frombuffer(raw, np.float16).reshape(h, w, 4)[::-1]
+            tex, texel = (self.now[p.name], 8) if s.slots else (s.target, 16)
+            stride = -(-w * texel // 256) * 256  # a copy's rows are 256-byte aligned
+            layout.append((tex, texel, stride, offset))
+            offset += stride * h
+        if self.staging is None or self.staging.size != offset:
+            self.staging = dev.create_buffer(size=offset, usage=wgpu.BufferUsage.MAP_READ |
+                                             wgpu.BufferUsage.COPY_DST)
+        enc = dev.create_command_encoder()
+        for tex, _, stride, at in layout:
+            enc.copy_texture_to_buffer({"texture": tex}, {"buffer": self.staging, "offset": at,
+                                                          "bytes_per_row": stride, "rows_per_image": h},
+                                       (w, h, 1))
+        dev.queue.submit([enc.finish()])
+        self.staging.map_sync(wgpu.MapMode.READ)
+        try:
+            raw = np.frombuffer(self.staging.read_mapped(), np.uint8)
+        finally:
+            self.staging.unmap()
+        for k, (tex, texel, stride, at) in enumerate(layout):
+            rows = raw[at:at + stride * h].reshape(h, stride)[:, :w * texel]
+            if texel == 8:
+                out[k] = np.ascontiguousarray(rows).view(np.float16).reshape(h, w, 4)[::-1]
             else:
-                raw = queue.read_texture({"texture": s.target}, {"bytes_per_row": w * 16}, (w, h, 1))
-                out[k] = as_input(self.ctx.pixels(raw, self.size))
+                out[k] = as_input(self.ctx.pixels(np.ascontiguousarray(rows).tobytes(), self.size))

@@ -3,6 +3,7 @@ and the chain of passes rendered frame by frame on every path (harness/multipass
 from __future__ import annotations
 
 import json
+import subprocess
 
 import numpy as np
 import pytest
@@ -497,13 +498,14 @@ def test_an_image_channel_is_an_in_top_of_the_network_and_the_nuke_chain_takes_i
     assert nodes["hue_rounding_buffer_a"]["inputs"] == ["Read1"]  # the selection, as alone
 
 
-@pytest.mark.parametrize("path", ["canonical", "td", "wgsl"])
+@pytest.mark.parametrize("path", ["canonical", "td", "wgsl", "blink"])
 def test_the_chain_on_the_device_is_the_per_pass_chain_bit_for_bit(path):
     # every committed chain: ping-pong (trail, cellular_fractal), an image channel
     # (hue_rounding), alpha passes, a later buffer's last frame; TD's sampler array;
-    # WGSL's through wgpu (harness/wgpuchain.py), the GL paths' through moderngl
+    # WGSL's through wgpu (harness/wgpuchain.py), the GL paths' through moderngl,
+    # Blink's in one process (harness/blinkchain.py) against a process a pass a frame
     draw = chain.canonical if path == "canonical" else chain.port(TARGETS[path])
-    assert (draw.shader if path != "wgsl" else draw.chain) is not None
+    assert (draw.shader if path in ("canonical", "td") else draw.chain) is not None
     for manifest in sorted((EXPORTS / "plates").glob("*.passes.json")):
         mp = load(manifest)
         gpu = chain.at_times(mp, draw, SMALL, mp.times)
@@ -517,8 +519,9 @@ def test_the_chain_on_the_device_is_the_per_pass_chain_bit_for_bit(path):
 def test_the_blink_chain_served_by_one_process_a_pass_is_the_chain_of_a_process_a_render(
         monkeypatch):
     monkeypatch.setenv("FORMA_NO_CACHE", "1")  # else the second chain is the first's renders
-    draw = chain.port(TARGETS["blink"])
-    assert draw.session is not None
+    port = chain.port(TARGETS["blink"])
+    assert port.session is not None
+    draw = chain.RenderPath("blink", port.draw, session=port.session)  # a render a pass
     # feedback (trail), an image channel (hue_rounding), alpha passes (alpha)
     for name in ("trail", "hue_rounding", "alpha"):
         mp = load(EXPORTS / "plates" / f"{name}.passes.json")
@@ -618,6 +621,45 @@ def test_the_wgpu_chain_hands_on_float16_rounded_as_numpy_rounds_it():
     nan = np.isnan(v)
     assert np.isnan(got.view(np.float16)[nan]).all()
     assert np.array_equal(got[~nan], want.view(np.uint16)[~nan])
+
+
+def test_the_blink_chain_hands_on_float16_rounded_as_numpy_rounds_it(tmp_path):
+    # runner.cpp's half(), which the Blink chain hands each pass on through, on the same
+    # values as glchain.ROUND's test above
+    from harness import blink
+    from transpile.backends import blink as blink_port
+    plate = load(EXPORTS / "plates" / "trail.passes.json").passes[0].plate
+    port = blink_port.port(plate)
+    binary = blink.compile_kernel(port.text, port.interface.entry, "trail.blink")
+    v = rounding_cases()
+    v.tofile(tmp_path / "in.raw")
+    subprocess.run([str(binary), "--half", str(tmp_path / "in.raw"), str(tmp_path / "out.raw")],
+                   check=True)
+    got = np.fromfile(tmp_path / "out.raw", np.float32)
+    with np.errstate(over="ignore"):
+        want = v.astype(np.float16).astype(np.float32)
+    nan = np.isnan(v)
+    assert np.isnan(got[nan]).all()
+    assert np.array_equal(got[~nan].view(np.uint32), want[~nan].view(np.uint32))
+
+
+def test_the_blink_chain_says_what_its_process_says_on_a_bad_line(tmp_path):
+    # a line the runner does not read fails in one line, its own words in it
+    from harness import blink, blinkchain
+    from transpile.backends import blink as blink_port
+    mp = load(EXPORTS / "plates" / "trail.passes.json")
+    ports = [blink_port.port(p.plate) for p in mp.passes]
+    binary = blink.compile_chain([(po.text, po.interface.entry, f"{p.plate.name}.blink")
+                                  for p, po in zip(mp.passes, ports)])
+    c = blinkchain.Chain(binary, SMALL, [], [])
+    try:
+        with pytest.raises(FormaError, match="not a chain line: nonsense"):
+            c.ask(["nonsense"])
+        with pytest.raises(FormaError, match="the binary holds 2 passes"):
+            for _ in range(3):
+                c.ask(["pass", "1", "0", "-"])
+    finally:
+        c.release()
 
 
 def test_a_pass_shader_differs_between_frames_in_its_clock_only():

@@ -17,7 +17,8 @@
 #undef static
 #undef new
 #undef delete
-namespace forma_runner {
+#include <table.h>
+namespace {  // internal: a chain binary links its passes side by side (table.h)
 // a kernel made and define()d at this size (0 x 0 for its knobs), its knobs registered
 void* make(int w, int h) {
     // value-initialised: a member define() and init() leave unset is 0 at every render,
@@ -39,4 +40,13 @@ void row(void* k, forma_blink::float4* px, int y, int w) {
         kk.process(forma_blink::int2(x, y));
     }
 }
-}  // namespace forma_runner
+}  // namespace
+
+// this kernel's table, named by its kernel (a chain's passes each have their own), and
+// the list of a binary of it alone; a chain binary's own list (harness/blinkchain.py,
+// linked beside its passes' objects) takes the place of the weak one
+#define FORMA_TABLE_(n) forma_table_##n
+#define FORMA_TABLE(n) FORMA_TABLE_(n)
+extern const forma_runner::Table FORMA_TABLE(FORMA_KERNEL) = {make, init, copy, drop, row};
+extern const forma_runner::Table* const forma_kernels[] __attribute__((weak)) = {&FORMA_TABLE(FORMA_KERNEL)};
+extern const int forma_kernel_count __attribute__((weak)) = 1;

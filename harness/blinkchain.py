@@ -1,0 +1,114 @@
+"""A multipass chain drawn by the Blink emulation in one process: the Blink path's render
+of a multipass plate, as wgpuchain.py is WGSL's and glchain.py the GL paths'. Every
+pass's kernel is the object its single render links (blink.kernel_object); one binary
+links them all (blink.compile_chain), and `runner --chain` (harness/blink/runner.cpp)
+renders each pass as a render of its own renders it (made and define()d afresh, its
+knobs, u_t, its inputs, init, every row), then hands its output on in memory, rounded to
+float16 as numpy rounds it (runner.cpp's half(), glchain.ROUND's arithmetic), as Nuke
+hands a node's output to the next. The per-pass path (multipass._per_pass) hands it on
+through files and numpy: the same numbers bit for bit (tests/test_multipass.py). A pass
+read as a previous frame reads the last frame's output, zeros before frame 0; only the
+checked frames come back.
+"""
+from __future__ import annotations
+
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from transpile.backends import blink as blink_port
+from transpile.errors import FormaError
+
+from . import blink, glchain
+from .inputs import GENERATED, digest
+
+
+def run(mp, size, steps: list, checked: set) -> dict:
+    """{frame: {pass: its output}} for each frame of `checked`, stepping `steps` in order,
+    as glchain.run; cached like a render."""
+    ports = [blink_port.port(p.plate) for p in mp.passes]
+    binary = blink.compile_chain([(port.text, port.interface.entry, f"{p.plate.name}.blink")
+                                  for p, port in zip(mp.passes, ports)])
+    images = sorted({c.name for p in mp.passes for c in p.channels if c.source == "image"})
+    passes = [_pass_line(mp, p, port, images) for p, port in zip(mp.passes, ports)]
+    parts = ["blink-chain", binary.name, list(size), mp.fps, list(steps), sorted(checked),
+             passes, images, digest([GENERATED[n]() for n in images])]
+    return glchain.stepped(mp, size, steps, checked, parts,
+                           lambda: Chain(binary, size, passes, images))
+
+
+def _pass_line(mp, p, port, images: list) -> list:
+    """`pass READ TIMED INPUTS KNOB=V...`: whether a channel reads it, whether it has the
+    clock knob (set each frame), its inputs in channel order (image, this frame's pass,
+    the last frame's), its knobs at the plate's defaults, as the per-pass path sets them."""
+    order = [q.name for q in mp.passes]
+    inputs = [f"i{images.index(c.name)}" if c.source == "image" else
+              f"{'l' if c.previous else 'n'}{order.index(c.name)}" for c in p.channels]
+    face = port.interface
+    knobs = [f"{n}={float(v)!r}" for n, v in p.plate.defaults().items() if n in dict(face.params)]
+    return ["pass", "1" if p.name in mp.read else "0", "1" if face.timed else "0",
+            ",".join(inputs) or "-", *knobs]
+
+
+class Chain:
+    """One `runner --chain` process: its passes and images given once, then frames."""
+
+    def __init__(self, binary: Path, size, passes: list, images: list):
+        self.size = tuple(size)
+        self.tmp = tempfile.TemporaryDirectory()
+        self.log = tempfile.TemporaryFile()
+        self.proc = subprocess.Popen([str(binary), "--chain", str(size[0]), str(size[1])],
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=self.log)
+        self.n = len(passes)
+        try:
+            for i, name in enumerate(images):  # Nuke's rows run bottom-up
+                img = GENERATED[name]()
+                raw = Path(self.tmp.name) / f"image{i}.raw"
+                np.ascontiguousarray(img[::-1], dtype="<f4").tofile(raw)
+                self.ask(["image", f"{raw}:{img.shape[1]}:{img.shape[0]}"])
+            for line in passes:
+                self.ask(line)
+        except BaseException:
+            self.release()
+            raise
+
+    def ask(self, fields: list) -> None:
+        """One line, answered by its status; what the process said, on failing."""
+        if any("\t" in f or "\n" in f for f in fields):  # tabs part the fields
+            raise FormaError(f"a Blink chain line holds a tab or a line break: {fields}")
+        start = self.log.tell()
+        try:
+            self.proc.stdin.write("\t".join(fields).encode() + b"\n")
+            self.proc.stdin.flush()
+            reply = self.proc.stdout.readline()
+        except BrokenPipeError:
+            reply = b""
+        if reply.strip() != b"0":
+            self.log.seek(start)
+            said = self.log.read().decode(errors="replace").strip()
+            raise FormaError(f"the Blink chain failed to run: {said or 'exit ' + reply.decode().strip()}")
+
+    def frame(self, t: float, every: bool = True) -> None:
+        """The passes at time t, in order: `every` one, or those some channel reads."""
+        self.ask(["frame", repr(float(t)), "1" if every else "0"])
+
+    def read(self, out: np.ndarray) -> None:
+        """Every pass's output of the frame drawn last (frame(every=True)) into out[k],
+        top row first, float16 values as float32."""
+        w, h = self.size
+        raw = Path(self.tmp.name) / "frame.raw"
+        self.ask(["read", str(raw)])
+        out[:self.n] = np.fromfile(raw, dtype="<f4").reshape(self.n, h, w, 4)[:, ::-1]
+
+    def release(self) -> None:
+        try:
+            self.proc.stdin.close()
+        except OSError:  # it had ended
+            pass
+        self.proc.wait()
+        self.proc.stdout.close()
+        self.log.close()
+        self.tmp.cleanup()
