@@ -134,18 +134,19 @@ class Checker:
             # where no pixel differs beyond the tolerance and the whole image passes, the
             # map cannot move the verdict: it is measured for the report only (a cold
             # check's cost, docs/checking.md); a sub-level mean difference needs its floor
-            moved = sensitivity.unstable(canon, other).any()
-            whole = None if moved else images.compare(canon, other)  # judge's, when no map
+            pair = images.Pair(canon, other)  # its arrays made once for every figure below
+            moved = sensitivity.moved(pair).any()
+            whole = None if moved else pair.agreement()  # judge's, when no map
             smap = (self.sensitivity(plate, values, t, canon)
                     if self.report_dir is not None or moved
                     or whole.failures(limits, own_nonfinite=True) else None)
             row = self.judged(plate, name, f"#{i + 1}/{len(tuples)}", values, canon, other,
-                              smap, limits, whole)
+                              smap, limits, whole, pair)
             if row.verdict == "FAIL" and smap is not None and not smap.libm:
                 # the libm nudges cost as much again: only where the uniforms' fail
                 smap = self.sensitivity(plate, values, t, canon, libm=True)
                 row = self.judged(plate, name, row.tuple, values, canon, other, smap, limits,
-                                  whole)
+                                  whole, pair)
             if row.verdict == "FAIL":
                 row.note += " — images in " + str(self.keep(plate, name, i, canon, other, smap))
             if self.report_dir is not None:
@@ -164,8 +165,8 @@ class Checker:
         return self.maps[key]
 
     def judged(self, plate: Plate, name: str, where: str, values: dict, canon, other,
-               smap: sensitivity.Map | None, limits: dict, whole=None) -> Row:
-        return judge(plate.name, name, where, values, canon, other, smap, limits, whole)
+               smap: sensitivity.Map | None, limits: dict, whole=None, pair=None) -> Row:
+        return judge(plate.name, name, where, values, canon, other, smap, limits, whole, pair)
 
     def images(self, plate: Plate) -> list:
         """The images on the plate's inputs: --input where given, else each DEFAULT."""
@@ -215,19 +216,20 @@ class Checker:
 
 def judge(plate: str, name: str, where: str, values: dict, canon, other,
           smap: sensitivity.Map | None, limits: dict,
-          whole: images.Agreement | None = None) -> Row:
+          whole: images.Agreement | None = None, pair: images.Pair | None = None) -> Row:
     """The verdict on the stable pixels; the unstable share, and whether the port's
     differences lie there, beside it. No map (None): the port differs nowhere, and the
     verdict is the whole image's. `whole`: the whole image's figures, where the caller
-    has compared them already."""
-    whole = whole or (images.compare(canon, other) if smap is None
+    has compared them already; `pair`: the caller's images.Pair of the two."""
+    pair = pair or images.Pair(canon, other)
+    whole = whole or (pair.agreement() if smap is None
                       or smap.share > sensitivity.MOST_UNSTABLE else None)
     if smap is None:
         agreement = whole
         fails = agreement.failures(limits, own_nonfinite=True)
         return Row(plate, name, where, values, dict(agreement.as_dict(), unstable=None),
                    "FAIL" if fails else "ok", _joined("; ".join(fails), _own(agreement)))
-    agreement = images.compare(canon, other, where=smap.stable)
+    agreement = pair.agreement(where=smap.stable)
     raised = smap.floor > limits["mean"]
     stable = agreement.failures(dict(limits, mean=smap.floor) if raised else limits,
                                 own_nonfinite=True)
@@ -253,7 +255,7 @@ def judge(plate: str, name: str, where: str, values: dict, canon, other,
     elif whole_fails is not None:
         note = f"{share}: judged on the whole image, at the plate's thresholds"
     else:
-        note = share + _where_differences(images.differing(canon, other), smap.unstable)
+        note = share + _where_differences(pair.differing(), smap.unstable)
     return Row(plate, name, where, values, metrics, "FAIL" if fails else "ok",
                _joined(note, _own(agreement)))
 

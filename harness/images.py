@@ -67,27 +67,74 @@ def buf(img: np.ndarray) -> oiio.ImageBuf:
     return b
 
 
+class Pair:
+    """Two renders compared, each array derived from them made once however many
+    figures are asked of the pair (a check row's whole image, its stable pixels, its
+    differing pixels; a sensitivity map's nudge, its instability and its floor)."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray):
+        self.a, self.b = a, b
+        self._d = self._clamped = self._finite = self._oiio = None
+
+    @property
+    def d(self) -> np.ndarray:
+        """|a - b| per channel in levels of 255, clamped (H x W x 3): each level exact,
+        their difference rounded once."""
+        if self._d is None:
+            ca, cb = clamped(self.a), clamped(self.b)
+            self._d = np.abs(levels(ca) - levels(cb))
+            self._clamped = ca, cb
+        return self._d
+
+    @property
+    def finite(self) -> tuple[np.ndarray, np.ndarray]:
+        if self._finite is None:
+            self._finite = np.isfinite(self.a[..., :3]), np.isfinite(self.b[..., :3])
+        return self._finite
+
+    def differing(self, by: float = 1.0) -> np.ndarray:
+        """Pixels where any channel differs by more than `by` levels (bool, H x W)."""
+        d = self.d
+        return (d[..., 0] > by) | (d[..., 1] > by) | (d[..., 2] > by)
+
+    def finite_apart(self) -> np.ndarray:
+        """Pixels finite in one render and not in the other (bool, H x W)."""
+        fa, fb = self.finite
+        return (fa[..., 0] & fa[..., 1] & fa[..., 2]) != (fb[..., 0] & fb[..., 1] & fb[..., 2])
+
+    def mean(self, where: np.ndarray | None = None) -> float:
+        """The mean difference alone (a map's floor), levels, 0 over no pixel."""
+        d = self.d[where] if where is not None else self.d
+        return float(d.mean()) if d.size else 0.0
+
+    def agreement(self, where: np.ndarray | None = None) -> Agreement:
+        """The metrics over every pixel, or over the pixels `where` is True (the stable
+        ones of a sensitivity map, harness/sensitivity.py); OpenImageIO's cross-check is
+        always over the whole image."""
+        d = self.d
+        if self._oiio is None:
+            ca, cb = self._clamped
+            res = oiio.ImageBufAlgo.compare(buf(ca), buf(cb), 1.0 / 255.0, 1.0 / 255.0)
+            self._oiio = float(res.meanerror * 255.0), float(res.maxerror * 255.0)
+        fa, fb = self.finite
+        apart = apart_classes(self.a[..., :3], self.b[..., :3], fa, fb)
+        d = d[where] if where is not None else d.reshape(-1, 3)  # pixels x channels
+        own = counted(~fa, where)
+        figures = dict(nonfinite=own + counted(~fb, where), source_nonfinite=own,
+                       nonfinite_apart=counted(apart, where),
+                       oiio_mean=self._oiio[0], oiio_max=self._oiio[1])
+        if d.size == 0:  # no stable pixel at all: nothing to tell the port by
+            return Agreement(0.0, 0.0, 0.0, 0.0, **figures)
+        worst = np.maximum(np.maximum(d[:, 0], d[:, 1]), d[:, 2])  # a pixel's largest channel
+        return Agreement(
+            mean=float(d.mean()), ch1=float(np.count_nonzero(d > 1.0) / d.size * 100.0),
+            px16=float(np.count_nonzero(worst > 16.0) / len(d) * 100.0), max=float(worst.max()),
+            **figures)
+
+
 def compare(a: np.ndarray, b: np.ndarray, where: np.ndarray | None = None) -> Agreement:
-    """The metrics over every pixel, or over the pixels `where` is True (the stable ones
-    of a sensitivity map, harness/sensitivity.py); OpenImageIO's cross-check is always
-    over the whole image."""
-    ca, cb = clamped(a), clamped(b)
-    res = oiio.ImageBufAlgo.compare(buf(ca), buf(cb), 1.0 / 255.0, 1.0 / 255.0)
-    d = np.abs(levels(ca) - levels(cb))  # each level exact, their difference rounded once
-    fa, fb = np.isfinite(a[..., :3]), np.isfinite(b[..., :3])
-    apart = apart_classes(a[..., :3], b[..., :3], fa, fb)
-    d = d[where] if where is not None else d.reshape(-1, 3)  # pixels x channels
-    own = counted(~fa, where)
-    figures = dict(nonfinite=own + counted(~fb, where), source_nonfinite=own,
-                   nonfinite_apart=counted(apart, where),
-                   oiio_mean=float(res.meanerror * 255.0), oiio_max=float(res.maxerror * 255.0))
-    if d.size == 0:  # no stable pixel at all: nothing to tell the port by
-        return Agreement(0.0, 0.0, 0.0, 0.0, **figures)
-    worst = np.maximum(np.maximum(d[:, 0], d[:, 1]), d[:, 2])  # a pixel's largest channel
-    return Agreement(
-        mean=float(d.mean()), ch1=float(np.count_nonzero(d > 1.0) / d.size * 100.0),
-        px16=float(np.count_nonzero(worst > 16.0) / len(d) * 100.0), max=float(worst.max()),
-        **figures)
+    """The metrics of two renders (Pair.agreement)."""
+    return Pair(a, b).agreement(where)
 
 
 def counted(values: np.ndarray, where: np.ndarray | None) -> int:
@@ -115,8 +162,7 @@ def apart_classes(a: np.ndarray, b: np.ndarray, fa: np.ndarray, fb: np.ndarray) 
 
 def differing(a: np.ndarray, b: np.ndarray, by: float = 1.0) -> np.ndarray:
     """Pixels where any channel differs by more than `by` levels of 255 (bool, H x W)."""
-    d = np.abs(rgb8(a) - rgb8(b))
-    return (d[..., 0] > by) | (d[..., 1] > by) | (d[..., 2] > by)
+    return Pair(a, b).differing(by)
 
 
 def finite_pixels(img: np.ndarray) -> np.ndarray:

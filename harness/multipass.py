@@ -35,7 +35,7 @@ import numpy as np
 from transpile.errors import FormaError
 from transpile.multipass import Multipass, load
 
-from . import images, render
+from . import render
 from .check import thresholds
 from .inputs import GENERATED, as_input
 
@@ -186,13 +186,8 @@ def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
     for t in mp.times:
         out[t] = {}
         for p in mp.passes:
-            base = ref[t][p.name]
-            mask = np.zeros(base.shape[:2], dtype=bool)
-            for other in nudged:
-                mask |= sensitivity.unstable(base, other[t][p.name])
-            floor = max((images.compare(base, other[t][p.name], where=~mask).mean
-                         for other in nudged), default=0.0)
-            out[t][p.name] = sensitivity.Map(mask, floor, True)
+            out[t][p.name] = sensitivity.measured(ref[t][p.name],
+                                                  [other[t][p.name] for other in nudged], True)
     return out
 
 

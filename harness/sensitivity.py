@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import render
-from .images import compare, differing, finite_pixels
+from .images import Pair
 
 TOLERANCE = 1.0  # levels of 255: the default ch>1 threshold's per-channel tolerance
 # past this share of unstable pixels (%) a render says too little about a port: FAIL
@@ -89,7 +89,12 @@ def float_uniforms(plate, uniforms: dict) -> set:
 
 def unstable(base: np.ndarray, other: np.ndarray) -> np.ndarray:
     """Pixels where two renders of the same source differ beyond the tolerance."""
-    return differing(base, other, TOLERANCE) | (finite_pixels(base) != finite_pixels(other))
+    return moved(Pair(base, other))
+
+
+def moved(pair: Pair) -> np.ndarray:
+    """unstable() of a Pair of renders, its arrays shared with the pair's other figures."""
+    return pair.differing(TOLERANCE) | pair.finite_apart()
 
 
 def sensitivity(plate, values: dict, size=render.CARD, t: float = 0.0, off=frozenset(),
@@ -105,10 +110,17 @@ def sensitivity(plate, values: dict, size=render.CARD, t: float = 0.0, off=froze
                for _, nudged in nudged_uniforms(uniforms, float_uniforms(plate, uniforms))]
     renders += [render.render_perturbed(plate, uniforms, size, off, inputs, source)
                 for _, source in (nudged_builtins(plate, off) if libm else [])]
+    return measured(base, renders, libm)
+
+
+def measured(base: np.ndarray, renders: list, libm: bool) -> Map:
+    """The map of a render and its nudged renders: unstable wherever any moved it, the
+    floor the worst nudge's mean difference on the rest."""
+    pairs = [Pair(base, other) for other in renders]
     mask = np.zeros(base.shape[:2], dtype=bool)
-    for other in renders:
-        mask |= unstable(base, other)
-    floor = max((compare(base, other, where=~mask).mean for other in renders), default=0.0)
+    for pair in pairs:
+        mask |= moved(pair)
+    floor = max((pair.mean(~mask) for pair in pairs), default=0.0)
     return Map(mask, floor, libm)
 
 
