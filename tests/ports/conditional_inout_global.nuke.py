@@ -58,9 +58,10 @@ local:
         while (true) {
             bool forma_c0 = k11 < 3;
             if (forma_c0) {
-                float forma_copy0 = g1;
-                forma_c0 = (h2(forma_copy0, g1) > 2);
-                g1 = forma_copy0;
+                float forma_p0 = g1;
+                int forma_v0 = h2(forma_p0, g1);
+                g1 = forma_p0;
+                forma_c0 = forma_v0 > 2;
             }
             if (!(forma_c0)) break;
             k11++;

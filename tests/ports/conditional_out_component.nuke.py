@@ -81,11 +81,12 @@ local:
             k17++;
             bool forma_c0 = k17 < 2;
             if (forma_c0) {
-                int forma_copy0;
-                forma_c0 = h3(forma_copy0, g1);
-                g1.y = forma_copy0;
+                int forma_p0;
+                bool forma_v0 = h3(forma_p0, g1);
+                g1.y = forma_p0;
+                forma_c0 = forma_v0;
             }
-            if (!(forma_c0)) break;
+            if (!forma_c0) break;
         }
         col.y += float(g1.y & 255) / 128.0f;
         return 0.5f + 0.5f * sin(col);

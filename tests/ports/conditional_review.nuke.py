@@ -118,57 +118,61 @@ local:
 
     float3 plate(float2 uv, float& acc) {
         acc = uv.x;
-        float forma_t8;
+        float forma_t0;
         if (uv.y > p_a) {
-            float forma_copy0 = acc;
-            forma_t8 = f1(forma_copy0, acc);
-            acc = forma_copy0;
+            float forma_p0 = acc;
+            float forma_v0 = f1(forma_p0, acc);
+            acc = forma_p0;
+            forma_t0 = forma_v0;
         } else {
-            forma_t8 = 0.25f;
+            forma_t0 = 0.25f;
         }
-        float r1 = forma_t8;
+        float r1 = forma_t0;
         float2 forma_arg0 = uv * 2.0f;
-        float forma_t1;
+        float forma_t3;
         if (uv.x > 0.5f) {
-            float forma_t0;
+            float forma_t2;
             if (uv.y > 0.5f) {
                 float2 forma_arg1 = uv * 3.0f;
-                forma_t0 = forma_u2f(forma_shr(int2(forma_floatBitsToUint(forma_arg1.x), forma_floatBitsToUint(forma_arg1.y)).y, 20));
+                forma_t2 = forma_u2f(forma_shr(int2(forma_floatBitsToUint(forma_arg1.x), forma_floatBitsToUint(forma_arg1.y)).y, 20));
             } else {
-                forma_t0 = 1.0f;
+                forma_t2 = 1.0f;
             }
-            forma_t1 = (forma_t0);
+            forma_t3 = (forma_t2);
         } else {
-            forma_t1 = 2.0f;
+            forma_t3 = 2.0f;
         }
-        float r2 = forma_u2f(forma_shr(int2(forma_floatBitsToUint(forma_arg0.x), forma_floatBitsToUint(forma_arg0.y)).x, 20)) + (forma_t1);
+        float r2 = forma_u2f(forma_shr(int2(forma_floatBitsToUint(forma_arg0.x), forma_floatBitsToUint(forma_arg0.y)).x, 20)) + (forma_t3);
         float2 v = uv;
-        float2 forma_t2 = float2(v.x, v.y);
-        bool forma_c0 = f2(forma_t2, 0.25f) > 0.0f;
-        v.x = forma_t2.x;
-        v.y = forma_t2.y;
+        float2 forma_p1 = float2(v.x, v.y);
+        float forma_v1 = f2(forma_p1, 0.25f);
+        v.x = forma_p1.x;
+        v.y = forma_p1.y;
+        bool forma_c0 = forma_v1 > 0.0f;
         if (forma_c0) {
-            float2 forma_t3 = float2(v.y, v.x);
-            forma_c0 = f2(forma_t3, 0.5f) > 0.0f;
-            v.y = forma_t3.x;
-            v.x = forma_t3.y;
+            float2 forma_p2 = float2(v.y, v.x);
+            float forma_v2 = f2(forma_p2, 0.5f);
+            v.y = forma_p2.x;
+            v.x = forma_p2.y;
+            forma_c0 = forma_v2 > 0.0f;
         }
         bool r3 = forma_c0;
         float2 w = uv;
-        float2 forma_t4 = float2(w.x, w.y);
-        bool forma_c1 = f2(forma_t4, 0.25f) > 0.0f;
-        w.x = forma_t4.x;
-        w.y = forma_t4.y;
-        float forma_t6;
-        if (forma_c1) {
-            float2 forma_t5 = float2(w.y, w.x);
-            forma_t6 = f2(forma_t5, 0.5f);
-            w.y = forma_t5.x;
-            w.x = forma_t5.y;
+        float2 forma_p3 = float2(w.x, w.y);
+        float forma_v3 = f2(forma_p3, 0.25f);
+        w.x = forma_p3.x;
+        w.y = forma_p3.y;
+        float forma_t1;
+        if (forma_v3 > 0.0f) {
+            float2 forma_p4 = float2(w.y, w.x);
+            float forma_v4 = f2(forma_p4, 0.5f);
+            w.y = forma_p4.x;
+            w.x = forma_p4.y;
+            forma_t1 = forma_v4;
         } else {
-            forma_t6 = 0.0f;
+            forma_t1 = 0.0f;
         }
-        float r4 = forma_t6;
+        float r4 = forma_t1;
         float2 ms_c0[2];
         float2 ms_c1[2];
         ms_c0[0] = float2(uv.x, 0.0f);
@@ -181,8 +185,8 @@ local:
         ms_c0[forma_i0] = ms_c0[forma_i0] * 2.0f;
         ms_c1[forma_i0] = ms_c1[forma_i0] * 2.0f;
         float3 col = float3(forma_fract(acc * 0.1f), r1 * 0.1f, forma_fract(r2 * 0.01f));
-        float2 forma_t7 = forma_fract(v * 0.3f);
-        col += float3(forma_t7.x, forma_t7.y, forma_fract(w.x * 0.2f) + float(r3) * 0.1f + r4 * 0.1f) * 0.5f;
+        float2 forma_t4 = forma_fract(v * 0.3f);
+        col += float3(forma_t4.x, forma_t4.y, forma_fract(w.x * 0.2f) + float(r3) * 0.1f + r4 * 0.1f) * 0.5f;
         col += float3(ms_c0[0].x, ms_c1[1].y, 0.0f) * 0.1f;
         return forma_fract(col);
     }

@@ -118,82 +118,55 @@ local:
 
     float3 plate(float2 uv, float& acc) {
         float2 v = uv;
-        float2 forma_t3 = float2(v.x, v.y);
-        bool forma_c2 = f2(forma_t3, 0.25f) > 0.0f;
-        v.x = forma_t3.x;
-        v.y = forma_t3.y;
-        float forma_t4;
-        if (forma_c2) {
-            forma_t4 = v.x;
-        } else {
-            forma_t4 = 0.0f;
-        }
-        float r1 = forma_t4;
+        float2 forma_p0 = float2(v.x, v.y);
+        float forma_v0 = f2(forma_p0, 0.25f);
+        v.x = forma_p0.x;
+        v.y = forma_p0.y;
+        float r1 = forma_v0 > 0.0f ? v.x : 0.0f;
         float2 w = uv;
-        float2 forma_t5 = float2(w.y, w.x);
-        bool forma_c3 = f2(forma_t5, p_a) > 0.0f;
-        w.y = forma_t5.x;
-        w.x = forma_t5.y;
-        if (forma_c3) {
-            forma_c3 = w.y > 0.6f;
-        }
-        bool r2 = forma_c3;
+        float2 forma_p1 = float2(w.y, w.x);
+        float forma_v1 = f2(forma_p1, p_a);
+        w.y = forma_p1.x;
+        w.x = forma_p1.y;
+        bool r2 = forma_v1 > 0.0f && w.y > 0.6f;
         acc = uv.x;
-        float forma_copy0 = acc;
-        bool forma_c6 = f1(forma_copy0, acc) > 0.0f;
-        acc = forma_copy0;
-        float forma_t8;
-        if (forma_c6) {
-            forma_t8 = acc;
-        } else {
-            forma_t8 = 0.25f;
-        }
-        float r3 = forma_t8;
+        float forma_p2 = acc;
+        float forma_v2 = f1(forma_p2, acc);
+        acc = forma_p2;
+        float r3 = forma_v2 > 0.0f ? acc : 0.25f;
         int2 bb = int2((uv.x > 0.5f) ? 1 : 0, 0);
-        bool forma_b0 = bb.x != 0;
-        bool forma_c0 = flip(forma_b0);
-        bb.x = forma_b0 ? 1 : 0;
-        float forma_t0;
-        if (forma_c0) {
-            forma_t0 = float(bb.x != 0);
-        } else {
-            forma_t0 = 0.5f;
-        }
-        float r4 = forma_t0;
+        bool forma_p3 = bb.x != 0;
+        bool forma_v3 = flip(forma_p3);
+        bb.x = forma_p3 ? 1 : 0;
+        float r4 = forma_v3 ? float(bb.x != 0) : 0.5f;
         float2 z = uv;
         float r5 = 0.0f;
-        bool forma_c5 = uv.y > 0.1f;
-        if (forma_c5) {
-            float2 forma_t6 = float2(z.x, z.y);
-            bool forma_c4 = f2(forma_t6, 0.25f) > 0.0f;
-            z.x = forma_t6.x;
-            z.y = forma_t6.y;
-            bool forma_t7;
-            if (forma_c4) {
-                forma_t7 = z.x > 0.6f;
-            } else {
-                forma_t7 = false;
-            }
-            forma_c5 = (forma_t7);
+        bool forma_c0 = uv.y > 0.1f;
+        if (forma_c0) {
+            float2 forma_p4 = float2(z.x, z.y);
+            float forma_v4 = f2(forma_p4, 0.25f);
+            z.x = forma_p4.x;
+            z.y = forma_p4.y;
+            forma_c0 = forma_v4 > 0.0f ? z.x > 0.6f : false;
         }
-        if (forma_c5) r5 = 1.0f;
-        float forma_copy1 = acc;
-        bool forma_c1 = f1(forma_copy1, acc) > 11.0f;
-        acc = forma_copy1;
-        float forma_t2;
-        if (forma_c1) {
-            float forma_t1;
+        if (forma_c0) r5 = 1.0f;
+        float forma_p5 = acc;
+        float forma_v5 = f1(forma_p5, acc);
+        acc = forma_p5;
+        float forma_t1;
+        if (forma_v5 > 11.0f) {
+            float forma_t0;
             if (uv.y > 0.5f) {
                 float2 forma_arg0 = uv * 3.0f;
-                forma_t1 = forma_u2f(forma_shr(int2(forma_floatBitsToUint(forma_arg0.x), forma_floatBitsToUint(forma_arg0.y)).y, 20));
+                forma_t0 = forma_u2f(forma_shr(int2(forma_floatBitsToUint(forma_arg0.x), forma_floatBitsToUint(forma_arg0.y)).y, 20));
             } else {
-                forma_t1 = 1.0f;
+                forma_t0 = 1.0f;
             }
-            forma_t2 = (forma_t1);
+            forma_t1 = (forma_t0);
         } else {
-            forma_t2 = 2.0f;
+            forma_t1 = 2.0f;
         }
-        float r6 = forma_t2;
+        float r6 = forma_t1;
         float3 col = float3(forma_fract(r1), float(r2) * 0.5f + r5 * 0.25f, forma_fract(r3 * 0.1f));
         col += float3(r4 * 0.3f, forma_fract(z.x) * 0.2f, forma_fract(r6 * 0.01f) * 0.2f);
         return forma_fract(col + float3(forma_fract(v.y), forma_fract(w.x), forma_fract(acc * 0.01f)) * 0.1f);

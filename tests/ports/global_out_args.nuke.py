@@ -61,9 +61,10 @@ local:
         turn(drift, 0.5f + p_gain);
         put(spots.y, uv.y);
         halve(drift.y);
-        float forma_copy0 = glow;
-        float seen = addGlow(forma_copy0, glow);
-        glow = forma_copy0;
+        float forma_p0 = glow;
+        float forma_v0 = addGlow(forma_p0, glow);
+        glow = forma_p0;
+        float seen = forma_v0;
         return float3(glow * 0.6f + seen * 0.4f, drift.x * 0.5f + drift.y, spots.y + spots.z);
     }
 

@@ -70,10 +70,11 @@ local:
 
     float3 plate(float2 uv, float3& w) {
         float3 v = float3(0.25f, 0.5f, 0.75f);
-        float2 forma_t0;
-        float2 f = forma_modf(uv * p_k, forma_t0); // a swizzle as the out argument
-        v.z = forma_t0.x;
-        v.x = forma_t0.y;
+        float2 forma_p0;
+        float2 forma_v0 = forma_modf(uv * p_k, forma_p0);
+        v.z = forma_p0.x;
+        v.x = forma_p0.y;
+        float2 f = forma_v0; // a swizzle as the out argument
         float g = forma_modf(uv.y * 3.0f, w.y) + forma_modf(uv.x * 2.0f, v[1]);
         float3 forma_arg0 = float3(f.x, f.y, g * 0.5f) * 0.5f + v * 0.05f + w * 0.05f;
         return float3(forma_clamp(forma_arg0.x, 0.0f, 1.0f), forma_clamp(forma_arg0.y, 0.0f, 1.0f), forma_clamp(forma_arg0.z, 0.0f, 1.0f));

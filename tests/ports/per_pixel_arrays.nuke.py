@@ -87,9 +87,9 @@ local:
         put(1, uv.x * p_gain, hist[0], hist[1], hist[2], hist[3]);
         put(int(uv.y * 3.99f), 0.2f, hist[0], hist[1], hist[2], hist[3]);
         float last = push(uv, hist[0], hist[1], hist[2], hist[3], trail[0], trail[1]);
-        float forma_copy0 = hist[2];
-        halve(forma_copy0, hist[0], hist[1], hist[2], hist[3]); // an element passed to inout, by a function that reads it
-        hist[2] = forma_copy0;
+        float forma_p0 = hist[2];
+        halve(forma_p0, hist[0], hist[1], hist[2], hist[3]); // an element passed to inout, by a function that reads it
+        hist[2] = forma_p0;
         tap(int(uv.x * 1.99f), uv.y, taps_w[0], taps_w[1], taps_n[0], taps_n[1]);
         fill(uv.x * 0.2f, ramp_[0], ramp_[1], ramp_[2]);
         float r = hist[1] + hist[2] * 0.5f + ramp_[2] * 0.5f - ramp_[0] * 0.2f;

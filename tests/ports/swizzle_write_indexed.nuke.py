@@ -123,10 +123,11 @@ local:
         l[1].w = uv.y;
         l[2].x += 1.0f;
         float s = setx(l[3].z);
-        float2 forma_t6 = float2(l[2].w, l[2].x);
-        s += setxy(forma_t6);
-        l[2].w = forma_t6.x;
-        l[2].x = forma_t6.y;
+        float2 forma_p0 = float2(l[2].w, l[2].x);
+        float forma_v2 = setxy(forma_p0);
+        l[2].w = forma_p0.x;
+        l[2].x = forma_p0.y;
+        s += forma_v2;
         float3 col = float3(l[0].x + l[1].y, l[2].z + l[3].w, l[(g + 3) & 3].y) + s * 0.1f;
         col += m_c0 * 0.3f + float3(m_c1.z, m_c1.x, m_c1.y) * 0.2f + b_arr_0 + b_arr_1 * 0.5f + b_arr_2 * 0.25f;
         return forma_fract(col);

@@ -103,22 +103,22 @@ local:
         p.y *= 1.5f;
         p.z *= 1.5f;
         float3 q = float3(0.0f);
-        float2 forma_t1;
-        split(float2(p.z, p.y), forma_t1, p);
-        q.x = forma_t1.x;
-        q.z = forma_t1.y;
+        float2 forma_p0;
+        split(float2(p.z, p.y), forma_p0, p);
+        q.x = forma_p0.x;
+        q.z = forma_p0.y;
         float local_ = forma_fract(uv.x * 7.3f) + forma_mod(-uv.y * 3.1f, 0.7f);
         float param_ = forma_step(0.5f, uv.y) * 0.2f + forma_smoothstep(0.2f, 0.8f, uv.x) * 0.3f;
-        float2 forma_t2 = normalize(float2(p.x, p.y) + 0.3f);
-        float2 w = float2(forma_t2.y, forma_t2.x);
+        float2 forma_t1 = normalize(float2(p.x, p.y) + 0.3f);
+        float2 w = float2(forma_t1.y, forma_t1.x);
         float new_ = forma_distance(w, float2(forma_radians(30.0f))) + forma_tanh(uv.x * 4.0f - 2.0f) + forma_exp2(-uv.y);
         int k = forma_min(int(uv.x * 10.0f), 7) + forma_max(2, int(uv.y * 3.0f)) + abs(-3);
         float3 c = lerp_(p, float3(q.z, q.y, q.x), forma_clamp(local_, 0.0f, 1.0f));
-        float2 forma_t3 = uv - 0.5f;
-        c = float3(forma_clamp(c.x, 0.0f, 1.0f), forma_clamp(c.y, 0.0f, 1.0f), forma_clamp(c.z, 0.0f, 1.0f)) * 0.6f + float3(param_, new_ * 0.1f, float(k) * 0.02f) + fabs(float3(forma_t3.x, forma_t3.y, -0.2f)) * 0.2f;
-        float2 forma_t4 = float2(forma_max(c.x, 0.05f), forma_max(c.z, 0.05f));
-        c.x = forma_t4.x;
-        c.z = forma_t4.y;
+        float2 forma_t2 = uv - 0.5f;
+        c = float3(forma_clamp(c.x, 0.0f, 1.0f), forma_clamp(c.y, 0.0f, 1.0f), forma_clamp(c.z, 0.0f, 1.0f)) * 0.6f + float3(param_, new_ * 0.1f, float(k) * 0.02f) + fabs(float3(forma_t2.x, forma_t2.y, -0.2f)) * 0.2f;
+        float2 forma_t3 = float2(forma_max(c.x, 0.05f), forma_max(c.z, 0.05f));
+        c.x = forma_t3.x;
+        c.z = forma_t3.y;
         return forma_mix(c, float3(forma_fract(new_)), p_mix);
     }
 

@@ -48,7 +48,11 @@ class Sequence(Rewriter):
     # ---- what needs it ---------------------------------------------------------------
     def copies(self, e) -> bool:
         return isinstance(e, A.Call) and any(
-            q != "in" and self.copy_arg(a) for a, q in zip(e.args, arg_quals(e)))
+            q != "in" and self.copied(e, a) for a, q in zip(e.args, arg_quals(e)))
+
+    def copied(self, call: A.Call, arg) -> bool:
+        """Whether `call`'s out/inout argument `arg` goes through a copy."""
+        return self.copy_arg(arg)
 
     def effect(self, n) -> bool:
         return isinstance(n, (A.Assign, A.Comma)) or is_step(n) or self.copies(n)
@@ -301,7 +305,7 @@ class Sequence(Rewriter):
                 continue
             strict = any(self.effectful(b) for b in e.args[i + 1:])
             place = self.after(done, a, set_, lambda x, k=strict: self.place(x, k))
-            if self.copy_arg(a):
+            if self.copied(e, a):
                 # the arguments before it are evaluated before it is copied in
                 for s, value in done[:-1]:
                     if self.impure(value):

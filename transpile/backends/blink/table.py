@@ -3,6 +3,8 @@ learn.foundry.com/nuke/developers/<version>/BlinkUserGuide). Facts marked UNVERI
 are choices a user report may overturn: change them here."""
 from __future__ import annotations
 
+from ... import ast as A
+
 NAME = "Blink"
 # what has no ++: Blink's vectors document none (F 16.1 Arithmetic operators), and
 # the emulation's have none; passes/steps writes `v += 1` instead
@@ -18,11 +20,16 @@ SEQUENCE = True
 
 
 def copy_arg(arg) -> bool:
-    """No out/inout argument is copied by passes/sequence.py: C++ binds a reference to
-    a variable, member, element or component (COMPONENT_REFS); a multi-component
-    swizzle and a global a callee also reads are copied by the swizzle pass and
+    """An out/inout argument passes/sequence.py copies in and back around the call
+    (GLSL's own convention, ES 3.00 6.1.1): a multi-component swizzle and a component of
+    a bool vector, which no C++ reference binds (the swizzle pass expands the copies,
+    lowering/booleans.py carries the bool). Others bind one: a variable, member, element
+    or component (COMPONENT_REFS); a global a callee also reads is copied by
     lowering/per_pixel.py."""
-    return False
+    t = getattr(getattr(arg, "base", None), "ty", None)
+    if t is None or not t.is_vector:
+        return False
+    return (isinstance(arg, A.Member) and len(arg.name) > 1) or t.scalar == "bool"
 
 
 # Multi-component swizzles fail in Blink ("no member named 'xyz'", targets.md): every
