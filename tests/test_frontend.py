@@ -173,6 +173,39 @@ def test_an_order_glsl_defines_passes(src):
     check(parse(src))
 
 
+TWO = ("void f(inout float a, inout float b) { a += 0.25; b *= 0.5; } "
+       "void g(inout vec2 v, inout float c) { v *= 0.5; c += 0.5; } "
+       "void h(out float a, out float b) { a = 1.0; b = 2.0; } ")
+
+
+@pytest.mark.parametrize("call, name", [
+    ("float x = 1.0; f(x, x);", "x"),
+    ("vec2 w = vec2(1.0); g(w, w.x);", "w"),                 # a part of the other
+    ("float a[3]; int i = 0; int j = 1; h(a[i], a[j]);", "a"),  # not told apart
+    ("vec3 v = vec3(0.0); h(v.x, v[0]);", "v"),
+])
+def test_two_out_arguments_writing_one_place_are_refused_by_name(call, name):
+    # "the order in which output parameters are copied back to the caller is undefined"
+    # (§6.1.1); a C++ reference or a WGSL pointer a parameter would make them alias
+    # inside the function too, where GLSL gives each its own copy
+    with pytest.raises(FormaError) as e:
+        check(parse(TWO + "void main() { " + call + " }"))
+    assert f"'{name}' is written back by two out/inout arguments" in e.value.message
+    assert "non-portable" in e.value.message and "§6.1.1" in e.value.message
+    assert e.value.pos.line == 1 and e.value.pos.col > len(TWO)
+
+
+@pytest.mark.parametrize("call", [
+    "float a[3]; h(a[0], a[1]);",
+    "vec3 v = vec3(0.0); h(v.x, v.y);",
+    "vec4 v = vec4(0.0); g(v.xy, v.z);",
+    "float x = 1.0; float y = x; f(x, y);",
+    "S s = S(1.0, 2.0); f(s.a, s.b);",
+])
+def test_out_arguments_in_places_apart_pass(call):
+    check(parse("struct S { float a; float b; }; " + TWO + "void main() { " + call + " }"))
+
+
 def test_a_read_before_a_later_arguments_write_is_refused():
     """Arguments run left to right (§6.1.1), but Mesa read g after tick() in
     `vec2(g, tick())` where the WGSL port read it first: no one right port."""

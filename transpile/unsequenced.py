@@ -134,6 +134,7 @@ def check(unit: A.Unit) -> None:
                     raise refusal(n, *found)
             elif isinstance(n, A.Call) and len(n.args) > 1:
                 arguments(n, calls)
+                copied_back(n)
             elif isinstance(n, A.Assign):
                 assignment(n, calls, live)
 
@@ -186,6 +187,60 @@ def arguments(call: A.Call, calls: dict) -> None:
                         f"and written {who}in a later one: GLSL ES evaluates them left to "
                         "right (§6.1.1), Mesa reads it after the write; split it into "
                         "statements", pos=a.pos)
+
+
+def copied_back(call: A.Call) -> None:
+    """Two out/inout arguments of a call that may name one place (`f(x, x)`, `g(w, w.x)`,
+    `h(a[i], a[j])`): "the order in which output parameters are copied back to the caller
+    is undefined" (§6.1.1), so the place's value after the call is the implementation's.
+    Places provably apart (`a[0]` and `a[1]`, `w.x` and `w.y`, two fields) pass."""
+    if not isinstance(call.fn, FunctionInfo):
+        return  # a builtin has one out parameter at most (modf, frexp)
+    outs = [a for a, q in zip(call.args, call.fn.param_quals) if q != "in"]
+    for i, a in enumerate(outs):
+        for b in outs[i + 1:]:
+            sym = root(a)
+            if sym is not None and sym is root(b) and overlap(path(a), path(b)):
+                raise FormaError(
+                    f"non-portable: '{sym.name}' is written back by two out/inout arguments "
+                    f"of {call.name}(), and GLSL ES leaves the order they are copied back "
+                    "in undefined (§6.1.1); pass one of them a copy", pos=b.pos)
+
+
+COMPONENTS = {c: i for names in ("xyzw", "rgba", "stpq") for i, c in enumerate(names)}
+
+
+def path(e: A.Expr) -> list:
+    """An lvalue's steps from its variable out: ("c", components) of a vector, ("f",
+    name) of a struct, ("i", the constant index or None)."""
+    steps = []
+    while isinstance(e, (A.Member, A.Index, A.Paren)):
+        if isinstance(e, A.Paren):
+            e = e.inner
+            continue
+        if isinstance(e, A.Member):
+            vector = e.base.ty is not None and e.base.ty.is_vector
+            steps.append(("c", frozenset(COMPONENTS.get(c) for c in e.name)) if vector
+                         else ("f", e.name))
+        else:
+            known = isinstance(e.index, A.Literal) and e.index.text.isdigit()
+            steps.append(("i", int(e.index.text) if known else None))
+        e = e.base
+    return steps[::-1]
+
+
+def overlap(p: list, q: list) -> bool:
+    """Whether two paths from one variable may name a common place."""
+    for s, t in zip(p, q):
+        if s[0] != t[0]:
+            return True  # v[1] beside v.y: not told apart
+        if s[0] == "f" and s[1] != t[1]:
+            return False
+        if s[0] == "c" and not s[1] & t[1]:
+            return False
+        if s[0] == "i" and None not in (s[1], t[1]) and s[1] != t[1]:
+            return False
+    return True  # one is the other, or holds it
 
 
 def refusal(n: A.Node, sym, by, how: str) -> FormaError:
