@@ -16,6 +16,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -27,6 +28,7 @@ from transpile.files import write_atomic
 from . import cache, kernel_check
 
 HERE = Path(__file__).resolve().parent / "blink"
+_LOCK = threading.Lock()  # what compile_chain's threads share: the counts, the cache's room
 # -fwrapv: Blink's signed arithmetic is assumed to wrap, as a uint32 hash needs.
 # -O3 renders the bulb in about 0.75x the CPU of -O2 for about 1.4x the compile, once a
 # kernel text; -fno-math-errno lets sqrt be the instruction, not a call that sets errno
@@ -75,17 +77,23 @@ def compile_chain(kernels: list, double: bool = False) -> Path:
     the object its binary alone is linked from; the list of them is a few lines of C++
     naming each kernel's table (runner.h)."""
     from concurrent.futures import ThreadPoolExecutor
-    with ThreadPoolExecutor(min(len(kernels), os.cpu_count() or 1)) as pool:  # side by side
-        objs = list(pool.map(lambda k: kernel_object(k[0], k[1], k[2], double, True), kernels))
-    for _, name, _ in kernels:
+    order = [name for _, name, _ in kernels]  # the list: a table a pass, in order
+    kernels = list({(t, n): (t, n, f) for t, n, f in kernels}.values())
+    names = [name for _, name, _ in kernels]  # a pass plate used twice: one object
+    for name in names:
         if not name.isidentifier():  # the back end's own name for the kernel
             raise FormaError(f"not a kernel name: {name!r}")
-    tables = ", ".join(f"&forma_table_{name}" for _, name, _ in kernels)
+    if len(set(names)) < len(names):  # two kernel classes of one name: C++ links one
+        raise RuntimeError(f"two kernels named {sorted(n for n in names if names.count(n) > 1)[0]} "
+                           "in one binary")
+    with ThreadPoolExecutor(min(len(kernels), os.cpu_count() or 1)) as pool:  # side by side
+        objs = list(pool.map(lambda k: kernel_object(k[0], k[1], k[2], double, True), kernels))
+    tables = ", ".join(f"&forma_table_{name}" for name in order)
     listing = ("#define FORMA_BLINK_API_ONLY\n#include <blink.h>\n#include <table.h>\n" +
                "".join(f"extern const forma_runner::Table forma_table_{name};\n"
                        for _, name, _ in kernels) +
                f"extern const forma_runner::Table* const forma_kernels[] = {{{tables}}};\n"
-               f"extern const int forma_kernel_count = {len(kernels)};\n")
+               f"extern const int forma_kernel_count = {len(order)};\n")
     return linked(objs, _flags(double), listing)
 
 
@@ -164,7 +172,8 @@ def _key(exe: str, *parts: str) -> str:
 
 
 def _compile(cmd: list, tu: str, obj: Path, file: str, kernel_text: str) -> Path:
-    cache.COUNT["compiles"] += 1
+    with _LOCK:
+        cache.COUNT["compiles"] += 1
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "kernel.cpp"
         src.write_text(tu, encoding="utf-8")
@@ -179,7 +188,8 @@ def _compile(cmd: list, tu: str, obj: Path, file: str, kernel_text: str) -> Path
 
 def _store(built: Path, entry: Path) -> None:
     # a cache entry is whole or absent, and the cache may be on another file system
-    cache.cache_folder("blink", built.stat().st_size)
+    with _LOCK:  # compile_chain's threads: the cache's room is counted a process
+        cache.cache_folder("blink", built.stat().st_size)
     write_atomic(entry, lambda tmp: shutil.copyfile(built, tmp), mode=0o777)
 
 

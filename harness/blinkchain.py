@@ -27,7 +27,9 @@ from .inputs import GENERATED, digest
 
 def run(mp, size, steps: list, checked: set) -> dict:
     """{frame: {pass: its output}} for each frame of `checked`, stepping `steps` in order,
-    as glchain.run; cached like a render."""
+    as glchain.run; cached like a render. Two passes may draw one plate (one kernel,
+    linked once); two plates are two names (a manifest's PLATE is a bare file name, its
+    kernel Forma_ and its stem)."""
     ports = [blink_port.port(p.plate) for p in mp.passes]
     binary = blink.compile_chain([(port.text, port.interface.entry, f"{p.plate.name}.blink")
                                   for p, port in zip(mp.passes, ports)])
@@ -94,10 +96,13 @@ class Chain:
     def frame(self, t: float, every: bool = True) -> None:
         """The passes at time t, in order: `every` one, or those some channel reads."""
         self.ask(["frame", repr(float(t)), "1" if every else "0"])
+        self.every = every
 
     def read(self, out: np.ndarray) -> None:
         """Every pass's output of the frame drawn last (frame(every=True)) into out[k],
         top row first, float16 values as float32."""
+        if not getattr(self, "every", False):  # a pass no channel reads is of another frame
+            raise RuntimeError("a Blink chain is read after a frame that drew every pass only")
         w, h = self.size
         raw = Path(self.tmp.name) / "frame.raw"
         self.ask(["read", str(raw)])

@@ -121,7 +121,7 @@ def at_times(mp: Multipass, draw, size=SIZE, times=(0.0,)) -> dict:
     if shader is not None:
         from . import glchain
         out = glchain.run(mp, shader, size, steps, checked)
-    elif on_device is not None:  # WGSL's, through wgpu (harness/wgpuchain.py)
+    elif on_device is not None:  # the path's own: WGSL's through wgpu, Blink's in one process
         out = on_device(mp, size, steps, checked)
     else:  # a render a pass, in the path's session where it has one (blink.serving)
         with (getattr(draw, "session", None) or contextlib.nullcontext)():

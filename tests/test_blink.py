@@ -622,7 +622,9 @@ def test_a_global_passed_to_inout_of_a_function_that_reads_it_is_copied_in_and_o
             "vec3 plate(vec2 uv){\n    acc = uv.x * 0.5;\n    f(acc);\n"
             "    return vec3(acc, uv.y, 0.5);\n}\n\n")
     plate = aggregates_with(tmp_path, "aliasing", body)
-    assert "forma_copy0" in blink.emit(plate)
+    text = blink.emit(plate)  # the copy is the sequencing pass's (lowering/conditional.py)
+    assert "float forma_p0 = acc;" in text and "f(forma_p0, acc);" in text \
+        and "acc = forma_p0;" in text
     canon, _ = render.render_canonical(plate, plate.defaults())
     for t in ("blink", "td"):
         img, _ = TARGETS[t].render(plate, plate.defaults())

@@ -638,9 +638,46 @@ def test_the_blink_chain_hands_on_float16_rounded_as_numpy_rounds_it(tmp_path):
     got = np.fromfile(tmp_path / "out.raw", np.float32)
     with np.errstate(over="ignore"):
         want = v.astype(np.float16).astype(np.float32)
-    nan = np.isnan(v)
-    assert np.isnan(got[nan]).all()
-    assert np.array_equal(got[~nan].view(np.uint32), want[~nan].view(np.uint32))
+    # every bit, a NaN's payload too: a later pass may read it (floatBitsToUint), and the
+    # per-pass chain it must equal rounds through numpy
+    assert np.isnan(v).sum() > 100  # the random bits hold NaNs of many payloads
+    assert np.array_equal(got.view(np.uint32), want.view(np.uint32))
+
+
+def twice_manifest(folder, second_plate: str):
+    """trail's chain with a buffer b drawn by `second_plate`, read by the image."""
+    import shutil
+    for name in ("trail_buffer_a.glsl", "trail_image.glsl"):
+        shutil.copy(EXPORTS / "plates" / name, folder / name)
+    doc = {"FORMA_PASSES": 1, "TITLE": "one plate twice", "FPS": 60, "OUTPUT": "image",
+           "COMMON": True, "CREDIT": "FORMA test", "LICENCE": "CC0-1.0", "TIMES": [0.0, 0.1],
+           "PASSES": [
+               {"NAME": "buffer_a", "PLATE": "trail_buffer_a.glsl", "HOST": "Buffer A",
+                "CHANNELS": [{"INPUT": "iChannel0", "PASS": "buffer_a", "FRAME": "previous"}]},
+               {"NAME": "buffer_b", "PLATE": second_plate, "HOST": "Buffer B",
+                "CHANNELS": [{"INPUT": "iChannel0", "PASS": "buffer_a", "FRAME": "previous"}]},
+               {"NAME": "image", "PLATE": "trail_image.glsl", "HOST": "Image",
+                "CHANNELS": [{"INPUT": "iChannel0", "PASS": "buffer_b", "FRAME": "this"}]}]}
+    (folder / "forma.toml").write_text("")
+    (folder / "twice.passes.json").write_text(json.dumps(doc))
+    return folder / "twice.passes.json"
+
+
+def test_a_blink_chain_drawing_one_plate_in_two_passes_links_its_kernel_once(tmp_path,
+                                                                           monkeypatch):
+    # one object, its table listed for each pass: the per-pass chain's picture
+    from harness import blink
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    draw = chain.port(TARGETS["blink"])
+    mp = load(twice_manifest(tmp_path, "trail_buffer_a.glsl"))
+    one = chain.at_times(mp, draw, SMALL, mp.times)
+    alone = chain.at_times(mp, chain.per_pass(draw), SMALL, mp.times)
+    for t in mp.times:
+        for p in mp.passes:
+            assert np.array_equal(one[t][p.name], alone[t][p.name], equal_nan=True), (t, p.name)
+    with pytest.raises(RuntimeError, match="two kernels named Forma_x"):  # cannot link
+        blink.compile_chain([("kernel Forma_x {};", "Forma_x", "a.blink"),
+                             ("kernel Forma_x { };", "Forma_x", "b.blink")])
 
 
 def test_the_blink_chain_says_what_its_process_says_on_a_bad_line(tmp_path):

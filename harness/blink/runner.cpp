@@ -107,11 +107,11 @@ int draw(const Table& t, int w, int h, const std::vector<const char*>& knobs,
     return 0;
 }
 
-// pixels after pixels as float32 RGBA into one file, from its start: 0, or 4
-int write_pixels(const char* file, const std::vector<const Pixels*>& images) {
-    // written over in place where it is there (a chain's frames, one size each): freeing
-    // and allocating its pages again cost more than the writing
-    FILE* f = std::fopen(file, "r+b");
+// pixels after pixels as float32 RGBA into one file: 0, or 4
+int write_pixels(const char* file, const std::vector<const Pixels*>& images, bool in_place = false) {
+    // `in_place`: written over where it is there (a chain's frames, every one the same
+    // size): freeing and allocating its pages again cost more than the writing
+    FILE* f = in_place ? std::fopen(file, "r+b") : 0;
     if (!f) f = std::fopen(file, "wb");
     if (!f) return 4;
     bool written = true;
@@ -183,14 +183,19 @@ int serve() {
     });
 }
 
-// float32 to the nearest float16 (ties to even, overflow to infinity, NaN kept) and
-// back: numpy's astype(float16), in integer arithmetic as glchain.ROUND
+// float32 to the nearest float16 (ties to even, overflow to infinity, a NaN's payload
+// cut to ten bits) and back: numpy's astype(float16) and astype(float32) bit for bit, in
+// integer arithmetic as glchain.ROUND (which leaves a NaN to the driver)
 float half(float v) {
     uint32_t b;
     std::memcpy(&b, &v, 4);
     const uint32_t a = b & 0x7fffffffu;
     uint32_t x;
-    if (a >= 0x7f800000u) x = a;                     // infinity, NaN: as they are
+    if (a > 0x7f800000u) {  // NaN: the top ten bits of its payload, kept a NaN, as numpy
+        const uint32_t m = (a & 0x7fffffu) >> 13;
+        x = 0x7f800000u | ((m ? m : 1u) << 13);
+    }
+    else if (a == 0x7f800000u) x = a;                // infinity
     else if (a >= 0x477ff000u) x = 0x7f800000u;      // 65520 and up
     else if (a >= 0x38800000u) x = (a + 0xfffu + ((a >> 13) & 1u)) & ~0x1fffu;
     else {  // under 2^-14 a float16 is q * 2^-24: the significand shifted k places, rounded
@@ -250,7 +255,7 @@ struct Chain {
         if (f[0] == "read" && f.size() == 2) {
             std::vector<const Pixels*> out;
             for (const Pass& p : passes) out.push_back(&p.now);
-            return write_pixels(f[1].c_str(), out);
+            return write_pixels(f[1].c_str(), out, true);
         }
         std::fprintf(stderr, "not a chain line: %s\n", f[0].c_str());
         return 2;
