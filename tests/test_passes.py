@@ -94,14 +94,17 @@ def test_swizzle_passed_to_out_and_inout():
     void g(out vec2 a, inout vec2 b) { a = b; b += 1.0; }
     void f() {
         vec3 p = w;
-        g(p.xz, p.yx);
+        vec3 q = w;
+        g(p.xz, q.yx);
     }""", blink_swizzles)
-    body_lines = [l.strip() for l in out.split("vec3 p = w;\n")[1].splitlines()[:-1]]
+    # (p.xz beside p.yx would write p.x back twice, an order GLSL leaves undefined: the
+    # front end refuses it, tests/test_frontend.py)
+    body_lines = [l.strip() for l in out.split("vec3 q = w;\n")[1].splitlines()[:-1]]
     assert body_lines == [
         "vec2 forma_t0;",                    # out: starts undefined
-        "vec2 forma_t1 = vec2(p.y, p.x);",   # inout: starts as the swizzle
+        "vec2 forma_t1 = vec2(q.y, q.x);",   # inout: starts as the swizzle
         "g(forma_t0, forma_t1);",
-        "p.x = forma_t0.x;", "p.z = forma_t0.y;", "p.y = forma_t1.x;", "p.x = forma_t1.y;"]
+        "p.x = forma_t0.x;", "p.z = forma_t0.y;", "q.y = forma_t1.x;", "q.x = forma_t1.y;"]
 
 
 def test_constructors_from_vectors_expand():
