@@ -274,18 +274,20 @@ def serving():
 
 
 class Server:
-    """One `runner --serve` process: a render's arguments a line in, its exit status a
-    line out; what it says on failing goes to a file, read back on a failure."""
+    """One runner process answering lines (`runner --serve`; `runner --chain W H`,
+    harness/blinkchain.py): a request's fields a line in, tab-separated, its exit status
+    a line out; what it says on failing goes to a file, read back on a failure."""
 
-    def __init__(self, binary: Path):
+    def __init__(self, binary: Path, mode: tuple = ("--serve",)):
         self.ended = False  # it exited (a crash): the next render starts another
         self.log = tempfile.TemporaryFile()
-        self.proc = subprocess.Popen([str(binary), "--serve"], stdin=subprocess.PIPE,
+        self.proc = subprocess.Popen([str(binary), *mode], stdin=subprocess.PIPE,
                                      stdout=subprocess.PIPE, stderr=self.log)
 
     def render(self, args: list) -> str | None:
+        """None, or what the process said on failing the request."""
         if any("\t" in a or "\n" in a for a in args):  # tabs part the arguments
-            raise FormaError(f"a Blink render's argument holds a tab or a line break: {args}")
+            raise FormaError(f"a Blink runner's request holds a tab or a line break: {args}")
         start = self.log.tell()
         try:
             self.proc.stdin.write(b"\t".join(map(os.fsencode, args)) + b"\n")

@@ -12,7 +12,6 @@ checked frames come back.
 """
 from __future__ import annotations
 
-import subprocess
 import tempfile
 from pathlib import Path
 
@@ -55,15 +54,13 @@ def _pass_line(mp, p, port, images: list) -> list:
 
 
 class Chain:
-    """One `runner --chain` process: its passes and images given once, then frames."""
+    """One `runner --chain` process (a blink.Server): its passes and images given once,
+    then frames."""
 
     def __init__(self, binary: Path, size, passes: list, images: list):
         self.size = tuple(size)
         self.tmp = tempfile.TemporaryDirectory()
-        self.log = tempfile.TemporaryFile()
-        self.proc = subprocess.Popen([str(binary), "--chain", str(size[0]), str(size[1])],
-                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     stderr=self.log)
+        self.server = blink.Server(binary, ("--chain", str(size[0]), str(size[1])))
         self.n = len(passes)
         try:
             for i, name in enumerate(images):  # Nuke's rows run bottom-up
@@ -79,19 +76,9 @@ class Chain:
 
     def ask(self, fields: list) -> None:
         """One line, answered by its status; what the process said, on failing."""
-        if any("\t" in f or "\n" in f for f in fields):  # tabs part the fields
-            raise FormaError(f"a Blink chain line holds a tab or a line break: {fields}")
-        start = self.log.tell()
-        try:
-            self.proc.stdin.write("\t".join(fields).encode() + b"\n")
-            self.proc.stdin.flush()
-            reply = self.proc.stdout.readline()
-        except BrokenPipeError:
-            reply = b""
-        if reply.strip() != b"0":
-            self.log.seek(start)
-            said = self.log.read().decode(errors="replace").strip()
-            raise FormaError(f"the Blink chain failed to run: {said or 'exit ' + reply.decode().strip()}")
+        failed = self.server.render(fields)
+        if failed:
+            raise FormaError(f"the Blink chain failed to run: {failed}")
 
     def frame(self, t: float, every: bool = True) -> None:
         """The passes at time t, in order: `every` one, or those some channel reads."""
@@ -109,11 +96,5 @@ class Chain:
         out[:self.n] = np.fromfile(raw, dtype="<f4").reshape(self.n, h, w, 4)[:, ::-1]
 
     def release(self) -> None:
-        try:
-            self.proc.stdin.close()
-        except OSError:  # it had ended
-            pass
-        self.proc.wait()
-        self.proc.stdout.close()
-        self.log.close()
+        self.server.close()
         self.tmp.cleanup()

@@ -644,8 +644,8 @@ def test_the_blink_chain_hands_on_float16_rounded_as_numpy_rounds_it(tmp_path):
     assert np.array_equal(got.view(np.uint32), want.view(np.uint32))
 
 
-def twice_manifest(folder, second_plate: str):
-    """trail's chain with a buffer b drawn by `second_plate`, read by the image."""
+def twice_manifest(folder):
+    """trail's chain with a buffer b drawn by buffer a's plate too, read by the image."""
     import shutil
     for name in ("trail_buffer_a.glsl", "trail_image.glsl"):
         shutil.copy(EXPORTS / "plates" / name, folder / name)
@@ -654,7 +654,7 @@ def twice_manifest(folder, second_plate: str):
            "PASSES": [
                {"NAME": "buffer_a", "PLATE": "trail_buffer_a.glsl", "HOST": "Buffer A",
                 "CHANNELS": [{"INPUT": "iChannel0", "PASS": "buffer_a", "FRAME": "previous"}]},
-               {"NAME": "buffer_b", "PLATE": second_plate, "HOST": "Buffer B",
+               {"NAME": "buffer_b", "PLATE": "trail_buffer_a.glsl", "HOST": "Buffer B",
                 "CHANNELS": [{"INPUT": "iChannel0", "PASS": "buffer_a", "FRAME": "previous"}]},
                {"NAME": "image", "PLATE": "trail_image.glsl", "HOST": "Image",
                 "CHANNELS": [{"INPUT": "iChannel0", "PASS": "buffer_b", "FRAME": "this"}]}]}
@@ -669,7 +669,7 @@ def test_a_blink_chain_drawing_one_plate_in_two_passes_links_its_kernel_once(tmp
     from harness import blink
     monkeypatch.setenv("FORMA_NO_CACHE", "1")
     draw = chain.port(TARGETS["blink"])
-    mp = load(twice_manifest(tmp_path, "trail_buffer_a.glsl"))
+    mp = load(twice_manifest(tmp_path))
     one = chain.at_times(mp, draw, SMALL, mp.times)
     alone = chain.at_times(mp, chain.per_pass(draw), SMALL, mp.times)
     for t in mp.times:
