@@ -198,8 +198,8 @@ def copied_back(call: A.Call) -> None:
         return  # a builtin has one out parameter at most (modf, frexp)
     outs = [a for a, q in zip(call.args, call.fn.param_quals) if q != "in"]
     for i, a in enumerate(outs):
+        sym = root(a)
         for b in outs[i + 1:]:
-            sym = root(a)
             if sym is not None and sym is root(b) and overlap(path(a), path(b)):
                 raise FormaError(
                     f"non-portable: '{sym.name}' is written back by two out/inout arguments "

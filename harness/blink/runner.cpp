@@ -235,19 +235,20 @@ struct Pass {
     Pixels now, last;
 };
 
+// An image channel's pixels, read once, at its own size
+struct Image { Pixels px; int w = 0, h = 0; };
+
 struct Chain {
     int w, h;
-    std::vector<Pixels> images;
-    std::vector<Input> image_inputs;
+    std::vector<Image> images;
     std::vector<Pass> passes;
 
     // image FILE:W:H | pass READ TIMED INPUTS KNOB=V... | frame T EVERY | read OUT
     int line(const std::vector<std::string>& f) {
         if (f[0] == "image" && f.size() == 2) {
-            int iw = 0, ih = 0;
-            images.emplace_back();
-            if (int rc = read_input(f[1].c_str(), images.back(), iw, ih)) return rc;
-            image_inputs.push_back(Input{0, iw, ih});
+            Image im;
+            if (int rc = read_input(f[1].c_str(), im.px, im.w, im.h)) return rc;
+            images.push_back(std::move(im));
             return 0;
         }
         if (f[0] == "pass" && f.size() >= 4) return add_pass(f);
@@ -294,9 +295,10 @@ struct Chain {
             for (auto& in : p.inputs) {
                 if (in.second < 0 || in.second >= (int)(in.first == 'i' ? images.size() : passes.size())) {
                     std::fprintf(stderr, "no input %c%d\n", in.first, in.second); return 2; }
-                if (in.first == 'i') given.push_back(Input{images[in.second].data(),
-                                                           image_inputs[in.second].w,
-                                                           image_inputs[in.second].h});
+                if (in.first == 'i') {
+                    const Image& im = images[in.second];
+                    given.push_back(Input{im.px.data(), im.w, im.h});
+                }
                 else given.push_back(Input{(in.first == 'l' ? passes[in.second].last
                                                             : passes[in.second].now).data(), w, h});
             }
@@ -315,7 +317,7 @@ struct Chain {
 // float16 and handed on in memory, as the per-pass path hands it on through files
 // (harness/blinkchain.py); lines on stdin as Chain::line reads them
 int chain(int w, int h) {
-    Chain c{w, h, {}, {}, {}};
+    Chain c{w, h, {}, {}};
     return each_line([&c](const std::vector<std::string>& f) { return c.line(f); });
 }
 }  // namespace

@@ -24,8 +24,9 @@ def copy_arg(arg) -> bool:
     (GLSL's own convention, ES 3.00 6.1.1): a multi-component swizzle and a component of
     a bool vector, which no C++ reference binds (the swizzle pass expands the copies,
     lowering/booleans.py carries the bool). Others bind one: a variable, member, element
-    or component (COMPONENT_REFS); a global a callee also reads is copied by
-    lowering/per_pixel.py."""
+    or component (COMPONENT_REFS); a global a callee also reads is copied by Blink's
+    sequencing pass too (lowering/conditional.py; lowering/per_pixel.py copies any it
+    left)."""
     t = getattr(getattr(arg, "base", None), "ty", None)
     if t is None or not t.is_vector:
         return False
