@@ -46,6 +46,7 @@ class WebGPU:
         # Mesa's Vulkan loader complains on stderr without one; any private folder serves
         os.environ.setdefault("XDG_RUNTIME_DIR", tempfile.mkdtemp(prefix="forma-xdg-"))
         self.wgpu = wgpu
+        prime_types()
         if backend:
             found = [a for a in wgpu.gpu.enumerate_adapters_sync()
                      if a.info.get("backend_type", "").lower() == backend.lower()]
@@ -175,6 +176,33 @@ class WebGPU:
                                                  (w, h, 1))
             times.append(time.perf_counter() - start)
         return self.pixels(raw, size), times
+
+
+def prime_types() -> int:
+    """Every wgpu struct type wgpu-py asks cffi for ("WGPUX *", "WGPUX[]"), parsed in one
+    go; the count primed. wgpu-py's cffi (in-line ABI mode) parses each type string on its
+    first use, each parse re-reading every typedef of wgpu.h (about 15 ms): some 40 of
+    them, half a second, fell on a process's first render or chain. One parse of all of
+    them costs about 30 ms. This reaches into cffi's parser (its private API, cffi 1.15
+    to 2.1): where that has moved, nothing is primed and each type is parsed as before;
+    the types are the same objects either way (tests/test_wgsl.py)."""
+    try:
+        from wgpu.backends.wgpu_native._ffi import ffi
+        parser = ffi._parser
+        names = sorted(n[8:] for n in parser._declarations
+                       if n.startswith("typedef ") and "struct " + n[8:] in parser._declarations)
+        forms = [(f"{n} *", f"typedef {n} *__forma_t{i};") for i, n in enumerate(names)]
+        forms += [(f"{n}[]", f"typedef {n} __forma_a{i}[];") for i, n in enumerate(names)]
+        with ffi._lock:
+            ast = parser._parse("\n".join(decl for _, decl in forms))[0]
+            nodes = ast.ext[-len(forms):]
+            for (key, _), node in zip(forms, nodes):
+                if key not in ffi._parsed_types:
+                    btype = ffi._get_cached_btype(parser._get_type_and_quals(node.type)[0])
+                    ffi._parsed_types[key] = (btype, False)
+        return len(forms)
+    except Exception:  # only time is at stake: the types are parsed on first use instead
+        return 0
 
 
 def pack(values: list) -> bytes:

@@ -207,6 +207,33 @@ def test_both_ways_of_reading_back_render_the_same():
     assert ran  # at least one adapter; on a machine with lavapipe, both ways
 
 
+PRIMED = """
+from harness import webgpu
+from wgpu.backends.wgpu_native._ffi import ffi
+n = webgpu.prime_types()
+primed = {k: ffi._parsed_types[k][0] for k in ("WGPURenderPassDescriptor *",
+          "WGPUBindGroupEntry[]", "WGPUColorTargetState[]", "WGPUTexelCopyBufferInfo *")}
+for key, btype in primed.items():   # what cffi's own parse of the string gives
+    with ffi._lock:
+        assert btype is ffi._get_cached_btype(ffi._parser.parse_type(key)), key
+    assert ffi.typeof(key) is btype, key
+assert ffi.sizeof(primed["WGPURenderPassDescriptor *"].item) > 0
+assert primed["WGPUBindGroupEntry[]"].kind == "array" and primed["WGPUBindGroupEntry[]"].length is None
+print(n)
+"""
+
+
+def test_wgpus_struct_types_primed_in_one_parse_are_the_types_cffi_parses():
+    """webgpu.prime_types, in a fresh interpreter (this one's may have parsed them):
+    each primed type is the object cffi's own parse of its string gives, a pointer a
+    pointer and an open array an open array."""
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, "-c", PRIMED], cwd=ROOT, capture_output=True,
+                         text=True, check=True).stdout
+    assert int(out) > 100  # every struct of wgpu.h, both forms
+
+
 def test_a_pipeline_made_once_a_text_renders_each_render_its_own_values(tmp_path):
     """webgpu.WebGPU.pipeline: one pipeline a port text, kept; every render its own
     uniforms (a later render is not the earlier one's picture); a text naga refuses is
