@@ -109,6 +109,8 @@ class Program(Gen):
         if not places:
             return self.local()
         text, ty, root, v = self.rnd.choice(places)
+        if self.nested(text):
+            self.uses.add("nested swizzle lvalue")
         indexed = self.chance(0.1) and self.dynamic_index(text, v)
         text = indexed or text
         # what the target reads (itself, an index) no operand may write: a dynamic index's

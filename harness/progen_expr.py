@@ -23,8 +23,9 @@ What keeps a program's meaning one meaning on every target (the rules, by value 
   never reads a variable that another of its operands writes (through ++/--, an out
   argument or a called function's global), and never writes one variable twice. Only
   &&, || and ?: sequence their operands, so only there may one side write what the
-  other reads. Two out/inout arguments never alias (copy-out order is undefined too);
-  one `in` and one out/inout may.
+  other reads. Two out/inout arguments never alias (copy-out order is undefined too),
+  though two parts of one variable that share no component may; one `in` and one
+  out/inout may.
 """
 from __future__ import annotations
 
@@ -147,6 +148,7 @@ class Gen:
     fn_writes: set = field(default_factory=set)  # globals the function being made writes
     # known bug classes to steer clear of (KNOWN), so a run can find new ones
     avoid: frozenset = frozenset()
+    swizzles: dict = field(default_factory=dict)  # a swizzle place -> (its vector, components)
 
     # ---- names and scopes ------------------------------------------------------------
     def fresh(self, prefix: str) -> str:
@@ -192,15 +194,38 @@ class Gen:
         elif ty in KIND and KIND[ty][1] > 1:
             k, n = KIND[ty]
             for c in "xyzw"[:n]:
-                out.append((f"{text}.{c}", VEC[(k, 1)], v.name, v))
+                out.append(self.swizzled(text, c, c, k, v))
             if n > 2 and self.chance(0.5):
                 sw = "".join(self.rnd.sample("xyzw"[:n], 2))
-                out.append((f"{text}.{sw}", VEC[(k, 2)], v.name, v))
+                out.append(self.swizzled(text, sw, sw, k, v))
+            if n > 2 and self.chance(0.25):  # a swizzle of a swizzle: v.zyx.yz is v.yx
+                outer = "".join(self.rnd.sample("xyzw"[:n], 3))
+                inner = "".join(self.rnd.sample("xyz", self.rnd.choice((1, 2))))
+                out.append(self.swizzled(text, f"{outer}.{inner}",
+                                         "".join(outer["xyz".index(c)] for c in inner), k, v))
         elif ty in MATS:
             c, r = mat_shape(ty)
             for i in range(c):
                 out.append((f"{text}[{i}]", VEC[("f", r)], v.name, v))
         return out
+
+    def swizzled(self, text: str, sw: str, comps: str, k: str, v: Var):
+        """The place `text.sw`, which is `comps` of `text` (recorded for apart())."""
+        self.swizzles[f"{text}.{sw}"] = (text, comps)
+        return (f"{text}.{sw}", VEC[(k, len(comps))], v.name, v)
+
+    def nested(self, text: str) -> bool:
+        """Whether a place is a swizzle of a swizzle."""
+        return text in self.swizzles and "." in text[len(self.swizzles[text][0]) + 1:]
+
+    def apart(self, p: str, q: str) -> bool:
+        """Whether two places share no component: other variables, other elements or
+        members, or swizzles of one vector with no component in common (a[0] and a[1],
+        v.zyx.yz and v.w); a place and a part of it (s and s.c, v and v.x) are not."""
+        (bp, cp), (bq, cq) = self.swizzles.get(p, (p, None)), self.swizzles.get(q, (q, None))
+        if bp == bq:
+            return cp is not None and cq is not None and not set(cp) & set(cq)
+        return not any(b.startswith(a) and b[len(a)] in ".[" for a, b in ((bp, bq), (bq, bp)))
 
     def read_path(self, ty: str):
         cands = [p for p in self.paths() if p[1] == ty]
@@ -797,13 +822,15 @@ class Gen:
         if not cands:
             return None
         fn = self.rnd.choice(cands)
-        args, outs = [], []
+        args, outs, out_places = [], [], []
         for q, pty, _ in fn.params:
             if q == "in":
                 args.append(self.expr(pty, d, True))
                 continue
-            # out/inout: a place; never two aliasing, but an `in` may read the same one
-            places = [p for p in self.paths(True) if p[1] == pty and p[2] not in outs
+            # out/inout: a place; never two aliasing (two parts of one variable may, where
+            # they share no component: f(v.x, v.zy)), but an `in` may read the same one
+            places = [p for p in self.paths(True) if p[1] == pty
+                      and all(self.apart(p[0], o) for o in out_places)
                       and not ("global out arg" in self.avoid and p[3].glob)]
             if not places:
                 return None
@@ -811,7 +838,12 @@ class Gen:
             aliased = [p for p in places if p[2] in read]  # what an earlier `in` reads
             text, _, root, v = self.rnd.choice(aliased if aliased and self.chance(0.5)
                                                else places)
+            if root in outs:
+                self.uses.add("two outs on one variable")
             outs.append(root)
+            out_places.append(text)
+            if self.nested(text):
+                self.uses.add("nested swizzle out")
             args.append(E(text, pty, reads=frozenset({root}), writes=frozenset({root})))
             if any(root in a.reads for a in args[:-1]):
                 self.uses.add("aliased args")

@@ -39,7 +39,8 @@ def test_the_generator_covers_the_language():
               "++/-- in expr", "compound assignment", "shift", "bitop", "int/", "int%",
               "mat*vec", "swizzle", "call in loop condition", "&&", "||", "dynamic index",
               "sin", "floor", "fract", "int(float)", "floatBitsToUint", "early return",
-              "modf", "faceforward", "packHalf2x16", "isnan", "isinf", "not", "float[n] x", "dot(float)"}
+              "modf", "faceforward", "packHalf2x16", "isnan", "isinf", "not", "float[n] x", "dot(float)",
+              "nested swizzle lvalue", "nested swizzle out", "two outs on one variable"}
     assert wanted <= seen, sorted(wanted - seen)
 
 
@@ -123,3 +124,20 @@ def test_the_reducer_never_touches_what_keeps_a_program_defined(tmp_path):
             assert not {id(x) for x in n.right.walk()} & replaceable
         if isinstance(n, A.Index):
             assert not {id(x) for x in n.index.walk()} & replaceable
+
+
+def test_two_out_arguments_of_one_variable_share_no_component():
+    """progen's apart(): the places two out/inout arguments may be, and may not."""
+    import random
+    from harness.progen_expr import Gen, Var
+    g = Gen(random.Random(0))
+    v = Var("v", "vec4")
+    nested = g.swizzled("v", "zyx.yz", "yx", "f", v)[0]
+    plain = g.swizzled("v", "wz", "wz", "f", v)[0]
+    assert g.nested(nested) and not g.nested(plain)
+    x = g.swizzled("v", "x", "x", "f", v)[0]
+    assert g.apart(nested, plain) and g.apart(x, plain) and not g.apart(x, nested)
+    assert g.apart("a[0]", "a[1]") and g.apart("s.a", "s.c")
+    assert g.apart("g1", "g10.x") and g.apart("v.x", "w.x")
+    assert not g.apart(nested, "v.x") and not g.apart(nested, "v")
+    assert not g.apart("s", "s.c") and not g.apart("a[1].c", "a[1]") and not g.apart("v", "v")
