@@ -78,10 +78,24 @@ void main() {
     bvec3 lt = lessThan(a, vec3(0.5));
     uint u = 3u << 2;
     int n = s.b.length();
+    float k[] = float[](1.0, 2.0, 3.0);
+    vec2[] c = vec2[](v.xy, v.zw);
 }""")
     assert t == {"v": "vec4", "m": "mat3x2", "s": "S", "f": "float", "w": "vec2", "mv": "vec2",
                  "vm": "vec3", "mm": "mat2", "e": "float", "a": "vec3", "lt": "bvec3",
-                 "u": "uint", "n": "int"}
+                 "u": "uint", "n": "int", "k": "float", "c": "vec2"}
+
+
+def test_an_array_declared_without_a_size_takes_its_initialisers():
+    """ES 3.00 4.1.9, on the name and on the type: sized on the declarator, for every
+    pass and back end after the checker."""
+    unit = parse("void main() { float k[] = float[](1.0, 2.0, 3.0); vec2[] c = vec2[](vec2(1.0), "
+                 "vec2(2.0)); }")
+    check(unit)
+    sized = {d.name: (d.sym.type.array, d.array.text, d.unsized) for n in unit.walk()
+             if isinstance(n, A.DeclStmt) for d in n.decl.declarators}
+    assert sized == {"k": (3, "3", False), "c": (2, "2", False)}
+    assert not any(n.type.unsized_array for n in unit.walk() if isinstance(n, A.VarDecl))
 
 
 @pytest.mark.parametrize("src, message", [
@@ -96,6 +110,9 @@ void main() {
     ("float f() { return 1; } void main() {}", "returns float, but this returns int"),
     ("void main() { vec3 v = vec3(1.0, 2.0); }", "2 components for 3"),
     ("void main() { if (1.0) {} }", "a condition must be a bool"),
+    ("void main() { float a[]; }", "declared without a size or an initialiser"),
+    ("void main() { float a[] = vec2[](vec2(1.0)); }", "cannot initialise the array 'a' of float"),
+    ("void main() { float[] a = 1.0; }", "cannot initialise the array 'a' of float"),
 ])
 def test_type_errors_are_located(src, message):
     with pytest.raises(FormaError) as e:

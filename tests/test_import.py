@@ -58,6 +58,46 @@ def test_an_image_shader_becomes_a_plate_every_path_draws(tmp_path, capsys):
     assert status == 0 and main(["port", str(out), "--out", str(tmp_path / "ports")]) == 0
 
 
+FRAGCOORD = """float grain(vec2 p) { return fract(sin(dot(p, vec2(12.9898, 78.233))) * 43758.5); }
+float shade() { return grain(floor(gl_FragCoord.xy / 4.0)) * 0.5 + gl_FragCoord.w * 0.25; }
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    vec2 uv = gl_FragCoord.xy / iResolution.xy;
+    fragColor = vec4(uv, shade(), 1.0);
+}
+"""
+
+
+def test_gl_fragcoord_outside_the_entry_is_a_parameter_every_port_carries(tmp_path, capsys):
+    """A pixelwise kernel and a WGSL helper have no gl_FragCoord: each function that reads
+    it (or calls one that does) takes it as a parameter, which the entry gives as
+    Shadertoy has it; the picture is the maths' (uv, and w = 1), on every target."""
+    from harness import images
+    from harness.targets import TARGETS
+    src = tmp_path / "grain.glsl"
+    src.write_text(FRAGCOORD, encoding="utf-8")
+    out = tmp_path / "plates" / "grain.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 0, err
+    text = out.read_text(encoding="utf-8")
+    shader = text.split("*/", 1)[1].split("// @kit main")[0]  # the kit's main() has its own
+    assert "gl_FragCoord." not in shader
+    assert "float shade(vec4 st_FragCoord) {" in text and "grain(floor(st_FragCoord.xy / 4.0))" in text
+    assert "in vec2 fragCoord, vec4 st_FragCoord) {" in text and "shade(st_FragCoord)" in text
+    assert "mainImage(colour, fragCoord, vec4(fragCoord, 0.0, 1.0));" in text
+    plate = load_plate(out)
+    canon, _ = render.render_canonical(plate, plate.defaults(), (64, 48))
+    y, x = np.mgrid[0:48, 0:64]
+    assert np.abs(canon[..., 0] - (x + 0.5) / 64).max() < 1e-6
+    assert np.abs(canon[..., 1] - (48 - 1 - y + 0.5) / 48).max() < 1e-6
+    assert canon[..., 2].min() >= 0.25  # w is 1
+    for t in ("td", "blink", "wgsl"):
+        port = TARGETS[t].emit(plate)
+        TARGETS[t].validate(port, f"grain.{t}", plate)
+        img = TARGETS[t].render(plate, plate.defaults(), (64, 48), 0.0)[0]
+        assert images.compare(canon, img).ch1 < 0.5, t
+
+
 def test_notes_say_what_is_missing_at_its_header_line(tmp_path, capsys):
     src = tmp_path / "plain.glsl"
     src.write_text("void mainImage(out vec4 c, in vec2 p){ c = vec4(p / iResolution.xy, 0.0, 1.0); }\n")

@@ -126,7 +126,6 @@ def test_do_while_switch_and_vector_equality(tmp_path):
     ("const int K = int(mix(1.0, 3.0, 0.5));", "float r = 0.0; switch (int(uv.x * 3.0)) { "
      "case K: r = 1.0; break; default: r = 0.5; } return vec3(r);",
      "a switch case labelled by a constant naga cannot evaluate when compiling"),
-    ("", "float _ = 1.0; return vec3(_);", "the name '_'"),
     ("", "mat2 m = mat2(1.0); return vec4(m).xyz;", "vec4() of a matrix"),
     ("const mat2 M = true ? mat2(1.0) : mat2(2.0);", "return vec3(M[0].x);",
      "a ?: of a struct, matrix or array in a file-scope initialiser"),
@@ -141,6 +140,28 @@ def test_what_wgsl_cannot_carry_is_refused_by_name(tmp_path, functions, body, wh
     with pytest.raises(FormaError, match=re.escape(why)) as e:
         plate_with(tmp_path, functions, body)
     assert "cannot be carried to WGSL" in str(e.value) and e.value.pos.line > 0
+
+
+def test_what_pasted_shaders_wrote_is_carried_and_valid(tmp_path):
+    """From a sweep of public Shadertoy shaders (docs/importers.md), each once emitted
+    invalid: a constructor that drops components, a builtin's value dropped, a function
+    whose end is reachable, a local const as an array's size, the name `_`."""
+    text = plate_with(tmp_path, """
+    float side(vec2 p) { if (p.x > 2.0) { return 1.0; } else if (p.x < -2.0) { return -1.0; } }
+    """, """
+    vec4 c4 = vec4(uv, 0.25, 0.5);
+    vec3 a = vec3(c4);
+    vec3 b = vec3(uv, c4.zw);
+    clamp(a, 0.0, 1.0);
+    const int N = 3;
+    float w[N] = float[N](0.1, 0.2, 0.3);
+    float _ = w[2] + side(uv);
+    return a * 0.5 + b * 0.25 + _;
+    """)
+    assert "vec3<f32>(c4.xyz)" in text and "vec3<f32>(uv, c4.zw.x)" in text
+    assert "_ = clamp(a, vec3<f32>(0.0), vec3<f32>(1.0));" in text
+    assert "return f32();" in text and "array<f32, 3>" in text
+    assert "let _1: f32 = w[2] + side(uv);" in text
 
 
 def test_naga_reports_a_located_error():

@@ -260,6 +260,7 @@ class Declarator(Node):
     array: Optional[Expr] = None
     init: Optional[Expr] = None
     sym: Any = _meta()
+    unsized: bool = False                # `float a[] = ...`: the checker sizes it (array)
 
 
 @dataclass

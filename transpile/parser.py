@@ -222,12 +222,15 @@ class Parser:
         return A.StructSpec(name, fields)
 
     def _declarator(self, allow_init: bool = True) -> A.Declarator:
-        """declarator : IDENT ('[' expr ']')? ('=' initializer)?"""
+        """declarator : IDENT ('[' expr? ']')? ('=' initializer)?"""
         tok = self.ident("a variable name")
         d = A.Declarator(tok.text, pos=tok.pos)
         if self.accept("["):
-            d.array = self._conditional()
-            self.expect("]")
+            if self.accept("]"):
+                d.unsized = True  # sized by its initialiser (ES 3.00 4.1.9)
+            else:
+                d.array = self._conditional()
+                self.expect("]")
         if allow_init and self.accept("="):
             d.init = self._assignment()
         return d

@@ -94,18 +94,7 @@ class Checker:
         return n
 
     def fold_int(self, e: A.Expr) -> Optional[int]:
-        if isinstance(e, A.Literal) and e.kind in ("int", "uint"):
-            return int_literal_value(e.text)
-        if isinstance(e, A.Ident) and e.sym is not None:
-            return e.sym.value
-        if isinstance(e, A.Paren):
-            return self.fold_int(e.inner)
-        if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "/"):
-            a, b = self.fold_int(e.left), self.fold_int(e.right)
-            if a is None or b is None or (e.op == "/" and b == 0):
-                return None
-            return {"+": a + b, "-": a - b, "*": a * b, "/": int(a / b) if b else None}[e.op]
-        return None
+        return fold_int(e)
 
     def declare_struct(self, spec: A.StructSpec):
         if spec.name in self.structs:
@@ -129,6 +118,8 @@ class Checker:
         quals = set(d.quals)
         for decl in d.declarators:
             t = self.resolve_type(d.type, decl.array)
+            if decl.unsized or d.type.unsized_array:
+                t = self.sized(d, decl, t)
             if t.name == "sampler2D" and not (top and "uniform" in quals and t.array is None):
                 raise _err(decl, "a sampler2D is an image input: declare it "
                            f"'uniform sampler2D {decl.name};' at file scope, one image a uniform")
@@ -150,6 +141,22 @@ class Checker:
             decl.sym = sym
         if not d.declarators and d.type.struct is not None:
             self.resolve_type(d.type)
+        d.type.unsized_array = False  # each declarator sized (sized())
+
+    def sized(self, d: A.VarDecl, decl: A.Declarator, element: Type) -> Type:
+        """`float a[] = float[](...)` or `float[] a = b`: an array declared without a size
+        has its initialiser's (ES 3.00 4.1.9), written on the declarator, so every later
+        pass and back end sees a sized array (`float a[2]`)."""
+        if decl.init is None:
+            raise _err(decl, f"the array '{decl.name}' is declared without a size or an "
+                       "initialiser to take one from")
+        it = self.expr(decl.init)
+        if it.array is None or Type(it.name, None, it.fields) != element:
+            raise _err(decl.init, f"cannot initialise the array '{decl.name}' of {element} "
+                       f"with a value of type {it}")
+        decl.array = A.Literal("int", str(it.array), ty=INT, const=True, pos=decl.pos)
+        decl.unsized = False
+        return it
 
     def function(self, fn: A.FunctionDef):
         ret = self.resolve_type(fn.ret)
@@ -491,6 +498,22 @@ def swizzle_indices(name: str) -> Optional[list[int]]:
     for s in SWIZZLE_SETS:
         if all(c in s for c in name):
             return [s.index(c) for c in name]
+    return None
+
+
+def fold_int(e: A.Expr) -> Optional[int]:
+    """The value of a constant integer expression (an array size), or None."""
+    if isinstance(e, A.Literal) and e.kind in ("int", "uint"):
+        return int_literal_value(e.text)
+    if isinstance(e, A.Ident) and e.sym is not None:
+        return e.sym.value
+    if isinstance(e, A.Paren):
+        return fold_int(e.inner)
+    if isinstance(e, A.Binary) and e.op in ("+", "-", "*", "/"):
+        a, b = fold_int(e.left), fold_int(e.right)
+        if a is None or b is None or (e.op == "/" and b == 0):
+            return None
+        return {"+": a + b, "-": a - b, "*": a * b, "/": int(a / b) if b else None}[e.op]
     return None
 
 

@@ -123,7 +123,8 @@ BUILTINS: dict[str, list[str]] = {
     "notEqual": ["B(T,T)", "B(I,I)", "B(U,U)", "B(B,B)"],
     "any": ["b(B)"], "all": ["b(B)"], "not": ["B(B)"],
     # image inputs (ES 3.00 §8.8), for sampler2D: the forms a plate's image reads take
-    "texture": ["vec4(sampler2D,vec2)"], "textureLod": ["vec4(sampler2D,vec2,f)"],
+    "texture": ["vec4(sampler2D,vec2)", "vec4(sampler2D,vec2,f)"],  # the last with a bias
+    "textureLod": ["vec4(sampler2D,vec2,f)"],
     "texelFetch": ["vec4(sampler2D,ivec2,i)"], "textureSize": ["ivec2(sampler2D,i)"],
 }
 # Builtins that write through an argument, by the argument's index: a call to one is a

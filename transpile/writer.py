@@ -136,7 +136,7 @@ class Writer:
         return "" if e is None else f"[{self.expr(e)}]"
 
     def declarator(self, d: A.Declarator) -> str:
-        text = d.name + self.array_suffix(d.array)
+        text = d.name + ("[]" if d.unsized else self.array_suffix(d.array))
         if d.init is not None:
             text += " = " + self.expr(d.init)
         return text

@@ -26,7 +26,7 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from . import desktop, formats, source
-from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms
+from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms, thread_pixel
 from .plate_text import (KIT_NAMES, Imported, ImportedImage, ImportedParam, expression, header,
                          missing)
 
@@ -224,36 +224,7 @@ def pixel_names(unit: A.Unit, file: str, code: str, host: str = "an ISF") -> Non
                 n.name = PIXEL[n.name]
             if isinstance(n, A.Call) and n.name == "texture2D":
                 n.name = "texture"
-    thread_pixel(unit, main)
-
-
-def thread_pixel(unit: A.Unit, main: A.FunctionDef) -> None:
-    """A function that reads the pixel (isf_FragNormCoord, gl_FragCoord), or calls one
-    that does, takes it as parameters, and every call passes it on: a plate has no
-    varyings, and a kernel's members are not written per pixel."""
-    fns = [d for d in unit.decls if isinstance(d, A.FunctionDef)]
-    names = {n for n, _ in PIXEL_PARAMS}
-    need = {f.name: {n.name for n in f.walk() if isinstance(n, A.Ident) and n.name in names}
-            for f in fns if f is not main}
-    calls = {f.name: {n.name for n in f.walk() if isinstance(n, A.Call)} for f in fns}
-    changed = True
-    while changed:  # what a function needs, it needs for every function it calls
-        changed = False
-        for f in need:
-            more = set().union(*(need.get(g, set()) for g in calls[f])) - need[f]
-            if more:
-                need[f] |= more
-                changed = True
-    order = [n for n, _ in PIXEL_PARAMS]
-    for f in fns:
-        wanted = [n for n in order if n in need.get(f.name, set())]
-        if f is not main and wanted:
-            shape = parse("void f(" + ", ".join(f"{t} {n}" for n, t in PIXEL_PARAMS if n in wanted)
-                          + ") {}").decls[0]
-            f.params = list(f.params) + shape.params
-        for n in f.walk():
-            if isinstance(n, A.Call) and need.get(n.name):
-                n.args = list(n.args) + [A.Ident(x, pos=n.pos) for x in order if x in need[n.name]]
+    thread_pixel(unit, PIXEL_PARAMS, main)
 
 
 class ImageCalls(Mapper):

@@ -109,3 +109,35 @@ def refuse_own_uniforms(decls: list, file: str, code: str, host: str) -> None:
             raise FormaError(f"the shader declares its own uniform '{getattr(x, 'name', '?')}', "
                              f"which {host} never sets: not carried (make it a const)", file,
                              x.pos, code)
+
+
+def thread_pixel(unit: A.Unit, params: tuple, main: A.FunctionDef | None = None) -> set:
+    """A function that reads the pixel (the names of `params`, (name, type) pairs), or
+    calls one that does, takes it as parameters, and every call passes it on: a plate
+    has no varyings, and a kernel's members are not written per pixel. `main` has them
+    already (ISF's, given them by the entry); the names of the functions given any."""
+    from ..parser import parse
+    fns = [d for d in unit.decls if isinstance(d, A.FunctionDef)]
+    names = {n for n, _ in params}
+    need = {f.name: {n.name for n in f.walk() if isinstance(n, A.Ident) and n.name in names}
+            for f in fns if f is not main}
+    calls = {f.name: {n.name for n in f.walk() if isinstance(n, A.Call)} for f in fns}
+    changed = True
+    while changed:  # what a function needs, it needs for every function it calls
+        changed = False
+        for f in need:
+            more = set().union(*(need.get(g, set()) for g in calls[f])) - need[f]
+            if more:
+                need[f] |= more
+                changed = True
+    order = [n for n, _ in params]
+    for f in fns:
+        wanted = [n for n in order if n in need.get(f.name, set())]
+        if f is not main and wanted:
+            shape = parse("void f(" + ", ".join(f"{t} {n}" for n, t in params if n in wanted)
+                          + ") {}").decls[0]
+            f.params = list(f.params) + shape.params
+        for n in f.walk():
+            if isinstance(n, A.Call) and need.get(n.name):
+                n.args = list(n.args) + [A.Ident(x, pos=n.pos) for x in order if x in need[n.name]]
+    return {f for f, wanted in need.items() if wanted}

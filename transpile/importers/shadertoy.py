@@ -23,7 +23,7 @@ from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
 from . import formats, source
-from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms, used_inputs
+from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms, thread_pixel, used_inputs
 from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, header, missing
 
 # Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
@@ -83,6 +83,11 @@ vec3 plate(vec2 uv){
     return colour.rgb;
 }
 """
+# gl_FragCoord read outside the entry (a helper's, or mainImage's own): a parameter of each
+# function that reads it (mapping.thread_pixel), which the entry gives as Shadertoy has it
+# at the pixel: fragCoord, z 0 and w 1 as the ISF and GLSL Sandbox imports give it
+PIXEL_PARAMS = (("st_FragCoord", "vec4"),)
+PIXEL_CALL = "mainImage(colour, fragCoord, vec4(fragCoord, 0.0, 1.0));"
 
 
 def read(path: Path) -> tuple[str, dict, list]:
@@ -241,8 +246,10 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
     if any(isinstance(d, A.VarDecl) and any(x.name == "fragColor" for x in d.declarators)
            for d in unit.decls):
         reserved.add("fragColor")  # the kit's main() declares its output so, after all else
+    reserved.add(PIXEL_PARAMS[0][0])
     renamed = rename.run(unit.decls, reserved, Namer(prelude + unit.decls))
     annotate(unit.decls, mapped(unit.decls, table), renamed)
+    entry = pixel_entry(unit)
     said = found(info, name)
     return Imported(name=name, header=header("Shadertoy", given, said, path,
                                              draws=3 if "iMouse" in used else 1),
@@ -253,10 +260,21 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
                            "comment at each declaration says."
                            + (" Its Common tab comes first, as Shadertoy compiles it."
                               if info.get("common") else "")],
-                    entry=ENTRY, notes=missing(given, said, licence_hint(unit, file)),
+                    entry=entry, notes=missing(given, said, licence_hint(unit, file)),
                     source_notes=notes,
                     # Shadertoy's own prefix to every shader declares highp ints
                     precisions=["precision highp int;"])
+
+
+def pixel_entry(unit: A.Unit) -> str:
+    """ENTRY, where gl_FragCoord is read outside it: each read a parameter's, threaded
+    from mainImage (a pixelwise kernel and a WGSL helper have no gl_FragCoord)."""
+    for n in unit.walk():
+        if isinstance(n, A.Ident) and n.name == "gl_FragCoord":
+            n.name, n.sym = PIXEL_PARAMS[0][0], None
+    given = thread_pixel(unit, PIXEL_PARAMS)
+    return ENTRY.replace("mainImage(colour, fragCoord);", PIXEL_CALL) if "mainImage" in given \
+        else ENTRY
 
 
 def channels(unit: A.Unit, bound: dict) -> list:

@@ -567,3 +567,22 @@ def copy_expr(e: A.Expr) -> A.Expr:
             if v is not None and not isinstance(v, str):
                 memo[id(v)] = v
     return copy.deepcopy(e, memo)
+
+
+def falls_off(stmts: list) -> bool:
+    """Whether control can reach the end of these statements (conservative: a loop is
+    taken to end)."""
+    if not stmts:
+        return True
+    last = stmts[-1]
+    if isinstance(last, (A.Return, A.Discard)):
+        return False
+    if isinstance(last, A.Block):
+        return falls_off(last.stmts)
+    if isinstance(last, A.If) and last.other is not None:
+        return falls_off(as_list(last.then)) or falls_off(as_list(last.other))
+    return True
+
+
+def as_list(s: A.Stmt) -> list:
+    return s.stmts if isinstance(s, A.Block) else [s]

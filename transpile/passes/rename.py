@@ -52,7 +52,8 @@ def run(decls: list, reserved, namer, structs_too: bool = True) -> dict:
 
     def new_name(old: str) -> str:
         if old not in done:
-            n = MOVED + old if prefixed(old) else old + "_"
+            # `_` alone (WGSL reserves it) cannot take a trailing `_`: WGSL reserves `__` too
+            n = MOVED + old if prefixed(old) else "_1" if old == "_" else old + "_"
             while n in taken or n in reserved:
                 n += "_"
             taken.add(n)
@@ -103,16 +104,18 @@ def structs(nodes: list, reserved, new_name) -> None:
 
 
 def self_initialised(decls: list, namer) -> None:
-    """`float t = t + 0.2;` inside a scope with an outer `t`: GLSL's new name begins after
-    its initialiser (ES 3.00 4.2.2), so the initialiser reads the outer t; C++'s begins
-    at its declarator, so it would read the new, uninitialised one. The new variable
-    takes a fresh name, at its declaration and every use (found by review)."""
+    """`float t = t + 0.2;` inside a scope with an outer `t`, or `vec4 bg = bg(uv);` with a
+    function bg: GLSL's new name begins after its initialiser (ES 3.00 4.2.2), so the
+    initialiser reads the outer t or calls bg; C++'s begins at its declarator, so it
+    would read the new, uninitialised one, or call a float4. The new variable takes a
+    fresh name, at its declaration and every use (found by review; the call, by a
+    sweep of public shaders)."""
     nodes = [n for d in decls for n in d.walk()]
     renames = {}
     for n in nodes:
         if isinstance(n, A.Declarator) and n.init is not None and n.sym is not None and any(
-                isinstance(i, A.Ident) and i.name == n.name and i.sym is not n.sym
-                for i in n.init.walk()):
+                (isinstance(i, A.Ident) and i.name == n.name and i.sym is not n.sym)
+                or (isinstance(i, A.Call) and i.name == n.name) for i in n.init.walk()):
             renames[id(n.sym)] = namer.fresh(n.name + "_")
     if not renames:
         return

@@ -25,8 +25,8 @@ from __future__ import annotations
 
 from ... import ast as A
 from ...passes import sequence, steps
-from ...passes.base import (Rewriter, all_of, copy_expr, decl_stmt, ident, is_simple,
-                            refuse, root_symbol, written)
+from ...passes.base import (Rewriter, all_of, copy_expr, decl_stmt, falls_off, ident,
+                            is_simple, note, refuse, root_symbol, written)
 from ...encode import fmt_float
 from ...typecheck import FunctionInfo, int_literal_value
 from ...types import BOOL, INT, OUT_PARAMS, Type, vec
@@ -310,6 +310,18 @@ class Conversions(Rewriter):
                 e.left = A.Call(right.ty.name, [left], ty=right.ty, fn="ctor", pos=left.pos)
         return e
 
+    def used(self, args: list, size: int) -> list:
+        """A vector constructor's arguments, the last cut to the components it gives:
+        GLSL drops what the last argument has beyond the vector's size (vec3(v4),
+        vec3(v2, v2)), WGSL takes exactly the components it needs."""
+        given = sum(a.ty.size if a.ty.is_vector else 1 for a in args)
+        last = args[-1]
+        if len(args) == 1 and last.ty.is_scalar or given <= size:
+            return args
+        keep = last.ty.size - (given - size)
+        ty = Type(last.ty.scalar) if keep == 1 else vec(last.ty.scalar, keep)
+        return args[:-1] + [A.Member(last, "xyzw"[:keep], ty=ty, pos=last.pos)]
+
     def components(self, a: A.Expr) -> list:
         if a.ty.is_scalar:
             return [a]
@@ -396,6 +408,8 @@ class Conversions(Rewriter):
         if t.is_scalar and e.args[0].ty.is_vector:  # float(v): its first component
             first = A.Member(e.args[0], "x", ty=Type(e.args[0].ty.scalar), pos=e.pos)
             return convert(first, t.scalar)
+        if t.is_vector:
+            e.args = self.used(e.args, t.size)
         if len(e.args) == 1 and (e.args[0].ty.is_scalar == t.is_scalar or t.is_scalar):
             return e  # a conversion WGSL writes the same way: f32(i), vec2<f32>(iv)
         e.args = [convert(a, t.scalar) for a in e.args]
@@ -417,7 +431,7 @@ def convert(e: A.Expr, scalar: str) -> A.Expr:
 
 def literals_and_names(decls: list) -> None:
     """What WGSL spells otherwise or not at all: a float literal past f32's range (GLSL
-    gives an infinity), and the name `_`, which WGSL reserves."""
+    gives an infinity), and an integer division by a constant zero."""
     for d in decls:
         for n in d.walk():
             if isinstance(n, A.Literal) and n.kind == "float":
@@ -426,8 +440,6 @@ def literals_and_names(decls: list) -> None:
             if isinstance(n, A.Binary) and n.op in ("/", "%") and n.ty.scalar in ("int", "uint") \
                     and isinstance(n.right, A.Literal) and int_literal_value(n.right.text) == 0:
                 raise refuse(n, table.CONST_UNDEFINED["zero"], T)
-            if isinstance(n, (A.Declarator, A.Param, A.FunctionDef)) and n.name == "_":
-                raise refuse(n, "the name '_' (WGSL reserves it)", T)
 
 
 def statements_only(decls: list) -> None:
@@ -458,6 +470,30 @@ def as_postfix(e: A.Expr) -> A.Expr:
     if isinstance(e, A.Unary) and e.op in ("++", "--"):
         return A.Postfix(e.op, e.operand, ty=e.ty, pos=e.pos)
     return e
+
+
+def phony_calls(decls: list) -> None:
+    """`clamp(x, 0.0, 1.0);`, a builtin's value dropped: GLSL allows it, WGSL's builtins
+    are @must_use (W 17), so the value goes to the phony `_ = ...;` (W 9.2.1)."""
+    for d in decls:
+        for n in d.walk():
+            if isinstance(n, A.ExprStmt) and isinstance(n.expr, A.Call) and \
+                    n.expr.fn == "builtin" and n.expr.ty is not None and n.expr.ty.name != "void":
+                n.expr = A.Assign("=", A.Ident("_", ty=n.expr.ty, pos=n.expr.pos), n.expr,
+                                  ty=n.expr.ty, pos=n.expr.pos)
+
+
+def ends_returned(decls: list) -> None:
+    """A function of a value whose end GLSL can reach without a return (its value is
+    then undefined, ES 3.00 6.1) returns its type's zero there: WGSL refuses a function
+    whose end is reachable (W 11.2; naga: "Returning None where Some is expected")."""
+    for d in decls:
+        if isinstance(d, A.FunctionDef) and d.body is not None and d.ret.name != "void" \
+                and falls_off(d.body.stmts):
+            zero = A.Call(d.ret.name, [], ty=d.info.ret, fn="ctor", pos=d.pos)
+            end = A.Return(zero, pos=d.pos)
+            end.comments = [note("GLSL's value here is undefined; WGSL needs one: zero")]
+            d.body.stmts.append(end)
 
 
 def switches(decls: list) -> None:
@@ -585,6 +621,8 @@ def run(decls: list, namer, images: dict | None = None) -> dict:
     statements_only(decls)
     literals_and_names(decls)
     switches(decls)
+    phony_calls(decls)
+    ends_returned(decls)
     out_arguments(decls)
     evaluator.flat_constructors(decls)
     evaluator.concrete_arguments(decls)

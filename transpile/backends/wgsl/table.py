@@ -43,7 +43,7 @@ typeid typename typeof union unless unorm unsafe unsized use using varying virtu
 volatile wgsl where with writeonly yield
 f32 f16 i32 u32 bool vec2 vec3 vec4 mat2x2 mat3x3 mat4x4 array atomic ptr sampler
 bitcast select params forma_pixel forma_globals fs_main vs_main Params
-""".split())
+""".split()) | {"_"}  # W 15.1: a single underscore is no identifier (the phony assignment's)
 
 # GLSL builtin -> WGSL (W 17 built-in functions). The same name and meaning:
 SAME = set("""
@@ -78,7 +78,8 @@ HELPED = {"mod", "modf", "inverse", "matrixCompMult", "outerProduct", "isnan", "
 CLASSIFY = {"isnan": "> 0x7f800000u", "isinf": "== 0x7f800000u"}
 # An image input is a texture_2d<f32> and a sampler (W 6.5, 17.7): texture() is
 # textureSampleLevel at level 0 (textureSample needs uniform control flow, W 17.7.12, and
-# an input has one level), textureLod the same at its level, texelFetch textureLoad,
+# an input has one level, so a bias, texture()'s third argument, moves nothing),
+# textureLod the same at its level, texelFetch textureLoad,
 # textureSize textureDimensions, as ivec2.
 IMAGE_READS = {"texture": "textureSampleLevel", "textureLod": "textureSampleLevel",
                "texelFetch": "textureLoad", "textureSize": "textureDimensions"}

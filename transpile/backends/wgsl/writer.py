@@ -7,7 +7,7 @@ from ... import ast as A
 from ...encode import line_comment
 from ...passes import sequence
 from ...errors import FormaError
-from ...typecheck import FunctionInfo, int_literal_value
+from ...typecheck import FunctionInfo, fold_int, int_literal_value
 from ...writer import POSTFIX_PREC, PREC, UNARY_PREC
 from ..common import PortWriter
 from . import table
@@ -36,7 +36,10 @@ class WGSLWriter(PortWriter):
         base = self.type_name(spec)
         for size in (spec.array, array):
             if size is not None:
-                base = f"array<{base}, {self.expr(size)}>"
+                # its value: a size GLSL names by a local const would be a let here, which
+                # WGSL takes for no array's size (W 4.2: a const-expression or override)
+                n = fold_int(size)
+                base = f"array<{base}, {self.expr(size) if n is None else n}>"
         return base
 
     def type_spec(self, spec: A.TypeSpec) -> str:

@@ -49,6 +49,8 @@ class Aggregates(Rewriter):
                     out.append(A.ExprStmt(A.Assign("=", target, self.expr(a), ty=a.ty), pos=s.pos))
             else:
                 d.init = init
+        if len(out) > 1:  # not const, even where GLSL's is: its elements are set one by one
+            s.decl.quals = [q for q in s.decl.quals if q != "const"]
         out[-1].trailing, s.trailing = s.trailing, []
         return out
 

@@ -61,8 +61,8 @@ class ArrayParts:
             t = x.sym.type
             if x.array is None and s.decl.type.array is None:
                 x.array = lit_int(t.array)
-            decl = A.VarDecl([q for q in s.decl.quals if q == "const"],
-                             A.TypeSpec(t.name, pos=x.pos), [x], pos=x.pos)
+            # not const, even where GLSL's is: its elements are set below, one by one
+            decl = A.VarDecl([], A.TypeSpec(t.name, pos=x.pos), [x], pos=x.pos)
             out += self.pre + [A.DeclStmt(decl, pos=s.pos)]
             self.pre = []
             if init is None:

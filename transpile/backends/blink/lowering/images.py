@@ -12,7 +12,7 @@ whether a helper may take one as a parameter is not documented.
   from the bottom-left, as Nuke's rows do. An input whose WRAP is repeat is declared
   eEdgeNone and read through forma_at_<input>, which wraps the position into its
   bounds as GL's REPEAT does, so no read falls outside them.
-- textureLod(img, st, lod): the same (an input has one level).
+- textureLod(img, st, lod), texture(img, st, bias): the same (an input has one level).
 - texelFetch(img, p, 0): the pixel at p from the bottom-left corner of its bounds.
 - textureSize(img, 0): its width and height.
 """

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from .... import ast as A
 from ....types import BOOL, INT, Type
-from ....passes.base import Namer, decl_stmt, ident, note
+from ....passes.base import Namer, decl_stmt, falls_off, ident, note
 
 
 def returns(node) -> list:
@@ -40,6 +40,17 @@ def is_single_exit(fn: A.FunctionDef) -> bool:
 
 def lit(kind: str, text: str, ty: Type) -> A.Literal:
     return A.Literal(kind, text, ty=ty, const=True)
+
+
+ZERO = {"float": "0.0", "int": "0", "uint": "0u", "bool": "false"}
+
+
+def zero(t: Type) -> A.Expr | None:
+    """A scalar's or vector's zero (None for another type)."""
+    if t.array is not None or not (t.is_scalar or t.is_vector) or t.scalar not in ZERO:
+        return None
+    z = lit(t.scalar, ZERO[t.scalar], Type(t.scalar))
+    return z if t.is_scalar else A.Call(t.name, [z], ty=t, fn="ctor")
 
 
 class Exit:
@@ -98,6 +109,7 @@ class Exit:
 
     def function(self, fn: A.FunctionDef):
         body = fn.body
+        open_end = falls_off(body.stmts)
         loop_body = A.Block(self.stmts(body.stmts), end_comments=body.end_comments)
         i = ident(self.once, INT)
         loop = A.For(decl_stmt(self.once, INT, lit("int", "0", INT)),
@@ -107,7 +119,10 @@ class Exit:
                               "early return)")]
         head = []
         if self.result is not None:
-            head.append(decl_stmt(self.result, self.ret_type, None, namer=self.namer))
+            # where GLSL's end is reachable its value is undefined; C++ would read an
+            # uninitialised variable there (any bits, run to run): a scalar or vector is 0
+            start = zero(self.ret_type) if open_end else None
+            head.append(decl_stmt(self.result, self.ret_type, start, namer=self.namer))
         head.append(decl_stmt(self.flag, BOOL, lit("bool", "false", BOOL)))
         tail = A.Return(ident(self.result, self.ret_type, namer=self.namer) if self.result else None)
         fn.body = A.Block(head + [loop, tail], pos=body.pos)
