@@ -11,7 +11,7 @@ from pathlib import Path
 from . import images, render, sensitivity
 from .rows import HEAD, Report, Row, fmt_row  # noqa: F401 (the check's rows, re-exported)
 from .targets import Target, ports_dir
-from transpile import glslang
+from transpile import glslang, undefined
 from transpile.backends.common import Options
 from transpile.errors import FormaError
 from transpile.plate import Plate
@@ -148,6 +148,7 @@ class Checker:
                 row = self.judged(plate, name, row.tuple, values, canon, other, smap, limits,
                                   whole, pair)
             if row.verdict == "FAIL":
+                row.note += undefined_note(plate)
                 row.note += " — images in " + str(self.keep(plate, name, i, canon, other, smap))
             if self.report_dir is not None:
                 row.images, row.thumbs = self.thumbnails(plate, name, i, canon, other, smap)
@@ -212,6 +213,17 @@ class Checker:
         if smap is not None:
             images.write_image(sensitivity.map_image(canon, smap), d / "map.png")
         return d
+
+
+def undefined_note(plate: Plate) -> str:
+    """Where the plate reads a value GLSL leaves undefined (transpile/undefined.py), a
+    failing row says so: the renders may differ there with no port at fault."""
+    found = undefined.find(plate.unit)
+    if not found:
+        return ""
+    more = f" (and {len(found) - 3} more)" if len(found) > 3 else ""
+    return ("; the shader's own undefined values, which every host fills as it likes: "
+            + ", ".join(str(u) for u in found[:3]) + more)
 
 
 def judge(plate: str, name: str, where: str, values: dict, canon, other,

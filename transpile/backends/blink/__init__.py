@@ -28,7 +28,7 @@ from . import table
 from .rules import RULES
 from .lowering import (aggregates, booleans, comparisons, conditional, constants, control, images,
                        integers, matrices, members, order, overloads, per_pixel, scalars,
-                       single_exit, uint)
+                       single_exit, uint, undefined)
 from .writer import BlinkWriter
 
 HOW = [
@@ -76,7 +76,7 @@ def image_members(prep: Prepared) -> dict:
 def lower(prep: Prepared) -> tuple[list, set, list]:
     """The prepared declarations, lowered for Blink (on a copy: the passes rewrite it);
     the helpers they use; the file-scope variables process() declares a pixel at a time."""
-    decls = base.lowered_copy(body_decls(prep))
+    decls = undefined.run(base.lowered_copy(body_decls(prep)))
     rename.helper_names(decls, base.Namer(decls))
     decls = constants.run(prototypes.run(array_names.run(decls)))
     reads = images.run(decls, image_members(prep))

@@ -1,0 +1,71 @@
+"""transpile/undefined.py: the values GLSL ES leaves undefined, found on the tree; the
+Blink kernel's zero for such a local; the failing check row that says so."""
+from __future__ import annotations
+
+import pytest
+
+from transpile import undefined
+from transpile.parser import parse
+from transpile.typecheck import check
+
+
+def found(src: str) -> list[str]:
+    unit = parse(src)
+    check(unit)
+    return [str(u) for u in undefined.find(unit)]
+
+
+@pytest.mark.parametrize("src, says", [
+    ("float f() { float t; t += 1.0; return t; }", "'t' may be read before it is written (1:22)"),
+    ("float f(float x) { float w; for (int i = 0; i < 3; i++) { w = w + x; } return w; }",
+     "'w' may be read"),
+    ("float f(bool c) { float t; if (c) { t = 1.0; } return t; }", "'t' may be read"),
+    ("float f(int n) { float t; for (int i = 0; i < n; i++) { t = 1.0; } return t; }",
+     "'t' may be read"),
+    ("void f(out vec4 o, bool c) { if (c) { o = vec4(1.0); } }",
+     "the out parameter 'o' may be returned unwritten (1:8)"),
+    ("void f(out vec4 o) { o += vec4(1.0); }", "'o' may be read"),
+    ("void f(out float o, bool c) { if (c) { return; } o = 1.0; }", "may be returned unwritten (1:40)"),
+])
+def test_a_value_glsl_leaves_undefined_is_found(src, says):
+    assert any(says in f for f in found(src)), found(src)
+
+
+@pytest.mark.parametrize("src", [
+    "float f(bool c) { float t; if (c) { t = 1.0; } else { t = 2.0; } return t; }",
+    "float f() { float a[3]; for (int i = 0; i < 3; i++) { a[i] = 1.0; } return a[1]; }",
+    "void f(out vec4 o, bool c) { if (c) { o = vec4(1.0); return; } o = vec4(0.0); }",
+    "void f(out vec3 o) { o.x = 1.0; o.yz = vec2(0.0); }",   # a part counts as the whole
+    "void g(out float x) { x = 1.0; } float f() { float t; g(t); return t; }",
+    "void f(inout float x) { x += 1.0; }",
+    "float f(int k) { float t; switch (k) { case 0: t = 1.0; break; default: t = 2.0; } return 0.0; }",
+    "float f(bool c) { float t; if (c) { discard; } else { t = 1.0; } return t; }",
+    "float f(bool c) { float t; float u = c ? (t = 1.0) : 2.0; return u; }",
+])
+def test_a_value_written_first_on_every_path_is_not(src):
+    assert found(src) == []
+
+
+def test_the_blink_kernel_starts_such_a_local_at_zero(tmp_path):
+    """C++ would leave it what the stack held, run to run; WGSL's var is zero."""
+    from test_wgsl import plate_with
+    from harness.targets import TARGETS
+    from transpile.plate import load_plate
+    plate_with(tmp_path, "float march(float d) { float t; for (int i = 0; i < 4; i++) { t += d; } "
+               "return t; }", "return vec3(march(uv.x));")
+    plate = load_plate(tmp_path / "w.glsl")
+    text = TARGETS["blink"].emit(plate)
+    assert "float t = 0.0f;" in text
+    TARGETS["blink"].validate(text, "w.blink", plate)
+
+
+def test_a_failing_row_names_the_shaders_undefined_values(tmp_path):
+    from harness.check import undefined_note
+    from test_wgsl import plate_with
+    from transpile.plate import load_plate
+    plate_with(tmp_path, "void paint(out vec3 c, float x) { if (x > 0.5) { c = vec3(x); } }",
+               "vec3 c = vec3(0.25); paint(c, uv.x); return c;")
+    note = undefined_note(load_plate(tmp_path / "w.glsl"))
+    assert "undefined values" in note and "the out parameter 'c' may be returned unwritten" in note
+    plate_with(tmp_path, "", "return vec3(uv, 0.5);", name="v")
+    assert undefined_note(load_plate(tmp_path / "v.glsl")) == ""

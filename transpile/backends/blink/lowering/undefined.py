@@ -1,0 +1,25 @@
+"""A local GLSL reads before anything is written to it (transpile/undefined.py) starts at
+its type's zero in the kernel. GLSL leaves its value undefined, so zero is as right as
+any; C++ would leave it what the stack held, another value run to run, where WGSL's
+`var` is zero (W 6.3): the kernel is then deterministic and draws what the WGSL port
+draws. A scalar or vector only; other locals are left as written."""
+from __future__ import annotations
+
+from .... import ast as A
+from ....undefined import Flow
+from .single_exit import zero
+
+
+def run(decls: list) -> list:
+    for fn in decls:
+        if not (isinstance(fn, A.FunctionDef) and fn.body is not None):
+            continue
+        early = Flow(fn).read_early
+        if not early:
+            continue
+        for n in fn.walk():
+            if isinstance(n, A.DeclStmt):
+                for d in n.decl.declarators:
+                    if d.init is None and d.sym is not None and id(d.sym) in early:
+                        d.init = zero(d.sym.type)
+    return decls
