@@ -16,7 +16,7 @@ GROUP_NAME = 'pasted_constructs'
 TITLE = 'PL. 1099 · What pasted Shadertoy shaders wrote, each once ported wrong or invalid'
 KERNEL_NAME = 'Forma_pasted_constructs'
 KERNEL = """// FORMA -- PL. 1099 . WHAT PASTED SHADERTOY SHADERS WROTE, EACH ONCE PORTED WRONG OR INVALID -- FORMA test plate
-// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias
+// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it)
 // Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
@@ -117,7 +117,10 @@ local:
         return float3(p.x, p.y, 1.0f - p.x);
     }
 
-    float3 plate(float2 uv) {
+    float3 plate(float2 uv, float3& marks_0, float3& marks_1) {
+        float3 marks[2];
+        marks[0] = marks_0;
+        marks[1] = marks_1;
         float4 c4 = float4(uv.x, uv.y, 0.25f, 0.5f);
         float3 a = float3(c4.x, c4.y, c4.z);                                                               // drops w
         float3 b = float3(uv.y, uv.x, c4.z);                                                               // drops the last w
@@ -142,15 +145,23 @@ local:
         float _ = w[int(uv.x * 2.99f)] + side(uv) * 0.5f;
         float4 forma_t0 = forma_texture_i_tex(uv * 2.0f);
         float3 img = float3(forma_t0.x, forma_t0.y, forma_t0.z);
+        marks[1] = float3(uv.x * 0.5f);
         float3 col = a * 0.3f + b * 0.2f + forma_glow_0 * 0.2f + tints[int(uv.y * 2.99f)] * _ * 0.5f;
         col += steps[int(uv.x * 2.99f)] * 0.1f + forma_distance(uv, corners[1]) * 0.05f + img * 0.1f;
-        return col;
+        float3 forma_result0 = col + marks[1] * 0.1f;
+        marks_0 = marks[0];
+        marks_1 = marks[1];
+        return forma_result0;
     }
 
     void process(int2 pos) {
         // FORMA's uv runs y-down like its canvas; Nuke's rows run up
         float2 uv = float2((float(pos.x) + 0.5f) / u_res.x, 1.0f - (float(pos.y) + 0.5f) / u_res.y);
-        float3 c = plate(uv);
+        // the file-scope variables the plate writes: a pixel's own, as in GLSL
+        float3 marks[2];
+        marks[0] = float3(0.0f);
+        marks[1] = float3(0.0f);
+        float3 c = plate(uv, marks[0], marks[1]);
         dst() = float4(c.x, c.y, c.z, 1.0f);
     }
 };

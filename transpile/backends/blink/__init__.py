@@ -200,10 +200,12 @@ def pixel_array(w, d, x) -> list:
     """A written file-scope array, a pixel's own: declared, each element set from the
     array constructor (C++ has none); what plate() is passed, its elements."""
     t = x.sym.type
-    if x.init is None:
-        zero_value(d, x)  # refused: no value to start from
-    values = array_values(w, x) if not (isinstance(x.init, A.Call) and x.init.array_ctor
-                                        is not None) else [w.expr(a) for a in x.init.args]
+    if x.init is None:  # GLSL leaves it undefined: each element starts at 0
+        values = [zero_value(d, x, element=True)] * t.array
+    elif isinstance(x.init, A.Call) and x.init.array_ctor is not None:
+        values = [w.expr(a) for a in x.init.args]
+    else:
+        values = array_values(w, x)
     w.emit(f"{w.type_name(A.TypeSpec(t.element.name))} {x.name}[{t.array}];")
     for k, v in enumerate(values):
         w.emit(f"{x.name}[{k}] = {v};")
@@ -273,8 +275,12 @@ def locals_(w, plate, prep, decls):
         w.lead(d)
         for x in d.declarators:
             if x.init is None:
-                w.emit_commented(f"{x.name} = {zero_value(d, x)};",
-                                 line_comment("GLSL leaves it undefined; here it starts at 0"))
+                array = x.sym.type.array
+                for k in range(array or 1):
+                    place = x.name if array is None else f"{x.name}[{k}]"
+                    line = f"{place} = {zero_value(d, x, element=array is not None)};"
+                    w.emit_commented(line, line_comment("GLSL leaves it undefined; here it "
+                                                        "starts at 0")) if k == 0 else w.emit(line)
             elif isinstance(x.init, A.Call) and x.init.array_ctor is not None:
                 for i, a in enumerate(x.init.args):  # C++ has no array constructor
                     line = f"{x.name}[{i}] = {w.expr(a)};"
@@ -297,15 +303,16 @@ def locals_(w, plate, prep, decls):
 ZEROS = {"float": "0.0f", "int": "0", "uint": "0", "bool": "false"}
 
 
-def zero_value(d: A.VarDecl, x) -> str:
-    """The value an uninitialised file-scope scalar or vector starts with in the kernel
-    (C++ would leave a member of the kernel undefined, as GLSL does a global)."""
+def zero_value(d: A.VarDecl, x, element: bool = False) -> str:
+    """The value an uninitialised file-scope scalar or vector (with `element`, an array's
+    element) starts with in the kernel (C++ would leave a member of the kernel
+    undefined, as GLSL does a global)."""
     name = d.type.name
     scalar = name.rstrip("234")
     scalar = {"vec": "float", "ivec": "int", "uvec": "uint", "bvec": "bool"}.get(scalar, scalar)
-    if x.array is not None or d.type.array is not None or scalar not in ZEROS:
+    if (not element and (x.array is not None or d.type.array is not None)) or scalar not in ZEROS:
         raise FormaError(f"'{x.name}' is declared at file scope without a value: give it one "
-                         "(an array, struct or matrix has no zero to carry to Blink here)",
+                         "(a struct or matrix has no zero to carry to Blink here)",
                          pos=x.pos)
     zero = ZEROS[scalar]
     return zero if name == scalar else f"{BlinkWriter().type_name(d.type)}({zero})"
