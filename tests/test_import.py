@@ -98,6 +98,26 @@ def test_gl_fragcoord_outside_the_entry_is_a_parameter_every_port_carries(tmp_pa
         assert images.compare(canon, img).ch1 < 0.5, t
 
 
+def test_a_file_scope_initialiser_that_is_no_constant_runs_first_in_mainimage(tmp_path, capsys):
+    """WebGL's compilers take `float s = sin(iTime);` at file scope, GLSL ES 3.00 does not
+    (glslang refuses it): declared without it, assigned first thing in mainImage, in
+    order, which is when the host runs it; the picture is the same."""
+    src = tmp_path / "spin.glsl"
+    src.write_text("const float K = 2.0;\nfloat s = sin(iTime) * K;\nvec2 r = vec2(s, cos(iTime));\n"
+                   "void mainImage(out vec4 o, in vec2 u) { o = vec4(u / iResolution.xy * r.y, s, 1.0); }\n",
+                   encoding="utf-8")
+    out = tmp_path / "plates" / "spin.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
+    assert status == 0, err
+    text = out.read_text(encoding="utf-8")
+    assert "const float K = 2.0;" in text and "\nfloat s;\n" in text and "\nvec2 r;\n" in text
+    body = text.split("void mainImage(out vec4 o, in vec2 u) {")[1]
+    assert body.index("s = sin(u_t) * K;") < body.index("r = vec2(s, cos(u_t));") < body.index("o = ")
+    plate = load_plate(out)
+    img, _ = render.render_canonical(plate, plate.defaults(), (32, 16), t=0.5)
+    assert abs(img[0, 0, 2] - np.sin(0.5) * 2.0) < 1e-6
+
+
 def test_notes_say_what_is_missing_at_its_header_line(tmp_path, capsys):
     src = tmp_path / "plain.glsl"
     src.write_text("void mainImage(out vec4 c, in vec2 p){ c = vec4(p / iResolution.xy, 0.0, 1.0); }\n")

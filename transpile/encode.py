@@ -122,15 +122,18 @@ def line_comment(text: str) -> str:
     return "// " + body if body else "//"
 
 
-def plate_comment(text: str) -> str:
+def plate_comment(text: str, nesting: bool = False) -> str:
     """A comment the plate itself wrote, verbatim but for hidden characters. A tab is
     the author's own spacing, as in a block comment: it breaks no line in any of the
     languages, so it stays a tab (an ISF file's `//<tab>At 0.0 ...`), where metadata's
-    one-line comments write it `\\x09`."""
+    one-line comments write it `\\x09`. `nesting`: the language's block comments nest
+    (WGSL's, W 3.2), so a `/*` inside one (GLSL's `//*/`, which ends it there) is
+    written `/ *`, or the comment would run on to the end of the file."""
     if text.startswith("//"):
         body = "".join(c if c == "\t" else _visible(c) for c in text[2:]).rstrip(" \t")
         return "//" + (body[:-1] + "\\x5c" if body.endswith("\\") else body)
-    return block_comment_text(text)
+    out = block_comment_text(text)
+    return out[:2] + out[2:].replace("/*", "/ *") if nesting else out
 
 
 def cpp_string(text: str) -> str:

@@ -90,7 +90,9 @@ class Checker:
         self.expr(e)
         n = self.fold_int(e)
         if n is None or n <= 0:
-            raise _err(e, "an array size must be a positive constant integer expression")
+            raise _err(e, "an array size must be a positive constant integer expression "
+                       "that forma can fold: integer literals and constants under + - * / "
+                       "(not a builtin's value)")
         return n
 
     def fold_int(self, e: A.Expr) -> Optional[int]:

@@ -45,6 +45,11 @@ class Writer:
         self.depth = 0
 
     # ---- hooks a dialect overrides ---------------------------------------------------
+    NESTING_COMMENTS = False  # whether the language's block comments nest (WGSL's do)
+
+    def plate_comment(self, text: str) -> str:
+        return plate_comment(text, self.NESTING_COMMENTS)
+
     def type_name(self, spec: A.TypeSpec) -> str:
         return spec.name
 
@@ -85,7 +90,7 @@ class Writer:
         return "\n".join(align_trailing(self.lines)) + "\n"
 
     def comment(self, c: Comment):
-        first, *rest = plate_comment(c.text).split("\n")
+        first, *rest = self.plate_comment(c.text).split("\n")
         self.emit(first)
         for line in rest:
             # keep a block comment's own alignment relative to where it began
@@ -108,7 +113,7 @@ class Writer:
         trailing = getattr(node, "trailing", [])
         if not trailing:
             return text
-        return text + TRAIL + " ".join(plate_comment(c.text) for c in trailing)
+        return text + TRAIL + " ".join(self.plate_comment(c.text) for c in trailing)
 
     # ---- declarations ----------------------------------------------------------------
     def unit(self, unit: A.Unit) -> str:
@@ -366,7 +371,7 @@ class Writer:
         for i, (text, a) in enumerate(zip(texts, args)):
             line = text + ("," if i < len(texts) - 1 else "")
             if a.after:
-                line += TRAIL + " ".join(plate_comment(c.text) for c in a.after)
+                line += TRAIL + " ".join(self.plate_comment(c.text) for c in a.after)
             lines.append(line)
         return f"{name}(\n" + "\n".join(lines) + "\n" + CLOSE + ")"
 

@@ -16,7 +16,7 @@ GROUP_NAME = 'pasted_constructs'
 TITLE = 'PL. 1099 · What pasted Shadertoy shaders wrote, each once ported wrong or invalid'
 KERNEL_NAME = 'Forma_pasted_constructs'
 KERNEL = """// FORMA -- PL. 1099 . WHAT PASTED SHADERTOY SHADERS WROTE, EACH ONCE PORTED WRONG OR INVALID -- FORMA test plate
-// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it)
+// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid)
 // Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
@@ -94,6 +94,18 @@ local:
        functions, a vector's written a component at a time. */
     template <class T, class U> float forma_distance(T a, U b){ return length(a - b); }
 
+    /* Foundry documents no unsigned type (one public kernel uses uint): a uint
+       travels as an int with the same 32 bits (signed arithmetic wraps), and these
+       give the operations whose meaning differs for an unsigned value. */
+    /* a logical right shift: the arithmetic shift, with the copies of the sign bit
+       masked off */
+    int forma_shr(int x, int s){ return s == 0 ? x : (x >> s) & (0x7fffffff >> (s - 1)); }
+    /* A uint read back as a float. It travels as an int, so a value past
+       2^31 arrives as a negative int and float() of it is negative. The high and
+       low halves are exact floats, so the sum is rounded once, as GLSL rounds. */
+    float forma_u2f(int u){ return float(forma_shr(u, 16)) * 65536.0f + float(u & 65535); }
+    int forma_f2u(float f){ return f >= 2147483648.0f ? int(f - 4294967296.0f) : int(f); }
+
     float side(float2 p) {
         float forma_r0 = 0.0f;
         bool forma_ret0 = false;
@@ -117,7 +129,7 @@ local:
         return float3(p.x, p.y, 1.0f - p.x);
     }
 
-    float3 plate(float2 uv, float3& marks_0, float3& marks_1) {
+    float3 plate(float2 uv, float3& marks_0, float3& marks_1, float2& light_pos, float& light_power) {
         float3 marks[2];
         marks[0] = marks_0;
         marks[1] = marks_1;
@@ -146,9 +158,18 @@ local:
         float4 forma_t0 = forma_texture_i_tex(uv * 2.0f);
         float3 img = float3(forma_t0.x, forma_t0.y, forma_t0.z);
         marks[1] = float3(uv.x * 0.5f);
+        light_pos = float2(0.5f);
+        light_power = 0.25f;
+        float2 forma_t1 = uv * 8.0f;
+        int2 cell = int2(forma_f2u(forma_t1.x), forma_f2u(forma_t1.y));
+        cell.x = -cell.x; // wraps, as 0u - x (WGSL has no negation of a u32)
+        /* a block comment the author closed on a line comment's marker
+        col += 1.0;
+        //*/
         float3 col = a * 0.3f + b * 0.2f + forma_glow_0 * 0.2f + tints[int(uv.y * 2.99f)] * _ * 0.5f;
         col += steps[int(uv.x * 2.99f)] * 0.1f + forma_distance(uv, corners[1]) * 0.05f + img * 0.1f;
-        float3 forma_result0 = col + marks[1] * 0.1f;
+        float3 forma_result0 = col + marks[1] * 0.1f + light_power * forma_distance(uv, light_pos) * 0.1f
+            + forma_u2f(forma_shr(cell.x, 28)) * 0.01f;
         marks_0 = marks[0];
         marks_1 = marks[1];
         return forma_result0;
@@ -161,7 +182,9 @@ local:
         float3 marks[2];
         marks[0] = float3(0.0f);
         marks[1] = float3(0.0f);
-        float3 c = plate(uv, marks[0], marks[1]);
+        float2 light_pos = float2(0.0f);
+        float light_power = 0.0f;
+        float3 c = plate(uv, marks[0], marks[1], light_pos, light_power);
         dst() = float4(c.x, c.y, c.z, 1.0f);
     }
 };

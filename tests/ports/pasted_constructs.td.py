@@ -12,7 +12,7 @@ from td import op, baseCOMP, glslTOP, inTOP, outTOP  # TouchDesigner's own modul
 
 WHERE = '/project1'  # the COMP to build in
 PIXEL = """// FORMA — PL. 1099 · WHAT PASTED SHADERTOY SHADERS WROTE, EACH ONCE PORTED WRONG OR INVALID — FORMA test plate
-// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it)
+// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid)
 // TouchDesigner port — paste into a GLSL TOP's pixel shader. Set the
 // resolution on the TOP's Common page. As pasted it renders the published
 // constants; this plate does not read time, so it is a still frame.
@@ -38,6 +38,11 @@ float side(vec2 p) {
 
 vec3 marks[2]; // at file scope without a value (Blink: each element starts at 0)
 
+struct Light {
+    vec2 pos;
+    float power;
+} light; // a struct and its variable in one statement (WGSL declares them apart)
+
 vec3 glow(vec2 p) {
     return vec3(p, 1.0 - p.x);
 }
@@ -56,9 +61,16 @@ vec3 plate(vec2 uv) {
     float _ = w[int(uv.x * 2.99)] + side(uv) * 0.5;
     vec3 img = texture(i_tex, uv * 2.0, -1.0).rgb;
     marks[1] = vec3(uv.x * 0.5);
+    light = Light(vec2(0.5), 0.25);
+    uvec2 cell = uvec2(uv * 8.0);
+    cell.x = -cell.x; // wraps, as 0u - x (WGSL has no negation of a u32)
+    /* a block comment the author closed on a line comment's marker
+    col += 1.0;
+    //*/
     vec3 col = a * 0.3 + b * 0.2 + glow * 0.2 + tints[int(uv.y * 2.99)] * _ * 0.5;
     col += steps[int(uv.x * 2.99)] * 0.1 + distance(uv, corners[1]) * 0.05 + img * 0.1;
-    return col + marks[1] * 0.1;
+    return col + marks[1] * 0.1 + light.power * distance(uv, light.pos) * 0.1
+        + float(cell.x >> 28u) * 0.01;
 }
 
 out vec4 fragColor;

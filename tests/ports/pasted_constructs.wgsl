@@ -1,5 +1,5 @@
 // FORMA — PL. 1099 · WHAT PASTED SHADERTOY SHADERS WROTE, EACH ONCE PORTED WRONG OR INVALID — FORMA test plate
-// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it)
+// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid)
 // WebGPU port — a WGSL shader module. Create a render pipeline with vs_main and
 // fs_main (no vertex buffers: draw 3 vertices) and bind a uniform buffer holding
 // Params at group 0, binding 0: u_res (two f32) at byte 0, then each member below
@@ -38,6 +38,12 @@ fn side(p: vec2<f32>) -> f32 {
 
 var<private> marks: array<vec3<f32>, 2>; // at file scope without a value (Blink: each element starts at 0)
 
+struct Light {
+    pos: vec2<f32>,
+    power: f32,
+} // a struct and its variable in one statement (WGSL declares them apart)
+var<private> light: Light;
+
 fn glow(p: vec2<f32>) -> vec3<f32> {
     return vec3<f32>(p, 1.0 - p.x);
 }
@@ -56,9 +62,16 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     let _1: f32 = w[i32(uv.x * 2.99)] + side(uv) * 0.5;
     let img: vec3<f32> = textureSampleLevel(i_tex, i_tex_sampler, uv * 2.0, 0.0).xyz;
     marks[1] = vec3<f32>(uv.x * 0.5);
+    light = Light(vec2<f32>(0.5), 0.25);
+    var cell: vec2<u32> = vec2<u32>(uv * 8.0);
+    cell.x = 0u - cell.x; // wraps, as 0u - x (WGSL has no negation of a u32)
+    /* a block comment the author closed on a line comment's marker
+    col += 1.0;
+    // */
     var col: vec3<f32> = a * 0.3 + b * 0.2 + glow * 0.2 + tints[i32(uv.y * 2.99)] * _1 * 0.5;
     col += steps[i32(uv.x * 2.99)] * 0.1 + distance(uv, corners[1]) * 0.05 + img * 0.1;
-    return col + marks[1] * 0.1;
+    return col + marks[1] * 0.1 + light.power * distance(uv, light.pos) * 0.1
+        + f32(cell.x >> 28u) * 0.01;
 }
 
 // The pixel's colour, as the page's main() computes it. WebGPU's position has its

@@ -141,3 +141,30 @@ def thread_pixel(unit: A.Unit, params: tuple, main: A.FunctionDef | None = None)
             if isinstance(n, A.Call) and need.get(n.name):
                 n.args = list(n.args) + [A.Ident(x, pos=n.pos) for x in order if x in need[n.name]]
     return {f for f, wanted in need.items() if wanted}
+
+
+RUN_FIRST = ("set first thing in {fn}(): GLSL ES 3.00 takes only a constant expression at "
+             "file scope, and WebGL's compiler ran this one before main()")
+
+
+def run_first(unit: A.Unit, fn: A.FunctionDef) -> None:
+    """A file-scope variable whose initialiser is not a constant expression (`float s =
+    sin(iTime);`, which WebGL's compilers take): declared without it, and assigned at the
+    start of `fn`, in declaration order, as the host runs it before main()."""
+    from ..passes.base import note
+    first = []
+    for d in unit.decls:
+        if not isinstance(d, A.VarDecl) or {"const", "uniform"} & set(d.quals):
+            continue
+        for x in d.declarators:
+            if x.init is None or getattr(x.init, "const", False) or x.sym is None:
+                continue
+            target = A.Ident(x.name, ty=x.sym.type, sym=x.sym, pos=x.pos)
+            first.append(A.ExprStmt(A.Assign("=", target, x.init, ty=x.sym.type, pos=x.pos),
+                                    pos=x.pos))
+            x.init = None
+            d.comments = list(d.comments) + [note("forma import: " + RUN_FIRST.format(fn=fn.name))]
+    if first:
+        first[0].comments = [note("forma import: the file-scope initialisers, as the host runs "
+                                  "them before main()")]
+        fn.body.stmts[:0] = first

@@ -23,7 +23,8 @@ from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
 from . import formats, source
-from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms, thread_pixel, used_inputs
+from .mapping import (Mapper, annotate, licence_hint, refuse_own_uniforms, run_first,
+                      thread_pixel, used_inputs)
 from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, header, missing
 
 # Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
@@ -241,6 +242,8 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
                for d in unit.decls):
         raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,
                          Pos(1, 0), image)
+    run_first(unit, next(d for d in unit.decls if isinstance(d, A.FunctionDef)
+                         and d.name == "mainImage" and d.body is not None))
     used = used_inputs(unit.decls, table)
     reserved = KIT_NAMES | ({"p_mouse_x", "p_mouse_y"} if "iMouse" in used else set())
     if any(isinstance(d, A.VarDecl) and any(x.name == "fragColor" for x in d.declarators)

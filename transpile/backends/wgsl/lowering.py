@@ -281,6 +281,10 @@ class Conversions(Rewriter):
     def rewrite(self, e):
         if isinstance(e, A.Unary) and e.op == "-" and e.ty is not None and e.ty.is_matrix:
             return self.matrix_op(e)
+        if isinstance(e, A.Unary) and e.op == "-" and e.ty is not None and e.ty.scalar == "uint":
+            # GLSL's -u wraps (0u - u); WGSL has no negation of a u32 (W 8.7)
+            zero = A.Literal("uint", "0u", ty=Type("uint"), const=True, pos=e.pos)
+            return A.Binary("-", zero, e.operand, ty=e.ty, pos=e.pos)
         if isinstance(e, A.Binary) and e.ty is not None and e.ty.is_matrix and (
                 e.op == "/" or (e.op in ("+", "-") and not (e.left.ty.is_matrix and e.right.ty.is_matrix))):
             return self.matrix_op(e)

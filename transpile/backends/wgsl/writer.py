@@ -17,6 +17,7 @@ XYZW = {"r": "x", "g": "y", "b": "z", "a": "w", "s": "x", "t": "y", "p": "z", "q
 
 
 class WGSLWriter(PortWriter):
+    NESTING_COMMENTS = True  # W 3.2: a block comment nests
     def __init__(self, uniforms: set, copies: dict, changed: set):
         super().__init__()
         self.uniforms = uniforms      # names read from the params' struct
@@ -93,9 +94,9 @@ class WGSLWriter(PortWriter):
                 self.emit(self.with_trailing(f"{n.name}: {self.decl_type(f.type, n.array)},", f))
         self.depth -= 1
         self.emit(self.with_trailing("}", d))
-        if d.declarators:
-            raise FormaError("a struct declared with a variable in one statement: declare "
-                             "them apart", pos=d.pos)
+        if d.declarators:  # `struct L {...} light;`: WGSL declares the type, then the variable
+            self.var_decl(A.VarDecl(d.quals, A.TypeSpec(s.name, pos=d.pos), d.declarators,
+                                    pos=d.pos), ";")
 
     def function(self, fn: A.FunctionDef):
         if fn.body is None:
