@@ -100,8 +100,10 @@ def _render_blink(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, 
     knobs = {n: v for n, v in values.items() if n in knob_names}  # a knob per reached param
     if face.timed:
         knobs["u_t"] = t
-    return blink.run_kernel_timed(binary, size, knobs, repeat,
-                                  inputs if inputs is not None else for_plate(plate))
+    images = inputs if inputs is not None else for_plate(plate)
+    # the inputs the kernel reads, in its order: an image no reached code reads is none
+    # of the kernel's (a Shadertoy channel read only in a function plate() never calls)
+    return blink.run_kernel_timed(binary, size, knobs, repeat, [images[i] for i, _ in face.inputs])
 
 
 def _render_wgsl(plate: Plate, values: dict, size=render.CARD, t: float = 0.0, repeat: int = 1,

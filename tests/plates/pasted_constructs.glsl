@@ -7,7 +7,7 @@ precision highp float;
   "CREDIT": "FORMA test plate",
   "STANDING": "A test of the transpiler, not a plate of the atlas.",
   "FORMULA": [
-    "A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid)"
+    "A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); an image input read only where plate() never goes (the Blink run was given an input its kernel lacks); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid)"
   ],
   "PALETTE": "GEOMETRY",
   "PHASE": 0.5,
@@ -44,6 +44,11 @@ float pingpong(float t, float period){
 precision highp int;
 precision highp sampler2D;
 uniform sampler2D i_tex;  // {"LABEL": "an image, read with a bias", "WRAP": "repeat"}
+uniform sampler2D i_unread;  // {"LABEL": "an image only a function nobody calls reads", "WRAP": "clamp"}
+
+vec3 unused() {
+    return texture(i_unread, vec2(0.5)).rgb;  // no port reads this input
+}
 
 float side(vec2 p) {
     // reaches its end only where p.x is exactly 0.5, which no pixel centre is
