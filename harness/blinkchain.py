@@ -45,9 +45,11 @@ def _pass_line(mp, p, port, images: list) -> list:
     clock knob (set each frame), its inputs in channel order (image, this frame's pass,
     the last frame's), its knobs at the plate's defaults, as the per-pass path sets them."""
     order = [q.name for q in mp.passes]
-    inputs = [f"i{images.index(c.name)}" if c.source == "image" else
-              f"{'l' if c.previous else 'n'}{order.index(c.name)}" for c in p.channels]
     face = port.interface
+    read = {i for i, _ in face.inputs}  # a channel only unreached code reads is no input
+    inputs = [f"i{images.index(c.name)}" if c.source == "image" else
+              f"{'l' if c.previous else 'n'}{order.index(c.name)}"
+              for k, c in enumerate(p.channels) if k in read]
     knobs = [f"{n}={float(v)!r}" for n, v in p.plate.defaults().items() if n in dict(face.params)]
     return ["pass", "1" if p.name in mp.read else "0", "1" if face.timed else "0",
             ",".join(inputs) or "-", *knobs]

@@ -680,6 +680,31 @@ def test_a_blink_chain_drawing_one_plate_in_two_passes_links_its_kernel_once(tmp
                              ("kernel Forma_x { };", "Forma_x", "b.blink")])
 
 
+UNREAD = ('uniform sampler2D iChannel1;  // {"LABEL": "unread", "WRAP": "clamp"}\n'
+          'vec3 unread() { return texture(iChannel1, vec2(0.5)).rgb; }\n')
+
+
+def test_a_channel_only_unreached_code_reads_is_no_input_on_either_blink_path(tmp_path,
+                                                                            monkeypatch):
+    """The image pass given a second channel (Buffer A's last frame) that only a
+    function nobody calls reads: its kernel has one input, and the chain and the
+    per-pass path give it that one, drawing the same picture."""
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    manifest = twice_manifest(tmp_path)
+    image = (tmp_path / "trail_image.glsl").read_text(encoding="utf-8")
+    (tmp_path / "trail_image.glsl").write_text(image.replace("void mainImage(", UNREAD + "void mainImage(", 1),
+                                               encoding="utf-8")
+    doc = json.loads(manifest.read_text())
+    doc["PASSES"][2]["CHANNELS"].append({"INPUT": "iChannel1", "PASS": "buffer_a", "FRAME": "previous"})
+    manifest.write_text(json.dumps(doc))
+    mp = load(manifest)
+    draw = chain.port(TARGETS["blink"])
+    one = chain.at_times(mp, draw, SMALL, mp.times)
+    alone = chain.at_times(mp, chain.per_pass(draw), SMALL, mp.times)
+    for t in mp.times:
+        assert np.array_equal(one[t]["image"], alone[t]["image"], equal_nan=True), t
+
+
 def test_the_blink_chain_says_what_its_process_says_on_a_bad_line(tmp_path):
     # a line the runner does not read fails in one line, its own words in it
     from harness import blink, blinkchain
