@@ -705,6 +705,26 @@ def test_a_channel_only_unreached_code_reads_is_no_input_on_either_blink_path(tm
         assert np.array_equal(one[t]["image"], alone[t]["image"], equal_nan=True), t
 
 
+def test_the_nuke_chain_wires_a_node_input_by_the_kernels_inputs_not_the_channels(tmp_path):
+    """blur's image pass given a channel before its own that only unreached code reads:
+    the node has one input (what the kernel reads), so Buffer A is wired to input 0."""
+    import shutil
+    from transpile.backends.blink import chain as nuke_chain
+    for name in ("blur_buffer_a.glsl", "blur_image.glsl", "blur.passes.json"):
+        shutil.copy(EXPORTS / "plates" / name, tmp_path / name)
+    (tmp_path / "forma.toml").write_text("")
+    image = (tmp_path / "blur_image.glsl").read_text(encoding="utf-8")
+    unread = ('uniform sampler2D iChannelZ;  // {"LABEL": "unread", "WRAP": "clamp"}\n'
+              'vec3 unread() { return texture(iChannelZ, vec2(0.5)).rgb; }\n')
+    at = image.index("uniform sampler2D iChannel0;")
+    (tmp_path / "blur_image.glsl").write_text(image[:at] + unread + image[at:], encoding="utf-8")
+    doc = json.loads((tmp_path / "blur.passes.json").read_text())
+    doc["PASSES"][1]["CHANNELS"].insert(0, {"INPUT": "iChannelZ", "PASS": "buffer_a", "FRAME": "this"})
+    (tmp_path / "blur.passes.json").write_text(json.dumps(doc))
+    script = nuke_chain.emit(load(tmp_path / "blur.passes.json"))
+    assert "    ('image', 0, 'buffer_a')," in script and "('image', 1," not in script
+
+
 def test_the_blink_chain_says_what_its_process_says_on_a_bad_line(tmp_path):
     # a line the runner does not read fails in one line, its own words in it
     from harness import blink, blinkchain

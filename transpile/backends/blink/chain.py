@@ -34,6 +34,15 @@ def refusal(mp) -> str | None:
     return None
 
 
+def wired(p, options: Options) -> list:
+    """(the node's input number, the channel) of each channel that reads a pass: the
+    node's inputs are the images its kernel reads, in order (a channel only unreached
+    code reads has none)."""
+    names = [im.name for im in setup.node_inputs(p.plate, options)]
+    by_input = {c.input: c for c in p.channels}
+    return [(k, by_input[n]) for k, n in enumerate(names) if by_input[n].source == "pass"]
+
+
 def emit(mp, options: Options | None = None) -> str:
     why = refusal(mp)
     if why is not None:
@@ -54,7 +63,7 @@ def emit(mp, options: Options | None = None) -> str:
         "]",
         "WIRES = [  # pass, its input, the pass it reads",
         *[f"    ({py_string(p.name)}, {k}, {py_string(c.name)}),"
-          for p in mp.passes for k, c in enumerate(p.channels) if c.source == "pass"],
+          for p in mp.passes for k, c in wired(p, options)],
         "]", "",
         "nodes = {}",
         "for name, script in SCRIPTS:",

@@ -64,6 +64,12 @@ def port(plate: Plate, options: Options | None = None) -> Port:
     return Port(script(plate, kernel.text, options), kernel.interface)
 
 
+def node_inputs(plate, options: Options | None = None) -> list:
+    """The image inputs the node has, in order: those the kernel reads (reached_images)."""
+    from . import BACKEND as kernel_backend
+    prep = prepare(plate, options or Options(), kernel_backend.default_mode)
+    return reached_images(plate, prep.reach)
+
 def emit(plate: Plate, options: Options | None = None) -> str:
     return port(plate, options).text
 
@@ -76,7 +82,7 @@ def script(plate: Plate, kernel: str, options: Options | None = None) -> str:
     sections = ui.sections(plate, prep, options.values)
     links = ui.links(plate, prep, options.values)
     fmt, fmt_name = TABLE["format"]
-    inputs = [(im.name, im.label) for im in reached_images(plate, prep.reach)]
+    inputs = [(im.name, im.label) for im in node_inputs(plate, options)]
     reads_time = any(k == "u_t" for k, _ in links)
     head = [py_comment(l) for l in [
         f"FORMA — PL. {plate.number} · {plate.title.upper()} — Nuke setup",
