@@ -71,8 +71,8 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     template <class T> T forma_fract(T v){ return v - floor(v); }
 
     float sum(float v_0, float v_1, float v_2) { float v[3]; v[0] = v_0; v[1] = v_1; v[2] = v_2; return v[0] + v[1] + v[2]; } // and on a parameter's

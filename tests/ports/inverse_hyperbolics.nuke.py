@@ -55,8 +55,8 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     /* log(1 + y) accurate for a small y: log(u) scaled by y over what 1 + y
        really added (u - 1), exact where u is 1 (Goldberg, 1991, thm. 4) */
     float forma_log1p(float y){ float u = 1.0f + y; float d = u - 1.0f; return d == 0.0f ? y : log(u) * (y / d); }

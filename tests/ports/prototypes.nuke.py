@@ -57,8 +57,8 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */
     template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }
 

@@ -61,14 +61,14 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */
     template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }
-    /* GLSL step(edge, x) is 1 where x >= edge; floor(sign(x - e) * 0.5 + 1) is
-       that exactly, equality included, out of builtins Blink does have. */
-    template <class T, class S> T forma_step(S e, T x){ return floor(sign(x - e) * 0.5f + 1.0f); }
+    /* GLSL step(edge, x) is 1 where x >= edge, else 0: 0 where either is NaN,
+       as WGSL defines it and GL (llvmpipe) and naga give it. */
+    float forma_step(float e, float x){ return x >= e ? 1.0f : 0.0f; }
     float forma_smoothstep(float a, float b, float x){
         float t = forma_clamp((x - a) / (b - a), 0.0f, 1.0f);
         return t * t * (3.0f - 2.0f * t);
@@ -137,7 +137,7 @@ local:
         int2 cl = int2(forma_clamp(int(uv.x * 10.0f), 0, 5), forma_clamp(-3, 0, 5));
         int2 mn = int2(forma_umin(3, 4), forma_umin(9, 4));
         int2 ab = int2(abs(-4), abs(2));
-        float3 st = forma_step(0.5f, v) + float3(forma_smoothstep(0.0f, 1.0f, v.x), forma_smoothstep(0.0f, 1.0f, v.y), forma_smoothstep(0.0f, 1.0f, v.z));
+        float3 st = float3(forma_step(0.5f, v.x), forma_step(0.5f, v.y), forma_step(0.5f, v.z)) + float3(forma_smoothstep(0.0f, 1.0f, v.x), forma_smoothstep(0.0f, 1.0f, v.y), forma_smoothstep(0.0f, 1.0f, v.z));
         float g = fabs(uv.x - 0.5f) + fabs(0.25f - uv.y) + uv.x * 2.0f + sign(uv.x - 0.5f);
         g += sign(floor(uv.y * 2.0f) - 1.0f); // 0 on the lower half, where Mesa gives 0
         float2 at = atan2(uv - 0.5f, float2(0.3f, -0.4f));

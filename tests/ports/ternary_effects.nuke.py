@@ -55,8 +55,8 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     template <class T> T forma_trunc(T x){ return sign(x) * floor(fabs(x)); }
     /* GLSL modf: the whole part through i, the fraction returned, both with x's sign */
     template <class T> T forma_modf(T x, T& i){ i = forma_trunc(x); return x - i; }

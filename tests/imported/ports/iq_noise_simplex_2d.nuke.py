@@ -67,12 +67,12 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     template <class T> T forma_fract(T v){ return v - floor(v); }
-    /* GLSL step(edge, x) is 1 where x >= edge; floor(sign(x - e) * 0.5 + 1) is
-       that exactly, equality included, out of builtins Blink does have. */
-    template <class T, class S> T forma_step(S e, T x){ return floor(sign(x - e) * 0.5f + 1.0f); }
+    /* GLSL step(edge, x) is 1 where x >= edge, else 0: 0 where either is NaN,
+       as WGSL defines it and GL (llvmpipe) and naga give it. */
+    float forma_step(float e, float x){ return x >= e ? 1.0f : 0.0f; }
     float forma_smoothstep(float a, float b, float x){
         float t = forma_clamp((x - a) / (b - a), 0.0f, 1.0f);
         return t * t * (3.0f - 2.0f * t);

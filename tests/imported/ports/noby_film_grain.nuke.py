@@ -90,14 +90,14 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     template <class T> T forma_fract(T v){ return v - floor(v); }
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */
     template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }
-    /* GLSL step(edge, x) is 1 where x >= edge; floor(sign(x - e) * 0.5 + 1) is
-       that exactly, equality included, out of builtins Blink does have. */
-    template <class T, class S> T forma_step(S e, T x){ return floor(sign(x - e) * 0.5f + 1.0f); }
+    /* GLSL step(edge, x) is 1 where x >= edge, else 0: 0 where either is NaN,
+       as WGSL defines it and GL (llvmpipe) and naga give it. */
+    float forma_step(float e, float x){ return x >= e ? 1.0f : 0.0f; }
 
     // The shader as imported from Shadertoy (forma import shadertoy ichannel_noby_film_grain.glsl); Shadertoy's inputs mapped to the plate's own, as the comment at each declaration says.
     // Licensed under the MIT license:

@@ -75,13 +75,13 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */
     template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }
-    /* GLSL step(edge, x) is 1 where x >= edge; floor(sign(x - e) * 0.5 + 1) is
-       that exactly, equality included, out of builtins Blink does have. */
-    template <class T, class S> T forma_step(S e, T x){ return floor(sign(x - e) * 0.5f + 1.0f); }
+    /* GLSL step(edge, x) is 1 where x >= edge, else 0: 0 where either is NaN,
+       as WGSL defines it and GL (llvmpipe) and naga give it. */
+    float forma_step(float e, float x){ return x >= e ? 1.0f : 0.0f; }
     /* exp of -2|x| never overflows, so tanh saturates to +-1 rather than inf/inf. */
     template <class T> T forma_tanh(T x){ T e = exp(fabs(x) * -2.0f); return sign(x) * (1.0f - e) / (1.0f + e); }
     float forma_exp2(float x){ return pow(2.0f, x); }
@@ -151,7 +151,7 @@ local:
         int3 cell = int3(int(forma_t0.x), int(forma_t0.y), int(forma_t0.z));
         float f = fetch_iChannel0(int2(cell.x, cell.y) + int2(int(u_res.x), int(u_res.y)) / 2).y;
         float3 col = pow(float3(0.5f + 0.5f * forma_tanh(f)), float3(8.0f, 4.0f, 1.0f));
-        col = forma_mix(12.92f * col, 1.055f * pow(col, float3(1.0f / 2.4f)) - 0.055f, forma_step(0.0031308f, col)); // sRGB
+        col = forma_mix(12.92f * col, 1.055f * pow(col, float3(1.0f / 2.4f)) - 0.055f, float3(forma_step(0.0031308f, col.x), forma_step(0.0031308f, col.y), forma_step(0.0031308f, col.z))); // sRGB
         fragColor = float4(col.x, col.y, col.z, 1.0f);
     }
 

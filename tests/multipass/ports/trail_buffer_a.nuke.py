@@ -83,8 +83,8 @@ local:
        against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
        between the two, while scalar-against-vector resolves. A template deduces
        the expression's own type, so the ambiguity cannot arise. A helper is a
-       template or a float function, never both: smoothstep and exp2 are float
-       functions, a vector's written a component at a time. */
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
     float forma_smoothstep(float a, float b, float x){
         float t = forma_clamp((x - a) / (b - a), 0.0f, 1.0f);
         return t * t * (3.0f - 2.0f * t);

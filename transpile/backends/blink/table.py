@@ -178,7 +178,7 @@ SCALAR_ONLY = {"roundEven", "isnan", "isinf", "asinh", "acosh", "atanh"}
 # function (at an infinity v * 0.0f is NaN, see BOUNDS), and a template beside a
 # same-name function is a form no public kernel is shown calling (CONSTRUCTS), so each
 # is one float function
-FLOAT_PER_COMPONENT = {"min", "max", "clamp", "smoothstep", "exp2"}
+FLOAT_PER_COMPONENT = {"min", "max", "clamp", "smoothstep", "exp2", "step"}
 # GLSL's bit casts (ES 3.00 8.3). Blink documents none (F 15.1 lists no as_int, no
 # union, and memory cannot be reinterpreted in a kernel): they are written in exact
 # arithmetic, scaling by powers of two to find the exponent and the mantissa.
@@ -197,8 +197,8 @@ TEMPLATES = """/* GLSL builtins Blink lacks, written as templates rather than ov
    against float3 — measured in Nuke 17.1: a float2 expression is ambiguous
    between the two, while scalar-against-vector resolves. A template deduces
    the expression's own type, so the ambiguity cannot arise. A helper is a
-   template or a float function, never both: smoothstep and exp2 are float
-   functions, a vector's written a component at a time. */"""
+   template or a float function, never both: smoothstep, step and exp2 are
+   float functions, a vector's written a component at a time. */"""
 # Each operand has its own template parameter, so a literal (always float) beside a
 # value of the kernel's own precision deduces: the double-precision reference build
 # (harness/blink/blink.h, FORMA_BLINK_DOUBLE) failed on forma_smoothstep(0.0f, p_wall, x).
@@ -314,9 +314,9 @@ HELPERS: dict[str, tuple[str, tuple]] = {
     "forma_clamp:int": ("int forma_clamp(int v, int lo, int hi){ return clamp(v, lo, hi); }", ()),
     "forma_mix": ("/* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */\n"
                   "template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }", ()),
-    "forma_step": ("/* GLSL step(edge, x) is 1 where x >= edge; floor(sign(x - e) * 0.5 + 1) is\n"
-                   "   that exactly, equality included, out of builtins Blink does have. */\n"
-                   "template <class T, class S> T forma_step(S e, T x){ return floor(sign(x - e) * 0.5f + 1.0f); }", ()),
+    "forma_step": ("/* GLSL step(edge, x) is 1 where x >= edge, else 0: 0 where either is NaN,\n"
+                   "   as WGSL defines it and GL (llvmpipe) and naga give it. */\n"
+                   "float forma_step(float e, float x){ return x >= e ? 1.0f : 0.0f; }", ()),
     "forma_smoothstep": ("float forma_smoothstep(float a, float b, float x){\n"
                          "    float t = forma_clamp((x - a) / (b - a), 0.0f, 1.0f);\n"
                          "    return t * t * (3.0f - 2.0f * t);\n}", ("forma_clamp",)),
