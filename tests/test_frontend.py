@@ -113,6 +113,7 @@ def test_an_array_declared_without_a_size_takes_its_initialisers():
     ("void main() { float a[]; }", "declared without a size or an initialiser"),
     ("void main() { float a[] = vec2[](vec2(1.0)); }", "cannot initialise the array 'a' of float"),
     ("void main() { float[] a = 1.0; }", "cannot initialise the array 'a' of float"),
+    ("struct S { float a[]; }; void main() {}", "the field 'a' is an array without a size"),
 ])
 def test_type_errors_are_located(src, message):
     with pytest.raises(FormaError) as e:

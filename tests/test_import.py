@@ -96,6 +96,15 @@ def test_gl_fragcoord_outside_the_entry_is_a_parameter_every_port_carries(tmp_pa
         TARGETS[t].validate(port, f"grain.{t}", plate)
         img = TARGETS[t].render(plate, plate.defaults(), (64, 48), 0.0)[0]
         assert images.compare(canon, img).ch1 < 0.5, t
+    # two overloads, the one that reads the pixel first: each told apart (the review's)
+    src.write_text("float h(vec2 p) { return p.x + gl_FragCoord.x; }\nfloat h(float x) { return x; }\n"
+                   "void mainImage(out vec4 o, in vec2 u) { o = vec4(h(u) * 0.0 + h(0.5)); }\n",
+                   encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out), "--force"], capsys)
+    assert status == 0, err
+    text = out.read_text(encoding="utf-8")
+    assert "float h(vec2 p, vec4 st_FragCoord)" in text and "float h(float x) {" in text
+    assert "h(u, st_FragCoord) * 0.0 + h(0.5)" in text
 
 
 def test_a_file_scope_initialiser_that_is_no_constant_runs_first_in_mainimage(tmp_path, capsys):
@@ -116,6 +125,20 @@ def test_a_file_scope_initialiser_that_is_no_constant_runs_first_in_mainimage(tm
     plate = load_plate(out)
     img, _ = render.render_canonical(plate, plate.defaults(), (32, 16), t=0.5)
     assert abs(img[0, 0, 2] - np.sin(0.5) * 2.0) < 1e-6
+    # a parameter named as a global the moved initialiser reads takes another name; one
+    # declared after mainImage is refused at its line (the review's)
+    src.write_text("vec2 U = vec2(3.0, 4.0);\nfloat k = length(U) + iTime * 0.0;\n"
+                   "void mainImage(out vec4 O, in vec2 U) { O = vec4(vec3(k / 10.0), 1.0); }\n",
+                   encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out), "--force"], capsys)
+    assert status == 0, err
+    assert "in vec2 U_) {" in out.read_text(encoding="utf-8")
+    img, _ = render.render_canonical(load_plate(out), {}, (32, 16))
+    assert np.allclose(img[..., 0], 0.5)
+    src.write_text("float f();\nvoid mainImage(out vec4 O, in vec2 u) { O = vec4(f()); }\n"
+                   "float s = sin(iTime);\nfloat f() { return s; }\n", encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out), "--force"], capsys)
+    assert status != 0 and "spin.glsl:3:7: error: 's' is initialised at file scope" in err
 
 
 def test_notes_say_what_is_missing_at_its_header_line(tmp_path, capsys):

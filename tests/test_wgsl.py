@@ -127,6 +127,7 @@ def test_do_while_switch_and_vector_equality(tmp_path):
      "case K: r = 1.0; break; default: r = 0.5; } return vec3(r);",
      "a switch case labelled by a constant naga cannot evaluate when compiling"),
     ("", "mat2 m = mat2(1.0); return vec4(m).xyz;", "vec4() of a matrix"),
+    ("", "struct M { float a; } m; m.a = uv.x; return vec3(m.a);", "declared inside a function"),
     ("const mat2 M = true ? mat2(1.0) : mat2(2.0);", "return vec3(M[0].x);",
      "a ?: of a struct, matrix or array in a file-scope initialiser"),
     # a side that needs a temporary becomes ifs before the statement, which would run it
@@ -148,19 +149,24 @@ def test_what_pasted_shaders_wrote_is_carried_and_valid(tmp_path):
     whose end is reachable, a local const as an array's size, the name `_`."""
     text = plate_with(tmp_path, """
     float side(vec2 p) { if (p.x > 2.0) { return 1.0; } else if (p.x < -2.0) { return -1.0; } }
+    float[2] pair(float x) { if (x > 0.5) { return float[2](1.0, 2.0); } else if (x <= 0.5) {
+        return float[2](3.0, 4.0); } }
     """, """
     vec4 c4 = vec4(uv, 0.25, 0.5);
     vec3 a = vec3(c4);
     vec3 b = vec3(uv, c4.zw);
     clamp(a, 0.0, 1.0);
+    vec3(uv, 1.0);
+    a;
     const int N = 3;
     float w[N] = float[N](0.1, 0.2, 0.3);
     float _ = w[2] + side(uv);
-    return a * 0.5 + b * 0.25 + _;
+    return a * 0.5 + b * 0.25 + _ + pair(uv.x)[1];
     """)
     assert "vec3<f32>(c4.xyz)" in text and "vec3<f32>(uv, c4.zw.x)" in text
     assert "_ = clamp(a, vec3<f32>(0.0), vec3<f32>(1.0));" in text
-    assert "return f32();" in text and "array<f32, 3>" in text
+    assert "return f32();" in text and "array<f32, 3>" in text and "return array<f32, 2>();" in text
+    assert "_ = vec3<f32>(uv, 1.0);" in text and "_ = a;" in text
     assert "let _1: f32 = w[2] + side(uv);" in text
 
 

@@ -104,6 +104,9 @@ class Checker:
         members = []
         for f in spec.fields:
             for d in f.names:
+                if d.unsized or f.type.unsized_array:
+                    raise _err(d, f"the field '{d.name}' is an array without a size: a struct's "
+                               "arrays are sized (ES 3.00 4.1.8)")
                 members.append((d.name, self.resolve_type(f.type, d.array)))
         self.structs[spec.name] = Type(spec.name, None, tuple(members))
 

@@ -115,13 +115,27 @@ def thread_pixel(unit: A.Unit, params: tuple, main: A.FunctionDef | None = None)
     """A function that reads the pixel (the names of `params`, (name, type) pairs), or
     calls one that does, takes it as parameters, and every call passes it on: a plate
     has no varyings, and a kernel's members are not written per pixel. `main` has them
-    already (ISF's, given them by the entry); the names of the functions given any."""
+    already (ISF's, given them by the entry); the names of the functions given any.
+    Functions are told apart by their overload where the tree is checked (h(vec2) and
+    h(float) are two), else by name."""
     from ..parser import parse
+    from ..typecheck import FunctionInfo
+
+    def of_def(f):
+        return id(f.info) if getattr(f, "info", None) is not None else f.name
+
+    def of_call(n):
+        return id(n.fn) if isinstance(n.fn, FunctionInfo) else n.name
     fns = [d for d in unit.decls if isinstance(d, A.FunctionDef)]
     names = {n for n, _ in params}
-    need = {f.name: {n.name for n in f.walk() if isinstance(n, A.Ident) and n.name in names}
-            for f in fns if f is not main}
-    calls = {f.name: {n.name for n in f.walk() if isinstance(n, A.Call)} for f in fns}
+    need: dict = {}
+    for f in fns:
+        if f is not main:
+            need.setdefault(of_def(f), set()).update(
+                n.name for n in f.walk() if isinstance(n, A.Ident) and n.name in names)
+    calls: dict = {}
+    for f in fns:
+        calls.setdefault(of_def(f), set()).update(of_call(n) for n in f.walk() if isinstance(n, A.Call))
     changed = True
     while changed:  # what a function needs, it needs for every function it calls
         changed = False
@@ -132,15 +146,16 @@ def thread_pixel(unit: A.Unit, params: tuple, main: A.FunctionDef | None = None)
                 changed = True
     order = [n for n, _ in params]
     for f in fns:
-        wanted = [n for n in order if n in need.get(f.name, set())]
+        wanted = [n for n in order if n in need.get(of_def(f), set())]
         if f is not main and wanted:
             shape = parse("void f(" + ", ".join(f"{t} {n}" for n, t in params if n in wanted)
                           + ") {}").decls[0]
             f.params = list(f.params) + shape.params
         for n in f.walk():
-            if isinstance(n, A.Call) and need.get(n.name):
-                n.args = list(n.args) + [A.Ident(x, pos=n.pos) for x in order if x in need[n.name]]
-    return {f for f, wanted in need.items() if wanted}
+            if isinstance(n, A.Call) and need.get(of_call(n)):
+                n.args = list(n.args) + [A.Ident(x, pos=n.pos) for x in order
+                                         if x in need[of_call(n)]]
+    return {f.name for f in fns if need.get(of_def(f))}
 
 
 RUN_FIRST = ("set first thing in {fn}(): GLSL ES 3.00 takes only a constant expression at "
@@ -151,6 +166,7 @@ def run_first(unit: A.Unit, fn: A.FunctionDef) -> None:
     """A file-scope variable whose initialiser is not a constant expression (`float s =
     sin(iTime);`, which WebGL's compilers take): declared without it, and assigned at the
     start of `fn`, in declaration order, as the host runs it before main()."""
+    from ..errors import FormaError
     from ..passes.base import note
     first = []
     for d in unit.decls:
@@ -159,12 +175,37 @@ def run_first(unit: A.Unit, fn: A.FunctionDef) -> None:
         for x in d.declarators:
             if x.init is None or getattr(x.init, "const", False) or x.sym is None:
                 continue
+            if unit.decls.index(d) > unit.decls.index(fn):
+                raise FormaError(f"'{x.name}' is initialised at file scope by a value that is no "
+                                 f"constant, after {fn.name}(): not carried (GLSL ES 3.00 takes "
+                                 "only a constant there; declare it before, or give it its value "
+                                 f"in {fn.name}())", pos=x.pos)
             target = A.Ident(x.name, ty=x.sym.type, sym=x.sym, pos=x.pos)
             first.append(A.ExprStmt(A.Assign("=", target, x.init, ty=x.sym.type, pos=x.pos),
                                     pos=x.pos))
             x.init = None
             d.comments = list(d.comments) + [note("forma import: " + RUN_FIRST.format(fn=fn.name))]
     if first:
+        unshadow(fn, first)
         first[0].comments = [note("forma import: the file-scope initialisers, as the host runs "
                                   "them before main()")]
         fn.body.stmts[:0] = first
+
+
+def unshadow(fn: A.FunctionDef, moved: list) -> None:
+    """A parameter of `fn` named as a global the moved statements read or write (`U`
+    beside `void mainImage(out vec4 O, in vec2 U)`) would capture them there: it takes
+    another name, at its declaration and every use."""
+    named = {n.name for s in moved for n in s.walk() if isinstance(n, A.Ident)}
+    taken = {n.name for n in fn.walk() if isinstance(n, (A.Ident, A.Declarator, A.Param))
+             and getattr(n, "name", None)} | named
+    for p in fn.params:
+        if p.name in named and p.sym is not None:
+            new = p.name + "_"
+            while new in taken:
+                new += "_"
+            taken.add(new)
+            for n in fn.walk():
+                if isinstance(n, A.Ident) and n.sym is p.sym:
+                    n.name = new
+            p.name = new

@@ -242,8 +242,11 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
                for d in unit.decls):
         raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,
                          Pos(1, 0), image)
-    run_first(unit, next(d for d in unit.decls if isinstance(d, A.FunctionDef)
-                         and d.name == "mainImage" and d.body is not None))
+    try:
+        run_first(unit, next(d for d in unit.decls if isinstance(d, A.FunctionDef)
+                             and d.name == "mainImage" and d.body is not None))
+    except FormaError as e:  # at the image pass's line, as the checks above
+        raise relocated(e, 0, file, info).located(file, image)
     used = used_inputs(unit.decls, table)
     reserved = KIT_NAMES | ({"p_mouse_x", "p_mouse_y"} if "iMouse" in used else set())
     if any(isinstance(d, A.VarDecl) and any(x.name == "fragColor" for x in d.declarators)

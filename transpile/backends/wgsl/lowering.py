@@ -477,14 +477,19 @@ def as_postfix(e: A.Expr) -> A.Expr:
 
 
 def phony_calls(decls: list) -> None:
-    """`clamp(x, 0.0, 1.0);`, a builtin's value dropped: GLSL allows it, WGSL's builtins
-    are @must_use (W 17), so the value goes to the phony `_ = ...;` (W 9.2.1)."""
+    """`clamp(x, 0.0, 1.0);`, `vec3(uv, 1.0);`, `k;`: a value dropped. GLSL allows it;
+    WGSL's builtins and constructors are @must_use (W 17) and an expression is no
+    statement, so the value goes to the phony `_ = ...;` (W 9.2.1). An assignment, a
+    step and a call of the plate's own function stay statements."""
     for d in decls:
         for n in d.walk():
-            if isinstance(n, A.ExprStmt) and isinstance(n.expr, A.Call) and \
-                    n.expr.fn == "builtin" and n.expr.ty is not None and n.expr.ty.name != "void":
-                n.expr = A.Assign("=", A.Ident("_", ty=n.expr.ty, pos=n.expr.pos), n.expr,
-                                  ty=n.expr.ty, pos=n.expr.pos)
+            if not isinstance(n, A.ExprStmt) or n.expr.ty is None or n.expr.ty.name == "void":
+                continue
+            e = n.expr
+            if isinstance(e, (A.Assign, A.Postfix)) or (isinstance(e, A.Unary) and e.op in ("++", "--")) \
+                    or (isinstance(e, A.Call) and e.fn not in ("builtin", "ctor")):
+                continue
+            n.expr = A.Assign("=", A.Ident("_", ty=e.ty, pos=e.pos), e, ty=e.ty, pos=e.pos)
 
 
 def ends_returned(decls: list) -> None:
@@ -494,7 +499,10 @@ def ends_returned(decls: list) -> None:
     for d in decls:
         if isinstance(d, A.FunctionDef) and d.body is not None and d.ret.name != "void" \
                 and falls_off(d.body.stmts):
-            zero = A.Call(d.ret.name, [], ty=d.info.ret, fn="ctor", pos=d.pos)
+            t = d.info.ret  # T(): WGSL's zero value of any constructible type (W 8.6)
+            zero = A.Call(t.name, [], ty=t, fn="ctor", pos=d.pos, array_ctor=None if t.array is None
+                          else A.TypeSpec(t.name, array=A.Literal("int", str(t.array), ty=INT,
+                                                                  const=True)))
             end = A.Return(zero, pos=d.pos)
             end.comments = [note("GLSL's value here is undefined; WGSL needs one: zero")]
             d.body.stmts.append(end)

@@ -6,6 +6,7 @@ from __future__ import annotations
 from ... import ast as A
 from ...encode import line_comment
 from ...passes import sequence
+from ...passes.base import refuse
 from ...errors import FormaError
 from ...typecheck import FunctionInfo, fold_int, int_literal_value
 from ...writer import POSTFIX_PREC, PREC, UNARY_PREC
@@ -85,6 +86,8 @@ class WGSLWriter(PortWriter):
 
     def struct(self, d: A.VarDecl):
         s = d.type.struct
+        if not self.file_scope:  # W 4.3: a type is declared at module scope only
+            raise refuse(d, f"a struct declared inside a function ('{s.name}')", "WGSL")
         self.emit(f"struct {s.name} {{")
         self.depth += 1
         for f in s.fields:
