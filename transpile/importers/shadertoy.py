@@ -73,22 +73,23 @@ MOUSE = [ImportedParam(n, "float", {"LABEL": f"iMouse.{a}: the pointer, pixels f
                        f"Shadertoy's iMouse.{a}; 0 is where Shadertoy starts")
          for n, a in (("p_mouse_x", "x"), ("p_mouse_y", "y"))]
 NOT_CARRIED = {"iChannelTime": "iChannelTime (a channel's playback time: a plate's images are stills)"}
-ENTRY = """// Shadertoy's entry point, called as Shadertoy calls it: fragCoord in pixels from the
+ENTRY_HEAD = """// Shadertoy's entry point, called as Shadertoy calls it: fragCoord in pixels from the
 // bottom-left, at the pixel centre (the plate's uv runs y-down). uv is a pixel centre on
 // every path, so floor() + 0.5 gives Shadertoy's gl_FragCoord to the bit, where uv times
 // u_res alone can round a hash's input to a neighbouring float.
 vec3 plate(vec2 uv){
     vec2 fragCoord = floor(vec2(uv.x, 1.0 - uv.y) * u_res) + 0.5;
     vec4 colour = vec4(0.0, 0.0, 0.0, 1.0);
-    mainImage(colour, fragCoord);
-    return colour.rgb;
+"""
+ENTRY_TAIL = """    return colour.rgb;
 }
 """
+ENTRY = ENTRY_HEAD + "    mainImage(colour, fragCoord);\n" + ENTRY_TAIL
 # gl_FragCoord read outside the entry (a helper's, or mainImage's own): a parameter of each
 # function that reads it (mapping.thread_pixel), which the entry gives as Shadertoy has it
 # at the pixel: fragCoord, z 0 and w 1 as the ISF and GLSL Sandbox imports give it
 PIXEL_PARAMS = (("st_FragCoord", "vec4"),)
-PIXEL_CALL = "mainImage(colour, fragCoord, vec4(fragCoord, 0.0, 1.0));"
+ENTRY_PIXEL = ENTRY_HEAD + "    mainImage(colour, fragCoord, vec4(fragCoord, 0.0, 1.0));\n" + ENTRY_TAIL
 
 
 def read(path: Path) -> tuple[str, dict, list]:
@@ -279,8 +280,7 @@ def pixel_entry(unit: A.Unit) -> str:
         if isinstance(n, A.Ident) and n.name == "gl_FragCoord":
             n.name, n.sym = PIXEL_PARAMS[0][0], None
     given = thread_pixel(unit, PIXEL_PARAMS)
-    return ENTRY.replace("mainImage(colour, fragCoord);", PIXEL_CALL) if "mainImage" in given \
-        else ENTRY
+    return ENTRY_PIXEL if "mainImage" in given else ENTRY
 
 
 def channels(unit: A.Unit, bound: dict) -> list:

@@ -276,11 +276,12 @@ def locals_(w, plate, prep, decls):
         for x in d.declarators:
             if x.init is None:
                 array = x.sym.type.array
-                for k in range(array or 1):
-                    place = x.name if array is None else f"{x.name}[{k}]"
-                    line = f"{place} = {zero_value(d, x, element=array is not None)};"
-                    w.emit_commented(line, line_comment("GLSL leaves it undefined; here it "
-                                                        "starts at 0")) if k == 0 else w.emit(line)
+                places = [x.name] if array is None else [f"{x.name}[{k}]" for k in range(array)]
+                zero = zero_value(d, x, element=array is not None)
+                w.emit_commented(f"{places[0]} = {zero};",
+                                 line_comment("GLSL leaves it undefined; here it starts at 0"))
+                for place in places[1:]:
+                    w.emit(f"{place} = {zero};")
             elif isinstance(x.init, A.Call) and x.init.array_ctor is not None:
                 for i, a in enumerate(x.init.args):  # C++ has no array constructor
                     line = f"{x.name}[{i}] = {w.expr(a)};"

@@ -19,6 +19,7 @@ XYZW = {"r": "x", "g": "y", "b": "z", "a": "w", "s": "x", "t": "y", "p": "z", "q
 
 class WGSLWriter(PortWriter):
     NESTING_COMMENTS = True  # W 3.2: a block comment nests
+
     def __init__(self, uniforms: set, copies: dict, changed: set):
         super().__init__()
         self.uniforms = uniforms      # names read from the params' struct
