@@ -261,8 +261,13 @@ def _trim(limit: int, headroom: int = 0) -> tuple[int, int]:
     return freed, total - freed
 
 
+HEADROOM = 32  # a trim leaves 1/32 of the bound free for other processes' writes
+
+
 def _trim_for_room(need: int) -> int:
     """Trim to fit `need` bytes; the bytes left under the bound. Another process writing
-    meanwhile can pass it, by at most what it writes before its own next trim."""
-    limit = cache_max()
-    return limit - _trim(limit, need)[1]
+    meanwhile can pass what this one trimmed to, by at most what it writes before its own
+    next trim, so a trim aims 1/32 of the bound lower: two check workers writing renders
+    between their trims reached 1,025 MiB of a 1,024 MiB bound in a test run."""
+    target = cache_max() - cache_max() // HEADROOM
+    return target - _trim(target, need)[1]
