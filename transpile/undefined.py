@@ -24,6 +24,7 @@ from . import ast as A
 from .errors import Pos
 from .typecheck import FunctionInfo, Symbol, int_literal_value
 from .types import OUT_PARAMS
+from .unsequenced import root
 
 GONE = None  # the state after return, break, continue or discard: no path goes on
 
@@ -70,12 +71,6 @@ def runs_once(x: A.For) -> bool:
         return False
     a, b = int_literal_value(d.init.text), int_literal_value(cond.right.text)
     return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b, "!=": a != b}.get(cond.op, False)
-
-
-def root(e: A.Expr):
-    while isinstance(e, (A.Member, A.Index, A.Paren)):
-        e = e.inner if isinstance(e, A.Paren) else e.base
-    return e
 
 
 class Flow:
@@ -212,10 +207,8 @@ class Flow:
         return s
 
     def wrote(self, target, s):
-        r = root(target)
-        if isinstance(r, A.Ident) and isinstance(r.sym, Symbol) and s is not GONE:
-            return s | {id(r.sym)}
-        return s
+        sym = root(target)  # the variable the lvalue writes (unsequenced's)
+        return s | {id(sym)} if sym is not None and s is not GONE else s
 
     def report(self, sym, name: str, pos, what: str) -> None:
         if what == "read":
