@@ -13,6 +13,7 @@ import contextlib
 import functools
 import hashlib
 import os
+import platform
 import shutil
 import subprocess
 import tempfile
@@ -65,17 +66,139 @@ def translation_unit(kernel_text: str, file: str) -> str:
 
 def compile_kernel(kernel_text: str, kernel_name: str, file: str, double: bool = False,
                    port: bool = False) -> Path:
-    """The binary for this kernel text (compiled once per text, flags and compiler); a
-    port (`port`) is held to the constructs it may use too (kernel_check.check)."""
-    obj = kernel_object(kernel_text, kernel_name, file, double, port)
-    return linked([obj], _flags(double), "")
+    """The binary a render of this kernel text runs (compiled once per text, flags and
+    compiler); a port (`port`) is held to the constructs it may use too
+    (kernel_check.check). The text is first compiled as the scalar build, which holds it
+    to Blink (its errors are the port's, located); the render is the SIMT build's, eight
+    pixels a run (harness/simt.py, blink/simt.h), where that carries the kernel, the same
+    bytes as the scalar build's (tests/test_simt.py); else, and in double, the scalar's."""
+    if double:
+        return linked([kernel_object(kernel_text, kernel_name, file, True, port)], _flags(True), "")
+    validate(kernel_text, kernel_name, file, port)
+    return _either([(kernel_text, kernel_name, file)], "", lambda: linked(
+        [kernel_object(kernel_text, kernel_name, file, False, port)], _flags(False), ""))
+
+
+def _either(kernels: list, listing: str, scalar) -> Path:
+    """The SIMT binary of these kernels (text, name, file), `scalar()` the scalar one it
+    falls back to (at once: one kernel it does not carry; or a run that diverged)."""
+    binary = simt_binary(kernels, listing)
+    if binary is None or diverged(binary):  # a run of it met what lanes cannot do
+        return scalar()
+    SCALAR[binary] = scalar
+    return binary
+
+
+def simt_binary(kernels: list, listing: str = "") -> Path | None:
+    """The SIMT build's binary of these kernels (text, name, file), or None where it
+    does not carry one of them."""
+    from concurrent.futures import ThreadPoolExecutor
+    with ThreadPoolExecutor(min(len(kernels), os.cpu_count() or 1)) as pool:  # side by side
+        objs = list(pool.map(lambda k: simt_object(*k), kernels))
+    return None if None in objs else linked(objs, _flags(False, simt=True), listing)
+
+
+SCALAR: dict = {}  # a SIMT binary -> the scalar binary's make, for a run that diverges
+DIVERGED = "forma-simt: lanes index apart"  # runner.cpp's forma_simt_diverged()
+NOT_CARRIED: dict = {}  # a kernel's text hash -> why the SIMT build does not carry it
+
+
+def _diverged(binary: Path) -> Path:
+    return binary.with_name(binary.name + ".diverged")
+
+
+def diverged(binary: Path) -> bool:
+    """Whether a run of this SIMT binary met lanes it could not run side by side."""
+    return cache.cache_hit(_diverged(binary))
+
+
+def not_carried(kernel_text: str) -> str:
+    """Why the SIMT build does not carry this kernel text ("" where it does, or was not
+    asked in this process)."""
+    return NOT_CARRIED.get(_text_key(kernel_text), "")
+
+
+def _text_key(kernel_text: str) -> str:
+    return hashlib.sha256(kernel_text.encode("utf-8", "surrogatepass")).hexdigest()[:16]
+
+
+def scalar_flags() -> list:
+    """The scalar build's compile flags (kernel_object, linked)."""
+    return _flags(False)
+
+
+def scalar_of(binary: Path, failed: str | None) -> Path | None:
+    """The scalar binary to render with instead, where this run of a SIMT binary stopped
+    because its lanes diverged (a marker beside it says so to later runs); else None."""
+    if not failed or DIVERGED not in failed or binary not in SCALAR:
+        return None
+    write_atomic(_diverged(binary), lambda tmp: Path(tmp).write_text(failed))
+    return SCALAR[binary]()
+
+
+def validate(kernel_text: str, kernel_name: str, file: str, port: bool = False) -> None:
+    """The scalar build's compile of the text, its front end only (-fsyntax-only: every
+    error it finds, in a tenth of the time), once per text: what holds a port to Blink."""
+    kernel_check.check(kernel_text, file, port)  # what C++ accepts and Blink would not
+    cmd = _flags(False) + [f"-DFORMA_KERNEL={kernel_name}"] + STRICT
+    key = _key(cmd[0], translation_unit(kernel_text, "port"), *cmd, "runner.h", "table.h")
+    mark = cache.cache_dir() / "blink" / f"{key[:24]}.valid"
+    if key in _VALID or cache.cache_hit(mark):
+        _VALID.add(key)
+        return
+    with _LOCK:
+        cache.COUNT["compiles"] += 1
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp) / "kernel.cpp"
+        src.write_text(translation_unit(kernel_text, file), encoding="utf-8")
+        proc = subprocess.run(cmd + ["-fsyntax-only", "-x", "c++", str(src)],
+                              capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise compile_error(proc.stderr, file, kernel_text)
+    write_atomic(mark, lambda t: Path(t).write_text(""))
+    _VALID.add(key)
+
+
+_VALID: set = set()
+
+
+def simt_object(kernel_text: str, kernel_name: str, file: str) -> Path | None:
+    """The SIMT build's object of a kernel text, or None where it does not carry it: a
+    construct harness/simt.py refuses, or a compile that fails (a gap of simt.h's, said
+    in NOT_CARRIED, never the port's: the scalar build validated the text)."""
+    from . import simt
+    which = _text_key(kernel_text)
+    try:
+        tu = simt.translation_unit(kernel_text)
+    except simt.Unsupported as e:
+        NOT_CARRIED[which] = str(e)
+        return None
+    cmd = _flags(False, simt=True) + [f"-DFORMA_KERNEL={kernel_name}"]
+    key = _key(cmd[0], tu, *cmd, "simt.h", "simt_runner.h", "table.h")
+    obj = cache.cache_dir() / "blink" / f"{key[:24]}.o"
+    failed = obj.with_suffix(".not-carried")
+    for _ in range(2):
+        if cache.cache_hit(obj):
+            return obj
+        if cache.cache_hit(failed):
+            NOT_CARRIED[which] = failed.read_text()[:2000]
+            return None
+        with cache.making(key):
+            if cache.cache_hit(obj) or cache.cache_hit(failed):
+                continue
+            try:
+                return _compile(cmd, tu, obj, file, kernel_text)
+            except FormaError as e:
+                write_atomic(failed, lambda t: Path(t).write_text(str(e)))
+    return None
 
 
 def compile_chain(kernels: list, double: bool = False) -> Path:
     """One binary of several kernels, (text, kernel name, file) each, in order: a
     multipass chain's passes, run by `runner --chain` (harness/blinkchain.py). Each is
-    the object its binary alone is linked from; the list of them is a few lines of C++
-    naming each kernel's table (runner.h)."""
+    the object its binary alone is linked from (SIMT where every pass's is, as
+    compile_kernel); the list of them is a few lines of C++ naming each kernel's table
+    (runner.h)."""
     from concurrent.futures import ThreadPoolExecutor
     order = [name for _, name, _ in kernels]  # the list: a table a pass, in order
     kernels = list({(t, n): (t, n, f) for t, n, f in kernels}.values())
@@ -86,19 +209,41 @@ def compile_chain(kernels: list, double: bool = False) -> Path:
     if len(set(names)) < len(names):  # two kernel classes of one name: C++ links one
         raise RuntimeError(f"two kernels named {sorted(n for n in names if names.count(n) > 1)[0]} "
                            "in one binary")
-    with ThreadPoolExecutor(min(len(kernels), os.cpu_count() or 1)) as pool:  # side by side
-        objs = list(pool.map(lambda k: kernel_object(k[0], k[1], k[2], double, True), kernels))
     tables = ", ".join(f"&forma_table_{name}" for name in order)
     listing = ("#define FORMA_BLINK_API_ONLY\n#include <blink.h>\n#include <table.h>\n" +
                "".join(f"extern const forma_runner::Table forma_table_{name};\n"
                        for _, name, _ in kernels) +
                f"extern const forma_runner::Table* const forma_kernels[] = {{{tables}}};\n"
                f"extern const int forma_kernel_count = {len(order)};\n")
-    return linked(objs, _flags(double), listing)
+
+    def scalar():
+        with ThreadPoolExecutor(min(len(kernels), os.cpu_count() or 1)) as pool:  # side by side
+            objs = list(pool.map(lambda k: kernel_object(k[0], k[1], k[2], double, True), kernels))
+        return linked(objs, _flags(double), listing)
+    if double:
+        return scalar()
+    for text, name, file in kernels:
+        validate(text, name, file, True)
+    return _either(kernels, listing, scalar)
 
 
-def _flags(double: bool) -> list:
-    return compiler() + FLAGS + ["-isystem", str(HERE)] + (["-DFORMA_BLINK_DOUBLE"] if double else [])
+def _flags(double: bool, simt: bool = False) -> list:
+    return (compiler() + FLAGS + ["-isystem", str(HERE)] + (["-DFORMA_BLINK_DOUBLE"] if double else [])
+            + (_vector_flags() if simt else []))
+
+
+@functools.lru_cache(maxsize=None)
+def _vector_flags() -> list:
+    """The SIMT build's eight lanes as one 256-bit register where the CPU has AVX2 (no
+    -mfma, so nothing is fused); elsewhere the compiler splits them, the same values."""
+    if platform.machine().lower() not in ("x86_64", "amd64"):
+        return []
+    try:
+        flags = next((l for l in Path("/proc/cpuinfo").read_text().splitlines()
+                      if l.startswith("flags")), "")
+    except OSError:
+        return []
+    return ["-mavx2"] if "avx2" in flags.split() else []
 
 
 def kernel_object(kernel_text: str, kernel_name: str, file: str, double: bool = False,
@@ -164,11 +309,18 @@ def runner_object(base: list) -> Path:
 
 
 def _key(exe: str, *parts: str) -> str:
-    """A hash of these strings (the name of an emulation file: its text), blink.h and
-    the compiler's version: what a binary is made of."""
-    files = {n: (HERE / n).read_text() for n in ("blink.h", "runner.h", "runner.cpp", "table.h")}
-    texts = [files.get(p, p) for p in parts] + [files["blink.h"], _compiler_version(exe)]
+    """A hash of these strings (the name of an emulation file: its text), every header
+    of the emulation (one includes another) and the compiler's version: what a binary is
+    made of."""
+    files = _files()
+    headers = [files[n] for n in sorted(files) if n.endswith(".h")]
+    texts = [files.get(p, p) for p in parts] + headers + [_compiler_version(exe)]
     return hashlib.sha256("\0".join(texts).encode()).hexdigest()
+
+
+def _files() -> dict:
+    """The emulation's files by name, as they are now: harness/blink/*.h and runner.cpp."""
+    return {f.name: f.read_text() for f in sorted(HERE.iterdir()) if f.suffix in (".h", ".cpp")}
 
 
 def _compile(cmd: list, tu: str, obj: Path, file: str, kernel_text: str) -> Path:
@@ -224,6 +376,11 @@ def run_kernel(binary: Path, size: tuple[int, int], knobs: dict, inputs: list | 
     return cache.image(parts, lambda: _run(binary, size, knobs, inputs))
 
 
+def render(binary: Path, size: tuple[int, int], knobs: dict, inputs: list = ()) -> np.ndarray:
+    """One render, not cached (run_kernel's, recalled): top row first."""
+    return _run(binary, size, knobs, inputs)
+
+
 def _run(binary: Path, size: tuple[int, int], knobs: dict, inputs: list = ()) -> np.ndarray:
     w, h = size
     with tempfile.TemporaryDirectory() as tmp:
@@ -239,6 +396,9 @@ def _run(binary: Path, size: tuple[int, int], knobs: dict, inputs: list = ()) ->
                 server.close()  # a crashed one is not asked again
             server = _SERVERS[binary] = Server(binary)
         failed = server.render(args) if server else _process(binary, args)
+        scalar = scalar_of(binary, failed)
+        if scalar is not None:  # the SIMT build's lanes diverged: the scalar build's render
+            return _run(scalar, size, knobs, inputs)
         if failed:
             raise FormaError(f"the Blink kernel failed to run: {failed}")
         img = np.fromfile(out, dtype="f4").reshape(h, w, 4)

@@ -34,10 +34,14 @@ def run(mp, size, steps: list, checked: set) -> dict:
                                   for p, port in zip(mp.passes, ports)])
     images = sorted({c.name for p in mp.passes for c in p.channels if c.source == "image"})
     passes = [_pass_line(mp, p, port, images) for p, port in zip(mp.passes, ports)]
-    parts = ["blink-chain", binary.name, list(size), mp.fps, list(steps), sorted(checked),
-             passes, images, digest([GENERATED[n]() for n in images])]
-    return glchain.stepped(mp, size, steps, checked, parts,
-                           lambda: Chain(binary, size, passes, images))
+    while True:
+        parts = ["blink-chain", binary.name, list(size), mp.fps, list(steps), sorted(checked),
+                 passes, images, digest([GENERATED[n]() for n in images])]
+        try:
+            return glchain.stepped(mp, size, steps, checked, parts,
+                                   lambda: Chain(binary, size, passes, images))
+        except Diverged as e:  # the SIMT build's lanes diverged: the scalar build's chain
+            binary = blink.scalar_of(binary, e.said)
 
 
 def _pass_line(mp, p, port, images: list) -> list:
@@ -55,12 +59,20 @@ def _pass_line(mp, p, port, images: list) -> list:
             ",".join(inputs) or "-", *knobs]
 
 
+class Diverged(Exception):
+    """A SIMT chain's run stopped where its lanes diverged (blink.scalar_of)."""
+
+    def __init__(self, said: str):
+        super().__init__(said)
+        self.said = said
+
+
 class Chain:
     """One `runner --chain` process (a blink.Server): its passes and images given once,
     then frames."""
 
     def __init__(self, binary: Path, size, passes: list, images: list):
-        self.size = tuple(size)
+        self.size, self.binary = tuple(size), binary
         self.tmp = tempfile.TemporaryDirectory()
         self.server = blink.Server(binary, ("--chain", str(size[0]), str(size[1])))
         self.n = len(passes)
@@ -79,6 +91,8 @@ class Chain:
     def ask(self, fields: list) -> None:
         """One line, answered by its status; what the process said, on failing."""
         failed = self.server.render(fields)
+        if failed and blink.DIVERGED in failed and self.binary in blink.SCALAR:
+            raise Diverged(failed)
         if failed:
             raise FormaError(f"the Blink chain failed to run: {failed}")
 

@@ -148,7 +148,8 @@ def _check(text: str, file: str, port: bool = False) -> None:
         if why:
             raise FormaError(f"does not compile as Blink: {why}", file, Pos(t.line, t.col), text)
     functions = definitions(toks)
-    for why, t in [recursion(functions), ambiguous_overloads(functions, toks)]:
+    for why, t in [recursion(functions), ambiguous_overloads(functions, toks),
+                   early_return(toks) if port else (None, None)]:
         if why:
             raise FormaError(f"does not compile as Blink: {why}", file, Pos(t.line, t.col), text)
     from transpile.backends.blink.table import AVOIDED, CONSTRUCTS
@@ -248,7 +249,22 @@ class Function:
 
 def definitions(toks: list) -> list:
     """The kernel's functions: `TYPE NAME ( ... ) {` with the calls in each body."""
-    out, k = [], 0
+    out = []
+    for k, close, end in bodies(toks):
+        t = toks[k]
+        template = any(x.text == "template" for x in toks[max(0, k - 12):k] if x.line == t.line)
+        params = [g[0].text if g else "" for g in split_args(toks[k + 2:close])]
+        calls = [(toks[j].text, len(split_args(toks[j + 2:matching(toks, j + 1)])))
+                 for j in range(close + 2, end) if toks[j].kind == "ident"
+                 and toks[j + 1].text == "("]
+        out.append(Function(t.text, params, template, t, calls))
+    return out
+
+
+def bodies(toks: list):
+    """(its name's index, its `)`'s, its body's `}`'s) for each function definition
+    `TYPE NAME ( ... ) { ... }`, in order."""
+    k = 0
     while k < len(toks) - 2:
         t = toks[k]
         if t.kind == "ident" and toks[k + 1].text == "(" and k and (
@@ -256,17 +272,39 @@ def definitions(toks: list) -> list:
             close = matching(toks, k + 1)
             if close + 1 < len(toks) and toks[close + 1].text == "{":
                 end = matching(toks, close + 1)
-                template = any(x.text == "template" for x in toks[max(0, k - 12):k]
-                               if x.line == t.line)
-                params = [g[0].text if g else "" for g in split_args(toks[k + 2:close])]
-                calls = [(toks[j].text, len(split_args(toks[j + 2:matching(toks, j + 1)])))
-                         for j in range(close + 2, end) if toks[j].kind == "ident"
-                         and toks[j + 1].text == "("]
-                out.append(Function(t.text, params, template, t, calls))
+                yield k, close, end
                 k = end
                 continue
         k += 1
-    return out
+
+
+def early_return(toks: list):
+    """(why, token) of a `return` before the end of a function in a port, else (None,
+    None): Blink drops a conditional early return from a called function while Vectorize
+    is on (the node's default), with no warning (the published port, measured in Nuke
+    17.1), so every function of a port returns once, as its last statement."""
+    for k, close, end in bodies(toks):
+        last = _last_statement(toks, close + 2, end)
+        for j in range(close + 2, end):
+            if toks[j].text == "return" and j != last:
+                return (f"a return before the end of {toks[k].text}() (Blink drops a conditional "
+                        "early return while Vectorize is on: a port's functions return "
+                        "once, last)", toks[j])
+    return None, None
+
+
+def _last_statement(toks: list, a: int, end: int) -> int:
+    """The index of the first token of the body's last top-level statement."""
+    start, k = a, a
+    while k < end:
+        if toks[k].text in ("(", "[", "{"):
+            k = matching(toks, k)
+            if toks[k].text == "}" and k + 1 < end:  # a block statement ends there
+                start = k + 1
+        elif toks[k].text == ";" and k + 1 < end:
+            start = k + 1
+        k += 1
+    return start
 
 
 def matching(toks: list, k: int) -> int:

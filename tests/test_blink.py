@@ -374,9 +374,12 @@ def test_compiles_are_cached_by_content(bulb):
     text = blink.emit(bulb)
     a = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink")
     b = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink")
-    c = harness_blink.compile_kernel(text + "\n", "Forma_mandelbulb", "mandelbulb.blink")
+    # the SIMT build is compiled from the kernel's tokens: a blank line is the same binary
+    same = harness_blink.compile_kernel(text + "\n", "Forma_mandelbulb", "mandelbulb.blink")
+    c = harness_blink.compile_kernel(text.replace('"p_relax", 0.75f', '"p_relax", 0.5f'),
+                                     "Forma_mandelbulb", "mandelbulb.blink")
     d = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink", double=True)
-    assert a == b and len({a, c, d}) == 3
+    assert a == b == same and len({a, c, d}) == 3
 
 
 def test_double_precision_renders_the_same_kernel_in_float64(bulb):

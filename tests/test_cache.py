@@ -45,7 +45,8 @@ def test_warm_check_renders_nothing_and_a_change_renders_what_it_affects(tmp_pat
     n = len(a.tuples())
     cold = check([a, b], ports, tmp_path)
     paths = sum(1 for t in TARGETS.values() if t.render is not None) + 1  # and canonical
-    assert cold["renders"] == 2 * paths * n + cold["maps"] and cold["compiles"] == 2  # 2 kernels
+    # 2 kernels, each validated (the scalar build's front end) and compiled (the SIMT build)
+    assert cold["renders"] == 2 * paths * n + cold["maps"] and cold["compiles"] == 2 * 2
     assert cold["maps"] <= 2 * n * len(sensitivity.NUDGES)
     warm = check([a, b], ports, tmp_path)
     assert (warm["renders"], warm["compiles"]) == (0, 0)
@@ -55,7 +56,7 @@ def test_warm_check_renders_nothing_and_a_change_renders_what_it_affects(tmp_pat
     write_ports(b, ports)
     changed = check([a, b], ports, tmp_path)
     # a's maps are as before, and cached
-    assert (changed["renders"], changed["compiles"]) == (paths * n + changed["maps of the last"], 1)
+    assert (changed["renders"], changed["compiles"]) == (paths * n + changed["maps of the last"], 2)
     # a change to the harness invalidates every render
     monkeypatch.setattr(cache, "harness_version", lambda: "another harness")
     again = check([a, b], ports, tmp_path)

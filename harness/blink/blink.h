@@ -129,16 +129,16 @@ template <class T, int N> Vec<T, N> operator-(const Vec<T, N>& a) {
 #define FORMA_VEC_FN1(f)                                                                  \
     template <int N> Vec<forma_real, N> f(const Vec<forma_real, N>& v) {                  \
         Vec<forma_real, N> r; for (int i = 0; i < N; i++) r[i] = f(v[i]); return r; }
-FORMA_VEC_FN1(sin) FORMA_VEC_FN1(cos) FORMA_VEC_FN1(tan) FORMA_VEC_FN1(asin)
-FORMA_VEC_FN1(acos) FORMA_VEC_FN1(atan) FORMA_VEC_FN1(exp) FORMA_VEC_FN1(log)
-FORMA_VEC_FN1(log2) FORMA_VEC_FN1(log10) FORMA_VEC_FN1(sqrt) FORMA_VEC_FN1(rsqrt)
-FORMA_VEC_FN1(floor) FORMA_VEC_FN1(ceil) FORMA_VEC_FN1(round) FORMA_VEC_FN1(fabs)
-FORMA_VEC_FN1(rcp) FORMA_VEC_FN1(sign)
+// the documented maths of one and two operands, listed once (simt.h's lanes use them too)
+#define FORMA_BLINK_MATHS1(X) X(sin) X(cos) X(tan) X(asin) X(acos) X(atan) X(exp) X(log) \
+    X(log2) X(log10) X(sqrt) X(rsqrt) X(floor) X(ceil) X(round) X(fabs) X(rcp) X(sign)
+#define FORMA_BLINK_MATHS2(X) X(atan2) X(pow) X(fmod) X(min) X(max)
+FORMA_BLINK_MATHS1(FORMA_VEC_FN1)
 #undef FORMA_VEC_FN1
 #define FORMA_VEC_FN2(f)                                                                  \
     template <class T, int N> Vec<T, N> f(const Vec<T, N>& a, const Vec<T, N>& b) {       \
         Vec<T, N> r; for (int i = 0; i < N; i++) r[i] = f(a[i], b[i]); return r; }
-FORMA_VEC_FN2(atan2) FORMA_VEC_FN2(pow) FORMA_VEC_FN2(fmod) FORMA_VEC_FN2(min) FORMA_VEC_FN2(max)
+FORMA_BLINK_MATHS2(FORMA_VEC_FN2)
 #undef FORMA_VEC_FN2
 template <class T, int N> Vec<T, N> clamp(const Vec<T, N>& v, const Vec<T, N>& lo, const Vec<T, N>& hi) {
     Vec<T, N> r; for (int i = 0; i < N; i++) r[i] = clamp(v[i], lo[i], hi[i]); return r; }
@@ -237,7 +237,7 @@ template <> struct Image<eRead, eAccessRandom, eEdgeNone> : InputImage {
 };
 
 // defineParam registers each knob, so the runner can set it by name as Nuke would
-struct Knob { const char* name; forma_real* f; int* i; };
+struct Knob { const char* name; forma_real* f; int* i; int lanes; };  // lanes: simt.h's, else 0
 struct Registry { Knob knobs[128]; int n; };
 inline Registry*& registry() { static Registry* r = 0; return r; }
 inline void defineParam(forma_real& v, const char* name, forma_real def) {
@@ -250,25 +250,7 @@ inline void defineParam(int& v, const char* name, int def) {
 // ---- while the kernel compiles (not in runner.cpp, which uses the types alone) ---------
 #ifndef FORMA_BLINK_API_ONLY
 using namespace forma_blink;
-#define kernel struct
-#define param public
-#define local public
-// Foundry's Variable Types name no unsigned type, though a public kernel uses uint
-// (obulka random.h, Nuke 12-13): the ports carry uint as int either way, and this keeps
-// a port from leaning on the undocumented one.
-#define unsigned FORMA_BLINK_HAS_NO_UNSIGNED_TYPE
-#define uint FORMA_BLINK_HAS_NO_UNSIGNED_TYPE
-// C++ that Foundry's type list and language pages do not give a kernel (F 16.1 Types:
-// scalars, vectors, matrices, fixed-size arrays): refused by name where a macro can
-// name it. Pointers, lambdas, structs, recursion and unsuffixed double literals, which
-// no macro can name, are found in the kernel's tokens first (harness/kernel_check.py).
-#define long FORMA_BLINK_HAS_NO_long_TYPE
-#define short FORMA_BLINK_HAS_NO_short_TYPE
-#define char FORMA_BLINK_HAS_NO_char_TYPE
-#define goto FORMA_BLINK_HAS_NO_goto
-#define static FORMA_BLINK_HAS_NO_static
-#define new FORMA_BLINK_HAS_NO_new
-#define delete FORMA_BLINK_HAS_NO_delete
+#include <keywords.h>
 #ifdef FORMA_BLINK_DOUBLE
 #define float double
 #else

@@ -17,6 +17,14 @@
 #include <thread>
 #include <vector>
 
+// The SIMT build (simt.h) met what lanes cannot do side by side: said, and the process
+// ends with FORMA_SIMT_DIVERGED (86), so the harness renders with the scalar build
+extern "C" void forma_simt_diverged() {
+    std::fputs("forma-simt: lanes index apart\n", stderr);
+    std::fflush(stderr);
+    std::_Exit(86);
+}
+
 namespace {
 using forma_blink::float4;
 using forma_runner::Table;
@@ -31,8 +39,11 @@ int set_knob(forma_blink::Registry& reg, const char* arg) {
     bool found = false;
     for (int i = 0; eq && i < reg.n; i++) {
         if (std::strncmp(reg.knobs[i].name, arg, eq - arg) == 0 && reg.knobs[i].name[eq - arg] == 0) {
-            if (reg.knobs[i].f) *reg.knobs[i].f = (forma_real)std::atof(eq + 1);
-            else *reg.knobs[i].i = std::atoi(eq + 1);
+            // the SIMT build's knob holds a value a lane (simt.h), the scalar build's one
+            for (int l = 0; l < (reg.knobs[i].lanes > 0 ? reg.knobs[i].lanes : 1); l++) {
+                if (reg.knobs[i].f) reg.knobs[i].f[l] = (forma_real)std::atof(eq + 1);
+                else reg.knobs[i].i[l] = std::atoi(eq + 1);
+            }
             found = true;
         }
     }

@@ -3,20 +3,7 @@
 // The rest (arguments, files, threads: runner.cpp) is compiled once a compiler and flags
 // and linked in, so a kernel's compile parses no standard header; nothing here is
 // visible to the kernel, which comes before it.
-#undef kernel
-#undef param
-#undef local
-#undef unsigned
-#undef uint
-#undef float
-#undef double
-#undef long
-#undef short
-#undef char
-#undef goto
-#undef static
-#undef new
-#undef delete
+#include <keywords_end.h>
 #include <table.h>
 namespace {  // internal: a chain binary links its passes side by side (table.h)
 // a kernel made and define()d at this size (0 x 0 for its knobs), its knobs registered

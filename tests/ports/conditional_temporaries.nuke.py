@@ -75,10 +75,14 @@ local:
     bool forma_ult(int a, int b){ return (a ^ (-2147483647 - 1)) < (b ^ (-2147483647 - 1)); }
     /* unsigned division out of signed parts (Hacker's Delight, 9-3) */
     int forma_udiv(int a, int b){
-        if (b < 0) return forma_ult(a, b) ? 0 : 1;
-        if (a >= 0) return a / b;
-        int q = (forma_shr(a, 1) / b) << 1;
-        return q + (forma_ult(a - q * b, b) ? 0 : 1);
+        int r = 0;
+        if (b < 0) r = forma_ult(a, b) ? 0 : 1;
+        else if (a >= 0) r = a / b;
+        else {
+            int q = (forma_shr(a, 1) / b) << 1;
+            r = q + (forma_ult(a - q * b, b) ? 0 : 1);
+        }
+        return r;
     }
     int forma_umod(int a, int b){ return a - forma_udiv(a, b) * b; }
     /* A uint read back as a float. It travels as an int, so a value past
@@ -92,28 +96,32 @@ local:
        halving or doubling into [1, 2) and the mantissa read off as a whole number. A NaN
        gives 0x7fc00000, the quiet NaN; GLSL leaves a NaN's own bits to the hardware. */
     int forma_f2bits(float x){
-        if (x != x) return 2143289344;  // NaN: 0x7fc00000
         int sign = (x < 0.0f || (x == 0.0f && 1.0f / x < 0.0f)) ? (-2147483647 - 1) : 0;
         float a = fabs(x);
-        if (a == 0.0f) return sign;
-        if (a - a != a - a) return sign | 2139095040;  // infinity: 0x7f800000
-        if (a < 1.1754943508222875e-38f) return sign | int(a * 8.507059173023462e+37f * 8388608.0f);  // subnormal
-        int e = 0;
-        if (a >= 18446744073709551616.0f) { a *= 5.421010862427522e-20f; e += 64; }
-        if (a >= 4294967296.0f) { a *= 2.3283064365386963e-10f; e += 32; }
-        if (a >= 65536.0f) { a *= 1.52587890625e-05f; e += 16; }
-        if (a >= 256.0f) { a *= 0.00390625f; e += 8; }
-        if (a >= 16.0f) { a *= 0.0625f; e += 4; }
-        if (a >= 4.0f) { a *= 0.25f; e += 2; }
-        if (a >= 2.0f) { a *= 0.5f; e += 1; }
-        if (a * 18446744073709551616.0f < 2.0f) { a *= 18446744073709551616.0f; e -= 64; }
-        if (a * 4294967296.0f < 2.0f) { a *= 4294967296.0f; e -= 32; }
-        if (a * 65536.0f < 2.0f) { a *= 65536.0f; e -= 16; }
-        if (a * 256.0f < 2.0f) { a *= 256.0f; e -= 8; }
-        if (a * 16.0f < 2.0f) { a *= 16.0f; e -= 4; }
-        if (a * 4.0f < 2.0f) { a *= 4.0f; e -= 2; }
-        if (a * 2.0f < 2.0f) { a *= 2.0f; e -= 1; }
-        return sign | ((e + 127) << 23) | int((a - 1.0f) * 8388608.0f);
+        int r = 0;
+        if (x != x) r = 2143289344;  // NaN: 0x7fc00000
+        else if (a == 0.0f) r = sign;
+        else if (a - a != a - a) r = sign | 2139095040;  // infinity: 0x7f800000
+        else if (a < 1.1754943508222875e-38f) r = sign | int(a * 8.507059173023462e+37f * 8388608.0f);  // subnormal
+        else {
+            int e = 0;
+            if (a >= 18446744073709551616.0f) { a *= 5.421010862427522e-20f; e += 64; }
+            if (a >= 4294967296.0f) { a *= 2.3283064365386963e-10f; e += 32; }
+            if (a >= 65536.0f) { a *= 1.52587890625e-05f; e += 16; }
+            if (a >= 256.0f) { a *= 0.00390625f; e += 8; }
+            if (a >= 16.0f) { a *= 0.0625f; e += 4; }
+            if (a >= 4.0f) { a *= 0.25f; e += 2; }
+            if (a >= 2.0f) { a *= 0.5f; e += 1; }
+            if (a * 18446744073709551616.0f < 2.0f) { a *= 18446744073709551616.0f; e -= 64; }
+            if (a * 4294967296.0f < 2.0f) { a *= 4294967296.0f; e -= 32; }
+            if (a * 65536.0f < 2.0f) { a *= 65536.0f; e -= 16; }
+            if (a * 256.0f < 2.0f) { a *= 256.0f; e -= 8; }
+            if (a * 16.0f < 2.0f) { a *= 16.0f; e -= 4; }
+            if (a * 4.0f < 2.0f) { a *= 4.0f; e -= 2; }
+            if (a * 2.0f < 2.0f) { a *= 2.0f; e -= 1; }
+            r = sign | ((e + 127) << 23) | int((a - 1.0f) * 8388608.0f);
+        }
+        return r;
     }
     int forma_floatBitsToUint(float x){ return forma_f2bits(x); }
 

@@ -64,53 +64,61 @@ local:
        halving or doubling into [1, 2) and the mantissa read off as a whole number. A NaN
        gives 0x7fc00000, the quiet NaN; GLSL leaves a NaN's own bits to the hardware. */
     int forma_f2bits(float x){
-        if (x != x) return 2143289344;  // NaN: 0x7fc00000
         int sign = (x < 0.0f || (x == 0.0f && 1.0f / x < 0.0f)) ? (-2147483647 - 1) : 0;
         float a = fabs(x);
-        if (a == 0.0f) return sign;
-        if (a - a != a - a) return sign | 2139095040;  // infinity: 0x7f800000
-        if (a < 1.1754943508222875e-38f) return sign | int(a * 8.507059173023462e+37f * 8388608.0f);  // subnormal
-        int e = 0;
-        if (a >= 18446744073709551616.0f) { a *= 5.421010862427522e-20f; e += 64; }
-        if (a >= 4294967296.0f) { a *= 2.3283064365386963e-10f; e += 32; }
-        if (a >= 65536.0f) { a *= 1.52587890625e-05f; e += 16; }
-        if (a >= 256.0f) { a *= 0.00390625f; e += 8; }
-        if (a >= 16.0f) { a *= 0.0625f; e += 4; }
-        if (a >= 4.0f) { a *= 0.25f; e += 2; }
-        if (a >= 2.0f) { a *= 0.5f; e += 1; }
-        if (a * 18446744073709551616.0f < 2.0f) { a *= 18446744073709551616.0f; e -= 64; }
-        if (a * 4294967296.0f < 2.0f) { a *= 4294967296.0f; e -= 32; }
-        if (a * 65536.0f < 2.0f) { a *= 65536.0f; e -= 16; }
-        if (a * 256.0f < 2.0f) { a *= 256.0f; e -= 8; }
-        if (a * 16.0f < 2.0f) { a *= 16.0f; e -= 4; }
-        if (a * 4.0f < 2.0f) { a *= 4.0f; e -= 2; }
-        if (a * 2.0f < 2.0f) { a *= 2.0f; e -= 1; }
-        return sign | ((e + 127) << 23) | int((a - 1.0f) * 8388608.0f);
+        int r = 0;
+        if (x != x) r = 2143289344;  // NaN: 0x7fc00000
+        else if (a == 0.0f) r = sign;
+        else if (a - a != a - a) r = sign | 2139095040;  // infinity: 0x7f800000
+        else if (a < 1.1754943508222875e-38f) r = sign | int(a * 8.507059173023462e+37f * 8388608.0f);  // subnormal
+        else {
+            int e = 0;
+            if (a >= 18446744073709551616.0f) { a *= 5.421010862427522e-20f; e += 64; }
+            if (a >= 4294967296.0f) { a *= 2.3283064365386963e-10f; e += 32; }
+            if (a >= 65536.0f) { a *= 1.52587890625e-05f; e += 16; }
+            if (a >= 256.0f) { a *= 0.00390625f; e += 8; }
+            if (a >= 16.0f) { a *= 0.0625f; e += 4; }
+            if (a >= 4.0f) { a *= 0.25f; e += 2; }
+            if (a >= 2.0f) { a *= 0.5f; e += 1; }
+            if (a * 18446744073709551616.0f < 2.0f) { a *= 18446744073709551616.0f; e -= 64; }
+            if (a * 4294967296.0f < 2.0f) { a *= 4294967296.0f; e -= 32; }
+            if (a * 65536.0f < 2.0f) { a *= 65536.0f; e -= 16; }
+            if (a * 256.0f < 2.0f) { a *= 256.0f; e -= 8; }
+            if (a * 16.0f < 2.0f) { a *= 16.0f; e -= 4; }
+            if (a * 4.0f < 2.0f) { a *= 4.0f; e -= 2; }
+            if (a * 2.0f < 2.0f) { a *= 2.0f; e -= 1; }
+            r = sign | ((e + 127) << 23) | int((a - 1.0f) * 8388608.0f);
+        }
+        return r;
     }
     float forma_bits2f(int b){
         int e = (b >> 23) & 255;
         int f = b & 8388607;
         float s = b < 0 ? -1.0f : 1.0f;
         float zero = 0.0f;
-        if (e == 255) return f != 0 ? zero / zero : s / zero;  // NaN, infinity
-        if (e == 0) return s * (float(f) * 1.1920928955078125e-07f) * 1.1754943508222875e-38f;  // subnormal
-        float m = 1.0f + float(f) * 1.1920928955078125e-07f;
-        int k = e - 127;
-        if (k >= 64) { m *= 18446744073709551616.0f; k -= 64; }
-        if (k >= 32) { m *= 4294967296.0f; k -= 32; }
-        if (k >= 16) { m *= 65536.0f; k -= 16; }
-        if (k >= 8) { m *= 256.0f; k -= 8; }
-        if (k >= 4) { m *= 16.0f; k -= 4; }
-        if (k >= 2) { m *= 4.0f; k -= 2; }
-        if (k >= 1) { m *= 2.0f; k -= 1; }
-        if (k <= -64) { m *= 5.421010862427522e-20f; k += 64; }
-        if (k <= -32) { m *= 2.3283064365386963e-10f; k += 32; }
-        if (k <= -16) { m *= 1.52587890625e-05f; k += 16; }
-        if (k <= -8) { m *= 0.00390625f; k += 8; }
-        if (k <= -4) { m *= 0.0625f; k += 4; }
-        if (k <= -2) { m *= 0.25f; k += 2; }
-        if (k <= -1) { m *= 0.5f; k += 1; }
-        return s * m;
+        float r = 0.0f;
+        if (e == 255) r = f != 0 ? zero / zero : s / zero;  // NaN, infinity
+        else if (e == 0) r = s * (float(f) * 1.1920928955078125e-07f) * 1.1754943508222875e-38f;  // subnormal
+        else {
+            float m = 1.0f + float(f) * 1.1920928955078125e-07f;
+            int k = e - 127;
+            if (k >= 64) { m *= 18446744073709551616.0f; k -= 64; }
+            if (k >= 32) { m *= 4294967296.0f; k -= 32; }
+            if (k >= 16) { m *= 65536.0f; k -= 16; }
+            if (k >= 8) { m *= 256.0f; k -= 8; }
+            if (k >= 4) { m *= 16.0f; k -= 4; }
+            if (k >= 2) { m *= 4.0f; k -= 2; }
+            if (k >= 1) { m *= 2.0f; k -= 1; }
+            if (k <= -64) { m *= 5.421010862427522e-20f; k += 64; }
+            if (k <= -32) { m *= 2.3283064365386963e-10f; k += 32; }
+            if (k <= -16) { m *= 1.52587890625e-05f; k += 16; }
+            if (k <= -8) { m *= 0.00390625f; k += 8; }
+            if (k <= -4) { m *= 0.0625f; k += 4; }
+            if (k <= -2) { m *= 0.25f; k += 2; }
+            if (k <= -1) { m *= 0.5f; k += 1; }
+            r = s * m;
+        }
+        return r;
     }
 
     /* GLSL's packing (ES 3.00 8.4): the first component in the low 16 bits, each
@@ -121,28 +129,33 @@ local:
         int s = forma_shr(b, 16) & 32768;
         int e = (forma_shr(b, 23) & 255) - 112;
         int m = b & 8388607;
-        if ((b & 2147483647) > 2139095040) return s | 32256;  // NaN: 0x7e00
-        if (e >= 31) return s | 31744;  // too large, or infinite: 0x7c00
-        if (e <= 0) {  // a subnormal half, or zero
-            if (e < -10) return s;
+        int r = 0;
+        if ((b & 2147483647) > 2139095040) r = s | 32256;  // NaN: 0x7e00
+        else if (e >= 31) r = s | 31744;  // too large, or infinite: 0x7c00
+        else if (e < -10) r = s;  // under half the least subnormal half
+        else if (e <= 0) {  // a subnormal half, or zero
             m = m | 8388608;
             int shift = 14 - e;
             int h = forma_shr(m, shift);
             int rem = m - h * (1 << shift);
             int half = 1 << (shift - 1);
-            return s | (rem > half || (rem == half && (h & 1) != 0) ? h + 1 : h);
+            r = s | (rem > half || (rem == half && (h & 1) != 0) ? h + 1 : h);
+        } else {
+            int h = e * 1024 + forma_shr(m, 13);
+            int rem = m & 8191;
+            r = s | (rem > 4096 || (rem == 4096 && (h & 1) != 0) ? h + 1 : h);  // a carry rounds up the exponent
         }
-        int h = e * 1024 + forma_shr(m, 13);
-        int rem = m & 8191;
-        return s | (rem > 4096 || (rem == 4096 && (h & 1) != 0) ? h + 1 : h);  // a carry rounds up the exponent
+        return r;
     }
     float forma_h2f(int h){
         int s = (h & 32768) != 0 ? (-2147483647 - 1) : 0;
         int e = forma_shr(h, 10) & 31;
         int m = h & 1023;
-        if (e == 0) return (s != 0 ? -1.0f : 1.0f) * float(m) * 5.9604644775390625e-08f;  // m * 2^-24
-        if (e == 31) return forma_bits2f(s | 2139095040 | m * 8192);  // infinity, NaN
-        return forma_bits2f(s | (e + 112) * 8388608 | m * 8192);
+        float r = 0.0f;
+        if (e == 0) r = (s != 0 ? -1.0f : 1.0f) * float(m) * 5.9604644775390625e-08f;  // m * 2^-24
+        else if (e == 31) r = forma_bits2f(s | 2139095040 | m * 8192);  // infinity, NaN
+        else r = forma_bits2f(s | (e + 112) * 8388608 | m * 8192);
+        return r;
     }
     int forma_packUnorm2x16(float2 v){ return int(floor(clamp(v.x, 0.0f, 1.0f) * 65535.0f + 0.5f)) + int(floor(clamp(v.y, 0.0f, 1.0f) * 65535.0f + 0.5f)) * 65536; }
     int forma_packSnorm2x16(float2 v){ return (int(floor(clamp(v.x, -1.0f, 1.0f) * 32767.0f + 0.5f)) & 65535) + (int(floor(clamp(v.y, -1.0f, 1.0f) * 32767.0f + 0.5f)) & 65535) * 65536; }

@@ -75,10 +75,14 @@ local:
     bool forma_ult(int a, int b){ return (a ^ (-2147483647 - 1)) < (b ^ (-2147483647 - 1)); }
     /* unsigned division out of signed parts (Hacker's Delight, 9-3) */
     int forma_udiv(int a, int b){
-        if (b < 0) return forma_ult(a, b) ? 0 : 1;
-        if (a >= 0) return a / b;
-        int q = (forma_shr(a, 1) / b) << 1;
-        return q + (forma_ult(a - q * b, b) ? 0 : 1);
+        int r = 0;
+        if (b < 0) r = forma_ult(a, b) ? 0 : 1;
+        else if (a >= 0) r = a / b;
+        else {
+            int q = (forma_shr(a, 1) / b) << 1;
+            r = q + (forma_ult(a - q * b, b) ? 0 : 1);
+        }
+        return r;
     }
     int forma_umod(int a, int b){ return a - forma_udiv(a, b) * b; }
     /* A uint read back as a float. It travels as an int, so a value past

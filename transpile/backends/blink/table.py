@@ -224,29 +224,40 @@ BITS = """/* GLSL's float bit casts in arithmetic: Blink documents no way to rei
 _STEPS = ((64, "18446744073709551616.0f", "5.421010862427522e-20f"), (32, "4294967296.0f", "2.3283064365386963e-10f"),
           (16, "65536.0f", "1.52587890625e-05f"), (8, "256.0f", "0.00390625f"), (4, "16.0f", "0.0625f"),
           (2, "4.0f", "0.25f"), (1, "2.0f", "0.5f"))
+# Each returns once, last: Blink drops a conditional early return from a called
+# function while Vectorize is on (the published port, Nuke 17.1; kernel_check refuses
+# one in a port), so the special cases are a chain of ifs setting the result.
 F2BITS = ("int forma_f2bits(float x){\n"
-          "    if (x != x) return 2143289344;  // NaN: 0x7fc00000\n"
           "    int sign = (x < 0.0f || (x == 0.0f && 1.0f / x < 0.0f)) ? (-2147483647 - 1) : 0;\n"
           "    float a = fabs(x);\n"
-          "    if (a == 0.0f) return sign;\n"
-          "    if (a - a != a - a) return sign | 2139095040;  // infinity: 0x7f800000\n"
-          "    if (a < 1.1754943508222875e-38f) return sign | int(a * 8.507059173023462e+37f * 8388608.0f);  // subnormal\n"
-          "    int e = 0;\n"
-          + "".join(f"    if (a >= {up}) {{ a *= {down}; e += {k}; }}\n" for k, up, down in _STEPS)
-          + "".join(f"    if (a * {up} < 2.0f) {{ a *= {up}; e -= {k}; }}\n" for k, up, down in _STEPS)
-          + "    return sign | ((e + 127) << 23) | int((a - 1.0f) * 8388608.0f);\n}")
+          "    int r = 0;\n"
+          "    if (x != x) r = 2143289344;  // NaN: 0x7fc00000\n"
+          "    else if (a == 0.0f) r = sign;\n"
+          "    else if (a - a != a - a) r = sign | 2139095040;  // infinity: 0x7f800000\n"
+          "    else if (a < 1.1754943508222875e-38f) r = sign | int(a * 8.507059173023462e+37f * 8388608.0f);  // subnormal\n"
+          "    else {\n"
+          "        int e = 0;\n"
+          + "".join(f"        if (a >= {up}) {{ a *= {down}; e += {k}; }}\n" for k, up, down in _STEPS)
+          + "".join(f"        if (a * {up} < 2.0f) {{ a *= {up}; e -= {k}; }}\n" for k, up, down in _STEPS)
+          + "        r = sign | ((e + 127) << 23) | int((a - 1.0f) * 8388608.0f);\n"
+          "    }\n"
+          "    return r;\n}")
 BITS2F = ("float forma_bits2f(int b){\n"
           "    int e = (b >> 23) & 255;\n"
           "    int f = b & 8388607;\n"
           "    float s = b < 0 ? -1.0f : 1.0f;\n"
           "    float zero = 0.0f;\n"
-          "    if (e == 255) return f != 0 ? zero / zero : s / zero;  // NaN, infinity\n"
-          "    if (e == 0) return s * (float(f) * 1.1920928955078125e-07f) * 1.1754943508222875e-38f;  // subnormal\n"
-          "    float m = 1.0f + float(f) * 1.1920928955078125e-07f;\n"
-          "    int k = e - 127;\n"
-          + "".join(f"    if (k >= {k}) {{ m *= {up}; k -= {k}; }}\n" for k, up, down in _STEPS)
-          + "".join(f"    if (k <= -{k}) {{ m *= {down}; k += {k}; }}\n" for k, up, down in _STEPS)
-          + "    return s * m;\n}")
+          "    float r = 0.0f;\n"
+          "    if (e == 255) r = f != 0 ? zero / zero : s / zero;  // NaN, infinity\n"
+          "    else if (e == 0) r = s * (float(f) * 1.1920928955078125e-07f) * 1.1754943508222875e-38f;  // subnormal\n"
+          "    else {\n"
+          "        float m = 1.0f + float(f) * 1.1920928955078125e-07f;\n"
+          "        int k = e - 127;\n"
+          + "".join(f"        if (k >= {k}) {{ m *= {up}; k -= {k}; }}\n" for k, up, down in _STEPS)
+          + "".join(f"        if (k <= -{k}) {{ m *= {down}; k += {k}; }}\n" for k, up, down in _STEPS)
+          + "        r = s * m;\n"
+          "    }\n"
+          "    return r;\n}")
 PACK = """/* GLSL's packing (ES 3.00 8.4): the first component in the low 16 bits, each
    rounded to nearest (ES leaves a half-way case to the implementation); half
    floats rounded to nearest even, as IEEE 754 converts, through the bit casts. */"""
@@ -255,28 +266,33 @@ F2H = """int forma_f2h(float x){
     int s = forma_shr(b, 16) & 32768;
     int e = (forma_shr(b, 23) & 255) - 112;
     int m = b & 8388607;
-    if ((b & 2147483647) > 2139095040) return s | 32256;  // NaN: 0x7e00
-    if (e >= 31) return s | 31744;  // too large, or infinite: 0x7c00
-    if (e <= 0) {  // a subnormal half, or zero
-        if (e < -10) return s;
+    int r = 0;
+    if ((b & 2147483647) > 2139095040) r = s | 32256;  // NaN: 0x7e00
+    else if (e >= 31) r = s | 31744;  // too large, or infinite: 0x7c00
+    else if (e < -10) r = s;  // under half the least subnormal half
+    else if (e <= 0) {  // a subnormal half, or zero
         m = m | 8388608;
         int shift = 14 - e;
         int h = forma_shr(m, shift);
         int rem = m - h * (1 << shift);
         int half = 1 << (shift - 1);
-        return s | (rem > half || (rem == half && (h & 1) != 0) ? h + 1 : h);
+        r = s | (rem > half || (rem == half && (h & 1) != 0) ? h + 1 : h);
+    } else {
+        int h = e * 1024 + forma_shr(m, 13);
+        int rem = m & 8191;
+        r = s | (rem > 4096 || (rem == 4096 && (h & 1) != 0) ? h + 1 : h);  // a carry rounds up the exponent
     }
-    int h = e * 1024 + forma_shr(m, 13);
-    int rem = m & 8191;
-    return s | (rem > 4096 || (rem == 4096 && (h & 1) != 0) ? h + 1 : h);  // a carry rounds up the exponent
+    return r;
 }"""
 H2F = """float forma_h2f(int h){
     int s = (h & 32768) != 0 ? (-2147483647 - 1) : 0;
     int e = forma_shr(h, 10) & 31;
     int m = h & 1023;
-    if (e == 0) return (s != 0 ? -1.0f : 1.0f) * float(m) * 5.9604644775390625e-08f;  // m * 2^-24
-    if (e == 31) return forma_bits2f(s | 2139095040 | m * 8192);  // infinity, NaN
-    return forma_bits2f(s | (e + 112) * 8388608 | m * 8192);
+    float r = 0.0f;
+    if (e == 0) r = (s != 0 ? -1.0f : 1.0f) * float(m) * 5.9604644775390625e-08f;  // m * 2^-24
+    else if (e == 31) r = forma_bits2f(s | 2139095040 | m * 8192);  // infinity, NaN
+    else r = forma_bits2f(s | (e + 112) * 8388608 | m * 8192);
+    return r;
 }"""
 PACKERS = {
     "forma_packUnorm2x16": ("int forma_packUnorm2x16(float2 v){ "
@@ -349,10 +365,14 @@ HELPERS: dict[str, tuple[str, tuple]] = {
                   "bool forma_ult(int a, int b){ return (a ^ (-2147483647 - 1)) < (b ^ (-2147483647 - 1)); }", ()),
     "forma_udiv": ("/* unsigned division out of signed parts (Hacker's Delight, 9-3) */\n"
                    "int forma_udiv(int a, int b){\n"
-                   "    if (b < 0) return forma_ult(a, b) ? 0 : 1;\n"
-                   "    if (a >= 0) return a / b;\n"
-                   "    int q = (forma_shr(a, 1) / b) << 1;\n"
-                   "    return q + (forma_ult(a - q * b, b) ? 0 : 1);\n}", ("forma_ult", "forma_shr")),
+                   "    int r = 0;\n"
+                   "    if (b < 0) r = forma_ult(a, b) ? 0 : 1;\n"
+                   "    else if (a >= 0) r = a / b;\n"
+                   "    else {\n"
+                   "        int q = (forma_shr(a, 1) / b) << 1;\n"
+                   "        r = q + (forma_ult(a - q * b, b) ? 0 : 1);\n"
+                   "    }\n"
+                   "    return r;\n}", ("forma_ult", "forma_shr")),
     "forma_umod": ("int forma_umod(int a, int b){ return a - forma_udiv(a, b) * b; }", ("forma_udiv",)),
     "forma_u2f": ("/* A uint read back as a float. It travels as an int, so a value past\n"
                   "   2^31 arrives as a negative int and float() of it is negative. The high and\n"

@@ -1,0 +1,156 @@
+"""The Blink emulation's SIMT build (harness/simt.py, harness/blink/simt.h) renders what
+its scalar build renders, byte for byte: every committed port, kernels written to
+strain the masks (loops left by some lanes, sides of ?:, && and || with effects, a
+guarded division), generated programs, a multipass chain; and where it cannot run a
+kernel side by side it says so and the scalar build renders."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from harness import blink, blinkchain, simt, simt_equal
+from harness.progen import program
+from transpile.errors import FormaError
+from transpile.multipass import load
+from transpile.plate import load_plate
+
+ROOT = Path(__file__).resolve().parent.parent
+PLATES = simt_equal.committed_plates(ROOT)
+FAST = {ROOT / "shaders", ROOT / "tests" / "imported" / "plates"}  # bundled, and pasted
+
+
+@pytest.mark.parametrize("path", PLATES, ids=[p.stem for p in PLATES])
+def test_every_committed_port_renders_the_same_bytes_in_both_builds(path):
+    outcome = simt_equal.compare(load_plate(path))
+    assert outcome.same, outcome
+    assert outcome.build != "scalar", outcome  # every committed port is carried
+    if path.parent in FAST:  # and runs side by side to its end
+        assert outcome.build == "simt", outcome
+
+
+KERNEL = """kernel K : ImageComputationKernel<ePixelWise>
+{
+    Image<eWrite> dst;
+
+param:
+    float p_a;
+
+    void define() {
+        defineParam(p_a, "p_a", 1.5f);
+    }
+
+local:
+    void init() {}
+
+    FUNCTIONS
+
+    void process(int2 pos) {
+        BODY
+    }
+};
+"""
+
+
+def both(functions: str, body: str, size=(13, 7)):
+    """(SIMT render, scalar render, the binary the render used) of a kernel."""
+    text = KERNEL.replace("FUNCTIONS", functions).replace("BODY", body)
+    binary = blink.compile_kernel(text, "K", "k.blink")
+    scalar = blink.linked([blink.kernel_object(text, "K", "k.blink")], blink.scalar_flags(), "")
+    return blink.render(binary, size, {}), blink.render(scalar, size, {}), binary, scalar
+
+
+def test_loops_some_lanes_leave_by_break_or_continue_run_the_others_on():
+    ours, theirs, binary, scalar = both("", """
+        float s = 0.0f;
+        int n = 0;
+        for (int i = 0; i < 10; i++) {
+            if (i == pos.x) continue;
+            for (int j = 0; j < 5; j++) {
+                if (j > pos.y) break;
+                s += float(i * j);
+                n++;
+            }
+            if (s > 40.0f) break;
+        }
+        int k = 0;
+        while (k < pos.x + pos.y) {
+            k += 2;
+            if (k == 6) continue;
+            s -= 0.5f;
+        }
+        while (true) {
+            k--;
+            if (k <= pos.y) break;
+        }
+        dst() = float4(s, float(n), float(k), 1.0f);""")
+    assert binary != scalar and not blink.diverged(binary)
+    assert ours.tobytes() == theirs.tobytes()
+    assert len(np.unique(ours[..., 0])) > 5  # the lanes really went their own ways
+
+
+def test_each_side_of_a_condition_runs_on_its_own_lanes_after_the_condition():
+    functions = """
+    bool bump(int& c) { c += 1; return c > 2; }
+    float tick(float& g) { g += 0.25f; return g; }"""
+    ours, theirs, binary, _ = both(functions, """
+        int c = pos.x % 3;
+        float g = float(pos.y);
+        bool a = pos.x > 3 && bump(c);
+        bool b = pos.y < 2 || bump(c);
+        float v = tick(g) > 1.0f ? g : tick(g) + 1.0f;
+        int q = pos.x != 0 ? 100 / pos.x : -1;
+        if (pos.y > 0) q += 7 % pos.y;
+        dst() = float4(float(c) + (a ? 0.5f : 0.0f), b ? v : -v, g, float(q));""")
+    assert not blink.diverged(binary)
+    assert ours.tobytes() == theirs.tobytes()
+
+
+def test_an_index_the_lanes_differ_on_falls_back_to_the_scalar_build_and_says_so():
+    text = KERNEL.replace("FUNCTIONS", "").replace("BODY", """
+        float a[4];
+        for (int i = 0; i < 4; i++) a[i] = float(i) * p_a;
+        float b = a[pos.x & 3];
+        dst() = float4(b, 0.0f, 0.0f, 1.0f);""")
+    simt_build = blink.simt_binary([(text, "K", "k.blink")])
+    blink._diverged(simt_build).unlink(missing_ok=True)  # as on a cold cache
+    ours = blink.render(blink.compile_kernel(text, "K", "k.blink"), (13, 7), {})
+    scalar = blink.linked([blink.kernel_object(text, "K", "k.blink")], blink.scalar_flags(), "")
+    assert ours.tobytes() == blink.render(scalar, (13, 7), {}).tobytes()
+    assert blink.diverged(simt_build)  # a marker later runs read: they go there at once
+    assert blink.compile_kernel(text, "K", "k.blink") == scalar
+
+
+def test_a_kernel_the_simt_build_does_not_carry_renders_with_the_scalar_build():
+    functions = "float f(float x) { if (x > 2.0f) return 1.0f; return x; }"
+    ours, theirs, binary, scalar = both(functions, "dst() = float4(f(float(pos.x)), 0.0f, 0.0f, 1.0f);")
+    assert binary == scalar and ours.tobytes() == theirs.tobytes()
+    with pytest.raises(simt.Unsupported, match="a return before the end"):
+        simt.translation_unit(KERNEL.replace("FUNCTIONS", functions).replace("BODY", ""))
+
+
+def test_a_port_with_an_early_return_is_refused_at_its_line():
+    text = KERNEL.replace("FUNCTIONS", "float f(float x) {\n if (x > 2.0f) return 1.0f;\n"
+                          " return x; }").replace("BODY", "dst() = float4(f(1.0f));")
+    with pytest.raises(FormaError, match=r"k.blink:16:16: .*return before the end of f\(\).*Vectorize"):
+        blink.compile_kernel(text, "K", "k.blink", port=True)
+
+
+@pytest.mark.parametrize("k", range(8))
+def test_generated_programs_render_the_same_bytes_in_both_builds(tmp_path, k):
+    path = tmp_path / f"gen_{k}.glsl"
+    path.write_text(program(11, k), encoding="utf-8")
+    outcome = simt_equal.compare(load_plate(path), size=(11, 5))
+    assert outcome.same and outcome.build != "scalar", outcome
+
+
+def test_a_multipass_chain_renders_the_same_bytes_in_both_builds(monkeypatch):
+    mp = load(ROOT / "tests" / "multipass" / "plates" / "trail.passes.json")  # feedback
+    steps, checked, size = list(range(5)), {4}, (37, 21)
+    ours = blinkchain.run(mp, size, steps, checked)
+    monkeypatch.setattr(blink, "simt_object", lambda *a: None)  # the scalar build alone
+    theirs = blinkchain.run(mp, size, steps, checked)
+    assert ours[4].keys() == theirs[4].keys()
+    for name in ours[4]:
+        assert ours[4][name].tobytes() == theirs[4][name].tobytes(), name
