@@ -5,6 +5,8 @@ guarded division), generated programs, a multipass chain; and where it cannot ru
 kernel side by side it says so and the scalar build renders."""
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 from pathlib import Path
 
 import numpy as np
@@ -53,12 +55,13 @@ local:
 """
 
 
-def both(functions: str, body: str, size=(13, 7)):
-    """(SIMT render, scalar render, the binary the render used) of a kernel."""
+def both(functions: str, body: str, size=(13, 7), knobs=None):
+    """(SIMT render, scalar render, the binary the render used, the scalar one) of a kernel."""
     text = KERNEL.replace("FUNCTIONS", functions).replace("BODY", body)
     binary = blink.compile_kernel(text, "K", "k.blink")
     scalar = blink.linked([blink.kernel_object(text, "K", "k.blink")], blink.scalar_flags(), "")
-    return blink.render(binary, size, {}), blink.render(scalar, size, {}), binary, scalar
+    return (blink.render(binary, size, knobs or {}), blink.render(scalar, size, knobs or {}),
+            binary, scalar)
 
 
 def test_loops_some_lanes_leave_by_break_or_continue_run_the_others_on():
@@ -105,6 +108,22 @@ def test_each_side_of_a_condition_runs_on_its_own_lanes_after_the_condition():
         dst() = float4(float(c) + (a ? 0.5f : 0.0f), b ? v : -v, g, float(q));""")
     assert not blink.diverged(binary)
     assert ours.tobytes() == theirs.tobytes()
+
+
+def test_a_maths_call_is_libm_s_in_both_builds_never_the_compiler_s_fold():
+    # g++ folds a builtin pow(x, 2.0f) into x * x and sin(0.3f) into its exact value, a
+    # lane at a time or not depending on what it inlines; libm's powf is an ulp above
+    # x * x at 0x1.3d1p-1, so each build must give libm's answer there
+    libm = ctypes.CDLL(ctypes.util.find_library("m"))
+    libm.powf.restype, libm.powf.argtypes = ctypes.c_float, [ctypes.c_float, ctypes.c_float]
+    x = np.float32(0.6192626953125)
+    assert libm.powf(x, 2.0) != x * x  # the input tells the two apart
+    ours, theirs, _, _ = both("", """
+        float x = p_a + float(pos.x) * 0.0f;
+        dst() = float4(pow(x, 2.0f), pow(x, -1.0f), sin(0.3f) * x + exp(1.7f),
+                       pow(cos(x), 12.0f));""", size=(3, 2), knobs={"p_a": float(x)})
+    assert ours.tobytes() == theirs.tobytes()
+    assert ours[0, 0, 0] == np.float32(libm.powf(x, 2.0))
 
 
 def test_an_index_the_lanes_differ_on_falls_back_to_the_scalar_build_and_says_so():

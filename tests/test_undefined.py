@@ -59,6 +59,22 @@ def test_the_blink_kernel_starts_such_a_local_at_zero(tmp_path):
     TARGETS["blink"].validate(text, "w.blink", plate)
 
 
+def test_the_blink_kernel_starts_such_an_array_at_zero_and_renders_as_its_simt_build(tmp_path):
+    """An array summed into before it is written (a public shader's bignum multiply)."""
+    from test_wgsl import plate_with
+    from harness import simt_equal
+    from harness.targets import TARGETS
+    from transpile.plate import load_plate
+    plate_with(tmp_path, "float sum(float d) { float r[3]; for (int i = 0; i < 3; i++) { "
+               "r[i] += d * float(i); } return r[0] + r[1] + r[2]; }",
+               "return vec3(sum(uv.x));")
+    plate = load_plate(tmp_path / "w.glsl")
+    text = TARGETS["blink"].emit(plate)
+    assert all(f"r[{k}] = 0.0f;" in text for k in range(3)), text
+    TARGETS["blink"].validate(text, "w.blink", plate)
+    assert simt_equal.compare(plate).same  # the scalar build no longer reads its stack
+
+
 def test_a_failing_row_names_the_shaders_undefined_values(tmp_path):
     from harness.check import undefined_note
     from test_wgsl import plate_with

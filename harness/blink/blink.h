@@ -37,20 +37,41 @@ namespace forma_blink {
 // ---- maths on scalars, through compiler builtins (no header) -------------------------
 #ifdef FORMA_BLINK_DOUBLE
 #define FORMA_M(fn) __builtin_##fn
+#define FORMA_LIBM(fn) __builtin_##fn
 #else
 #define FORMA_M(fn) __builtin_##fn##f
+// libm's inexact functions, called as themselves and never folded: g++ folds a builtin
+// pow(x, 2.0f) into x * x and a call on constants into its exact value, where libm's
+// answer may differ by an ulp, and the SIMT build (simt.h, a lane at a time) would not
+// fold alike; one libm call answers both builds the same. The exact functions (sqrt,
+// floor, ceil, round, fabs, fmod) stay builtins: folded or not, they give one value.
+#define FORMA_LIBM(fn) forma_libm_##fn##f
+extern "C" {
+float forma_libm_sinf(float) __asm__("sinf");
+float forma_libm_cosf(float) __asm__("cosf");
+float forma_libm_tanf(float) __asm__("tanf");
+float forma_libm_asinf(float) __asm__("asinf");
+float forma_libm_acosf(float) __asm__("acosf");
+float forma_libm_atanf(float) __asm__("atanf");
+float forma_libm_expf(float) __asm__("expf");
+float forma_libm_logf(float) __asm__("logf");
+float forma_libm_log2f(float) __asm__("log2f");
+float forma_libm_log10f(float) __asm__("log10f");
+float forma_libm_atan2f(float, float) __asm__("atan2f");
+float forma_libm_powf(float, float) __asm__("powf");
+}
 #endif
 
-inline forma_real sin(forma_real x) { return FORMA_M(sin)(x); }
-inline forma_real cos(forma_real x) { return FORMA_M(cos)(x); }
-inline forma_real tan(forma_real x) { return FORMA_M(tan)(x); }
-inline forma_real asin(forma_real x) { return FORMA_M(asin)(x); }
-inline forma_real acos(forma_real x) { return FORMA_M(acos)(x); }
-inline forma_real atan(forma_real x) { return FORMA_M(atan)(x); }
-inline forma_real exp(forma_real x) { return FORMA_M(exp)(x); }
-inline forma_real log(forma_real x) { return FORMA_M(log)(x); }
-inline forma_real log2(forma_real x) { return FORMA_M(log2)(x); }
-inline forma_real log10(forma_real x) { return FORMA_M(log10)(x); }
+inline forma_real sin(forma_real x) { return FORMA_LIBM(sin)(x); }
+inline forma_real cos(forma_real x) { return FORMA_LIBM(cos)(x); }
+inline forma_real tan(forma_real x) { return FORMA_LIBM(tan)(x); }
+inline forma_real asin(forma_real x) { return FORMA_LIBM(asin)(x); }
+inline forma_real acos(forma_real x) { return FORMA_LIBM(acos)(x); }
+inline forma_real atan(forma_real x) { return FORMA_LIBM(atan)(x); }
+inline forma_real exp(forma_real x) { return FORMA_LIBM(exp)(x); }
+inline forma_real log(forma_real x) { return FORMA_LIBM(log)(x); }
+inline forma_real log2(forma_real x) { return FORMA_LIBM(log2)(x); }
+inline forma_real log10(forma_real x) { return FORMA_LIBM(log10)(x); }
 inline forma_real sqrt(forma_real x) { return FORMA_M(sqrt)(x); }
 inline forma_real rsqrt(forma_real x) { return forma_real(1) / FORMA_M(sqrt)(x); }
 inline forma_real floor(forma_real x) { return FORMA_M(floor)(x); }
@@ -59,8 +80,8 @@ inline forma_real round(forma_real x) { return FORMA_M(round)(x); }
 inline forma_real fabs(forma_real x) { return FORMA_M(fabs)(x); }
 inline forma_real rcp(forma_real x) { return forma_real(1) / x; }
 inline forma_real sign(forma_real x) { return x > 0 ? forma_real(1) : x < 0 ? forma_real(-1) : forma_real(0); }
-inline forma_real atan2(forma_real y, forma_real x) { return FORMA_M(atan2)(y, x); }
-inline forma_real pow(forma_real x, forma_real y) { return FORMA_M(pow)(x, y); }
+inline forma_real atan2(forma_real y, forma_real x) { return FORMA_LIBM(atan2)(y, x); }
+inline forma_real pow(forma_real x, forma_real y) { return FORMA_LIBM(pow)(x, y); }
 inline forma_real fmod(forma_real x, forma_real y) { return FORMA_M(fmod)(x, y); }
 // What Blink's min/max give for a NaN is unknown (Foundry says nothing; the Blink
 // table's BOUNDS note): these are C++'s std::min/std::max, which give the NaN when it
@@ -74,6 +95,7 @@ inline int min(int a, int b) { return b < a ? b : a; }
 inline int max(int a, int b) { return a < b ? b : a; }
 inline int clamp(int v, int lo, int hi) { return min(max(v, lo), hi); }
 #undef FORMA_M
+#undef FORMA_LIBM
 
 // ---- vectors: float2..4 and int2..4, components .x .y .z .w and [i] -----------------
 template <bool B> struct only_if {};
