@@ -11,7 +11,8 @@ rewritten here, in the kernel's tokens (harness/kernel_check.py), nothing else:
 - an index `a[i]`: `ix(i)`, the running lanes' one value.
 What is not written here is refused (Unsupported) and the harness compiles the scalar
 build alone: a `return` before a function's end (a port has one exit), `switch`,
-`do`, `goto`, a preprocessor line, a `?` left of an assignment.
+`do`, `goto`, a preprocessor line, a `?:` stepped by ++ or -- (each lane may name
+another variable; one assigned to is a store to each side on its own lanes).
 """
 from __future__ import annotations
 
@@ -28,6 +29,10 @@ REFUSED = {"switch": "a switch", "case": "a switch", "default": "a switch", "got
 PLAIN_PUNCT = {"(", ")", "+", "-", "*", "<", ">", "<=", ">=", "==", "!=", "!", ".", "&",
                "|", "^", "~", "<<", ">>", "?", ":", "&&", "||", ","}
 CONVERSIONS = kernel_check.TYPES | {"true", "false"}
+MATHS = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "log", "log2", "log10",
+         "sqrt", "rsqrt", "floor", "ceil", "round", "fabs", "rcp", "sign", "pow", "fmod", "min",
+         "max", "clamp", "abs", "dot", "length", "normalize", "cross"}  # blink.h's: none writes
+SERIAL = "forma_simt::Serial forma_simt_z;"
 
 
 class Unsupported(Exception):
@@ -101,15 +106,105 @@ class Kernel:
         if t == ";":
             return ";", k + 1
         semi = self.until(k, len(self.toks), ";")
-        return self.expr(k, semi) + ";", semi + 1
+        return self.simple(k, semi), semi + 1
+
+    def simple(self, a: int, b: int) -> str:
+        """A statement that is an expression or a declaration, toks[a:b] (its `;` at b).
+        One that indexes and does nothing but compute and store runs once for each index
+        its lanes name apart (simt.h's Serial), each pass on the lanes of one: a pass
+        recomputes everything for its lanes and the store writes them alone. Any other
+        runs once, and an index its lanes name apart stops the run (the scalar build)."""
+        chosen = self.choice_store(a, b)
+        if chosen is not None:
+            return chosen
+        text = self.expr(a, b) + ";"
+        if not self.indexes(a, b) or not self.pure(a, b):
+            return text
+        toks = self.toks
+        at = self.top(a, b, ASSIGN)
+        decl = toks[a].text in kernel_check.TYPES or toks[a].text == "const"
+        if not decl:
+            return f"{{ {SERIAL} do {{ {text} }} while (forma_simt_z.next()); }}"
+        ty = a + (toks[a].text == "const")  # a declaration: declared, then stored a pass each
+        if not (at and at[0] == ty + 2 and toks[ty].text in kernel_check.TYPES
+                and toks[ty + 1].kind == "ident" and not self.top(a, b, {","})):
+            return text
+        name = toks[ty + 1].text
+        return (f"{toks[ty].text} {name}; {{ {SERIAL} do {{ {name} = {self.assign(at[0] + 1, b)}; }} "
+                "while (forma_simt_z.next()); }")
+
+    def choice_store(self, a: int, b: int) -> str | None:
+        """`(c ? x : y).z = v;`, where each lane names another variable: the value first
+        (C++17 sequences an assignment's right side first), then the condition, then the
+        store to each side on its own lanes (simt.h's on); None for another statement."""
+        toks = self.toks
+        if toks[a].text != "(" or matching(toks, a) >= b:
+            return None
+        close = matching(toks, a)
+        ops = self.top(close + 1, b, ASSIGN)
+        if not ops or not self.top(a + 1, close, {"?"}) or self.top(close + 1, ops[0], {"?"}):
+            return None
+        at, v = ops[0], self.name("v")
+        tail = self.primary(close + 1, at)
+        return (f"{{ auto {v} = {self.assign(at + 1, b)}; "
+                f"{self.stores(a + 1, close, f'{tail} {toks[at].text} {v}')} }}")
+
+    def stores(self, a: int, b: int, rest: str) -> str:
+        """toks[a:b] a variable, or `c ? x : y` of them, each stored to by `rest`."""
+        marks = self.top(a, b, {"?", ":"})
+        if not marks:
+            return f"{self.primary(a, b)} {rest};"
+        q, colon = marks[0], self.colon(marks)
+        if self.toks[q].text != "?" or colon is None:
+            raise Unsupported(f"a ?: written to at line {self.toks[q].line}")
+        c = self.name("c")
+        return (f"{{ forma_simt::M {c} = forma_simt::M({self.lor(a, q)}); "
+                f"forma_simt::on({c}, [&]() {{ {self.stores(q + 1, colon, rest)} }}); "
+                f"forma_simt::on(!{c}, [&]() {{ {self.stores(colon + 1, b, rest)} }}); }}")
+
+    def colon(self, marks: list) -> int | None:
+        """The ':' of the '?' at marks[0], past any ?: nested in its middle."""
+        depth = 0
+        for k in marks[1:]:
+            if self.toks[k].text == "?":
+                depth += 1
+            elif depth:
+                depth -= 1
+            else:
+                return k
+        return None
+
+    def indexes(self, a: int, b: int) -> bool:
+        """Whether toks[a:b] index by anything but a number."""
+        toks = self.toks
+        return any(t.text == "[" and not (toks[k + 1].kind == "number" and toks[k + 2].text == "]")
+                   for k, t in enumerate(toks[a:b], a))
+
+    def pure(self, a: int, b: int) -> bool:
+        """Nothing in toks[a:b] writes but one assignment at its top: no call but a
+        conversion or a documented maths function, no ++ or --."""
+        toks = self.toks
+        for k in range(a, b):
+            t = toks[k]
+            if t.text in ("++", "--") or (t.text in ASSIGN and k not in self.top(a, b, ASSIGN)):
+                return False
+            if t.kind == "ident" and k + 1 < b and toks[k + 1].text == "(" and \
+                    t.text not in CONVERSIONS | MATHS:
+                return False
+        return len(self.top(a, b, ASSIGN)) <= 1
 
     def if_(self, k: int, loop: str | None) -> tuple[str, int]:
         close = matching(self.toks, k + 1)
         cond = self.expr(k + 2, close)
         then, j = self.statement(close + 1, loop)
         c, off = self.name("c"), f"{loop}.off" if loop else "forma_simt::NONE"
-        text = (f"{{ forma_simt::M {c} = forma_simt::M({cond}); "
-                f"{{ forma_simt::Scope forma_simt_s({c}, {off}); if (forma_simt_s.any) {then} }}")
+        if self.indexes(k + 2, close) and self.pure(k + 2, close) and not self.top(k + 2, close, ASSIGN):
+            cond = f"forma_simt::M({cond})"  # a pass for each index the lanes name apart
+            text = (f"{{ forma_simt::M {c}; {{ {SERIAL} do {{ {c} = {cond}; }} "
+                    f"while (forma_simt_z.next()); }} ")
+        else:
+            text = f"{{ forma_simt::M {c} = forma_simt::M({cond}); "
+        text += f"{{ forma_simt::Scope forma_simt_s({c}, {off}); if (forma_simt_s.any) {then} }}"
         if j < len(self.toks) and self.toks[j].text == "else":
             other, j = self.statement(j + 1, loop)
             text += (f" {{ forma_simt::Scope forma_simt_s(!{c}, {off}); "
@@ -175,23 +270,16 @@ class Kernel:
         at = next((k for k in ops if self.toks[k].text in ASSIGN), None)
         if at is None:
             return self.cond(a, b)
-        if any(self.toks[k].text == "?" for k in ops if k < at):
-            raise Unsupported(f"a ?: left of an assignment at line {self.toks[at].line}")
+        if any(self.toks[k].text == "?" for k in range(a, at)):  # (c ? x : y).z = v
+            raise Unsupported(f"a ?: written to at line {self.toks[at].line}: its lanes name "
+                              "different variables")
         return f"{self.primary(a, at)} {self.toks[at].text} {self.assign(at + 1, b)}"
 
     def cond(self, a: int, b: int) -> str:
         marks = self.top(a, b, {"?", ":"})
         if not marks or self.toks[marks[0]].text != "?":
             return self.lor(a, b)
-        q, depth, colon = marks[0], 0, None
-        for k in marks[1:]:  # the ':' of this '?', past any nested in its middle
-            if self.toks[k].text == "?":
-                depth += 1
-            elif depth:
-                depth -= 1
-            else:
-                colon = k
-                break
+        q, colon = marks[0], self.colon(marks)
         if colon is None:
             raise Unsupported(f"a ? without its : at line {self.toks[q].line}")
         c, yes, no = self.lor(a, q), self.assign(q + 1, colon), self.assign(colon + 1, b)
@@ -219,6 +307,23 @@ class Kernel:
             text = f"forma_simt::{name}({text}, [&]() {{ return forma_simt::M({inner(x, y)}); }})"
         return text
 
+    def stepped_choice(self, k: int, a: int, b: int) -> bool:
+        """Whether the ++ or -- at k steps a bracketed ?: beside it ((c ? x : y).z++)."""
+        toks = self.toks
+        j = k - 1
+        while j > a and (toks[j].kind == "ident" and toks[j - 1].text == "." or toks[j].text == "]"):
+            j = j - 2 if toks[j].kind == "ident" else self.opening(j, a) - 1
+        if j >= a and toks[j].text == ")":
+            return any(t.text == "?" for t in toks[self.opening(j, a):j])
+        if k + 1 < b and toks[k + 1].text == "(":
+            return any(t.text == "?" for t in toks[k + 1:matching(toks, k + 1) + 1])
+        return False
+
+    def opening(self, j: int, a: int) -> int:
+        """The bracket in toks[a:j] that toks[j] closes."""
+        return next(i for i in range(j, a - 1, -1)
+                    if self.toks[i].text in ("(", "[", "{") and matching(self.toks, i) == j)
+
     def plain(self, a: int, b: int) -> bool:
         """Nothing in toks[a:b] can trap, write or call: safe on every lane."""
         toks = self.toks
@@ -236,6 +341,8 @@ class Kernel:
         out, k, toks = [], a, self.toks
         while k < b:
             t = toks[k]
+            if t.text in ("++", "--") and self.stepped_choice(k, a, b):
+                raise Unsupported(f"a ?: stepped at line {t.line}: its lanes name different variables")
             if t.text in ("(", "{", "["):
                 end = matching(toks, k)
                 if t.text == "[" and end == k + 2 and toks[k + 1].kind == "number":

@@ -126,11 +126,29 @@ def test_a_maths_call_is_libm_s_in_both_builds_never_the_compiler_s_fold():
     assert ours[0, 0, 0] == np.float32(libm.powf(x, 2.0))
 
 
+def test_a_statement_indexing_apart_runs_a_pass_for_each_index_its_lanes_name():
+    ours, theirs, binary, _ = both("", """
+        float a[4];
+        float3 v[3];
+        for (int i = 0; i < 4; i++) a[i] = float(i) * p_a;
+        for (int i = 0; i < 3; i++) v[i] = float3(float(i), 0.5f, -float(i));
+        int k = (pos.x + pos.y) & 3;
+        float b = a[pos.x & 3] + a[k] * 2.0f;             // a declaration, two indices
+        a[k] += b;                                         // a compound store
+        v[pos.y % 3].y = a[(k + 1) & 3] > 1.0f ? b : -b;   // a component, a ?: in it
+        if (a[k] > 2.0f) b -= v[k % 3].x;                  // a condition
+        float c = a[k];
+        float d = v[pos.y % 3].y;
+        dst() = float4(b, c, d, 1.0f);""")
+    assert not blink.diverged(binary)  # every index apart was a statement of passes
+    assert ours.tobytes() == theirs.tobytes()
+
+
 def test_an_index_the_lanes_differ_on_falls_back_to_the_scalar_build_and_says_so():
-    text = KERNEL.replace("FUNCTIONS", "").replace("BODY", """
+    text = KERNEL.replace("FUNCTIONS", "float twice(float x) { return x + x; }").replace("BODY", """
         float a[4];
         for (int i = 0; i < 4; i++) a[i] = float(i) * p_a;
-        float b = a[pos.x & 3];
+        float b = twice(a[pos.x & 3]);  // a call: the statement is not run in passes
         dst() = float4(b, 0.0f, 0.0f, 1.0f);""")
     simt_build = blink.simt_binary([(text, "K", "k.blink")])
     blink._diverged(simt_build).unlink(missing_ok=True)  # as on a cold cache
@@ -139,6 +157,28 @@ def test_an_index_the_lanes_differ_on_falls_back_to_the_scalar_build_and_says_so
     assert ours.tobytes() == blink.render(scalar, (13, 7), {}).tobytes()
     assert blink.diverged(simt_build)  # a marker later runs read: they go there at once
     assert blink.compile_kernel(text, "K", "k.blink") == scalar
+
+
+def test_a_choice_written_to_stores_each_side_on_its_own_lanes():
+    # (c ? x : y).z = v, as the back end writes a matrix column or struct array member at
+    # an index: each lane's names another variable; the value is read before the choice
+    body = """
+        float3 x = float3(0.0f);
+        float3 y = float3(1.0f);
+        float3 z = float3(2.0f);
+        int k = (pos.x + pos.y) % 3;
+        (k == 0 ? x : k == 1 ? y : z).z = float(pos.x);
+        (pos.y > 2 ? x : y).x -= x.z * 0.5f;
+        dst() = float4(x.z + x.x, y.z + y.x, z.z, 1.0f);"""
+    ours, theirs, binary, scalar = both("", body)
+    assert binary != scalar and ours.tobytes() == theirs.tobytes()
+    stepped = KERNEL.replace("FUNCTIONS", "").replace("BODY", """
+        int3 x = int3(0);
+        int3 y = int3(1);
+        (pos.x > 3 ? x : y).z++;
+        dst() = float4(float(x.z), float(y.z), 0.0f, 1.0f);""")
+    with pytest.raises(simt.Unsupported, match=r"a \?: stepped"):  # (the scalar build renders)
+        simt.translation_unit(stepped)
 
 
 def test_a_kernel_the_simt_build_does_not_carry_renders_with_the_scalar_build():

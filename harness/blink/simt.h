@@ -188,6 +188,26 @@ struct Loop {
     ~Loop() { cur = saved; }
 };
 
+// a statement run once for each index its running lanes name apart (harness/simt.py
+// writes it around one that only computes and stores): ix() keeps the lanes of the first
+// running lane's index and leaves the others `pending`, for the next pass
+struct Serial;
+inline thread_local Serial* serial = nullptr;
+struct Serial {
+    vi saved, pending;
+    Serial* outer;
+    Serial() : saved(cur), pending(), outer(serial) { serial = this; }
+    bool next() {
+        if (!any(pending)) return false;
+        cur = pending;
+        pending = vi{};
+        return true;
+    }
+    ~Serial() { cur = saved; serial = outer; }
+};
+// the lanes a pass left for the next (none outside a Serial): not to run again in it
+inline vi left() { return serial ? serial->pending : vi{}; }
+
 template <class T> struct Lift { typedef T type; };
 template <> struct Lift<float> { typedef F type; };
 template <> struct Lift<int> { typedef I type; };
@@ -210,9 +230,9 @@ sel(const M& c, A a, B b) {
     typedef typename Common<decltype(a()), decltype(b())>::type R;
     vi saved = cur, yes = saved & c.v, no = saved & ~c.v;
     R r = R();
-    if (any(yes)) { cur = yes; blend(r, R(a()), yes); }
-    if (any(no)) { cur = no; blend(r, R(b()), no); }
-    cur = saved;
+    if (any(yes)) { cur = yes; R x = R(a()); blend(r, x, cur); }  // cur: the lanes ix() kept
+    if (any(no)) { cur = no & ~left(); R y = R(b()); blend(r, y, cur); }
+    cur = saved & ~left();
     return r;
 }
 // c ? a() : b() where both sides are plain arithmetic (harness/simt.py decides): both
@@ -225,12 +245,20 @@ choose(const M& c, A a, B b) {
     blend(r, R(a()), c.v);
     return r;
 }
+// (c ? x : y).z = v: f() the store to one side, on the running lanes where m holds
+template <class Fn> void on(const M& m, Fn f) {
+    vi saved = cur;
+    cur = saved & m.v;
+    if (any(cur)) f();
+    cur = saved & ~left();
+}
+
 // a && b(), a || b(): b on the lanes that need it only
 template <class B> M land(const M& a, B b) {
     vi saved = cur, need = saved & a.v;
     M r = M::of(vi{});
     if (any(need)) { cur = need; r.v = M(b()).v; }
-    cur = saved;
+    cur = saved & ~left();
     return M::of(a.v & r.v);
 }
 template <class B> M land_all(const M& a, B b) { return M::of(a.v & M(b()).v); }
@@ -239,20 +267,28 @@ template <class B> M lor(const M& a, B b) {
     vi saved = cur, need = saved & ~a.v;
     M r = M::of(vi{});
     if (any(need)) { cur = need; r.v = M(b()).v & need; }
-    cur = saved;
+    cur = saved & ~left();
     return M::of(a.v | r.v);
 }
 
-// an index: the running lanes' one value (an array, a vector's component); lanes that
-// differ have no single element to name, so the run stops and the scalar build runs
+// an index: the running lanes' one value (an array, a vector's component); where they
+// differ, inside a Serial the lanes of the first running lane's value run this pass and
+// the others the next; elsewhere no single element is named, and the run stops (the
+// scalar build renders)
 constexpr int ix(int i) { return i; }
 inline int ix(const I& i) {
     int first = -1, at = 0;
+    bool apart = false;
     for (int l = 0; l < L; l++) {
         if (!cur[l]) continue;
         if (first < 0) { first = l; at = i.v[l]; }
-        else if (i.v[l] != at) forma_simt_diverged();
+        else if (i.v[l] != at) apart = true;
     }
+    if (!apart) return at;
+    if (!serial) forma_simt_diverged();
+    vi keep = cur & (i.v == at);
+    serial->pending |= cur & ~keep;
+    cur = keep;
     return at;
 }
 
