@@ -270,7 +270,7 @@ class Kernel:
         at = next((k for k in ops if self.toks[k].text in ASSIGN), None)
         if at is None:
             return self.cond(a, b)
-        if any(self.toks[k].text == "?" for k in range(a, at)):  # (c ? x : y).z = v
+        if self.chooses(a, at):  # (c ? x : y)[i] = v, not a statement of its own
             raise Unsupported(f"a ?: written to at line {self.toks[at].line}: its lanes name "
                               "different variables")
         return f"{self.primary(a, at)} {self.toks[at].text} {self.assign(at + 1, b)}"
@@ -306,6 +306,19 @@ class Kernel:
             name = f"{fn}_all" if self.plain(x, y) else fn
             text = f"forma_simt::{name}({text}, [&]() {{ return forma_simt::M({inner(x, y)}); }})"
         return text
+
+    def chooses(self, a: int, b: int) -> bool:
+        """Whether toks[a:b], a place written to, names it by a ?: (one inside an index
+        chooses the index, not the place)."""
+        k = a
+        while k < b:
+            if self.toks[k].text == "[":
+                k = matching(self.toks, k) + 1
+                continue
+            if self.toks[k].text == "?":
+                return True
+            k += 1
+        return False
 
     def stepped_choice(self, k: int, a: int, b: int) -> bool:
         """Whether the ++ or -- at k steps a bracketed ?: beside it ((c ? x : y).z++)."""

@@ -135,6 +135,7 @@ def test_a_statement_indexing_apart_runs_a_pass_for_each_index_its_lanes_name():
         int k = (pos.x + pos.y) & 3;
         float b = a[pos.x & 3] + a[k] * 2.0f;             // a declaration, two indices
         a[k] += b;                                         // a compound store
+        a[(b > 1.0f ? k : 3 - k)] -= 0.5f;                 // a ?: choosing the index
         v[pos.y % 3].y = a[(k + 1) & 3] > 1.0f ? b : -b;   // a component, a ?: in it
         if (a[k] > 2.0f) b -= v[k % 3].x;                  // a condition
         float c = a[k];
