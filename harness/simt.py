@@ -23,7 +23,8 @@ ASSIGN = {"=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="}
 # what no kernel reaches here with (kernel_check refuses each, the Blink table's
 # CONSTRUCTS: no public kernel shows them), named all the same
 REFUSED = {"switch": "a switch", "case": "a switch", "default": "a switch", "goto": "goto",
-           "do": "do ... while", "#": "a preprocessor line"}
+           "do": "do ... while", "#": "a preprocessor line",
+           "sizeof": "sizeof (a float is eight lanes here)"}
 # what a side of ?:, && or || may hold to be evaluated on every lane: no call but a
 # conversion, no index, no write, no integer division (a zero divisor would trap)
 PLAIN_PUNCT = {"(", ")", "+", "-", "*", "<", ">", "<=", ">=", "==", "!=", "!", ".", "&",
@@ -122,7 +123,10 @@ class Kernel:
             return text
         toks = self.toks
         at = self.top(a, b, ASSIGN)
-        decl = toks[a].text in kernel_check.TYPES or toks[a].text == "const"
+        lead = a + (toks[a].text == "const")
+        # a declaration: a type's name, then the variable's (T v = ..., auto v = ...)
+        decl = toks[a].text == "const" or (toks[a].kind == "ident" and lead + 1 < b
+                                            and toks[lead + 1].kind == "ident")
         if not decl:
             return f"{{ {SERIAL} do {{ {text} }} while (forma_simt_z.next()); }}"
         ty = a + (toks[a].text == "const")  # a declaration: declared, then stored a pass each
@@ -142,7 +146,8 @@ class Kernel:
             return None
         close = matching(toks, a)
         ops = self.top(close + 1, b, ASSIGN)
-        if not ops or not self.top(a + 1, close, {"?"}) or self.top(close + 1, ops[0], {"?"}):
+        if not ops or not self.top(a + 1, close, {"?"}) or self.top(close + 1, ops[0], {"?"}) \
+                or self.top(a, b, {","}):
             return None
         at, v = ops[0], self.name("v")
         tail = self.primary(close + 1, at)
@@ -151,6 +156,8 @@ class Kernel:
 
     def stores(self, a: int, b: int, rest: str) -> str:
         """toks[a:b] a variable, or `c ? x : y` of them, each stored to by `rest`."""
+        if self.toks[a].text == "(" and matching(self.toks, a) == b - 1:
+            return self.stores(a + 1, b - 1, rest)  # (c ? (d ? x : y) : z)
         marks = self.top(a, b, {"?", ":"})
         if not marks:
             return f"{self.primary(a, b)} {rest};"
@@ -376,11 +383,20 @@ class Kernel:
 
 def literal(t) -> str:
     """A literal as a value of lanes, so that overloads and templates choose as the scalar
-    build's do (abs(3) is abs(int), forma_mod(7.0f, 4.0f) deduces float); else the token."""
+    build's do (abs(3) is abs(int), forma_mod(7.0f, 4.0f) deduces float); else the token.
+    An integer literal C++ types otherwise than int (a suffix, past INT_MAX: unsigned or
+    long arithmetic) has no lanes of its type here."""
     if t.kind == "number":
-        lanes = "F" if kernel_check.is_double(t) or t.text.lower().endswith("f") and not \
-            t.text.lower().startswith("0x") else "I"
-        return f"forma_simt::{lanes}({t.text})"
+        text = t.text.lower()
+        hexa = text.startswith("0x")
+        if (hexa and "p" in text) or (not hexa and ("." in text or "e" in text)) or \
+                (not hexa and text.endswith("f")):
+            return f"forma_simt::F({t.text})"
+        digits = text.rstrip("ul")
+        if digits != text or int(digits, 16 if hexa else 8 if digits.startswith("0") and
+                                  len(digits) > 1 else 10) > 2147483647:
+            raise Unsupported(f"the literal {t.text} at line {t.line}, not an int in C++")
+        return f"forma_simt::I({t.text})"
     if t.text in ("true", "false"):
         return f"forma_simt::M({t.text})"
     return t.text

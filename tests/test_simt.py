@@ -27,9 +27,10 @@ FAST = {ROOT / "shaders", ROOT / "tests" / "imported" / "plates"}  # bundled, an
 def test_every_committed_port_renders_the_same_bytes_in_both_builds(path):
     outcome = simt_equal.compare(load_plate(path))
     assert outcome.same, outcome
-    assert outcome.build != "scalar", outcome  # every committed port is carried
-    if path.parent in FAST:  # and runs side by side to its end
+    if path.parent in FAST:  # carried, and run side by side to its end
         assert outcome.build == "simt", outcome
+    else:  # a test plate straining the language: carried, or refused by name
+        assert outcome.build != "scalar" or outcome.why, outcome
 
 
 KERNEL = """kernel K : ImageComputationKernel<ePixelWise>
@@ -180,6 +181,30 @@ def test_a_choice_written_to_stores_each_side_on_its_own_lanes():
         dst() = float4(float(x.z), float(y.z), 0.0f, 1.0f);""")
     with pytest.raises(simt.Unsupported, match=r"a \?: stepped"):  # (the scalar build renders)
         simt.translation_unit(stepped)
+
+
+def test_what_a_review_found_renders_the_same_bytes_or_is_not_carried():
+    # a ?: in brackets inside one written to; a hex float literal; a declaration of a
+    # template's type in a statement of passes
+    functions = """
+    template <class T> T look(T base, int k) { T v = base + float(k) * 0.25f; return v; }"""
+    ours, theirs, binary, scalar = both(functions, """
+        int i = 0;
+        int j = 0;
+        int k = 0;
+        (pos.x > 2 ? (pos.y > 4 ? i : j) : k) = 5;
+        float a[4];
+        for (int q = 0; q < 4; q++) a[q] = float(q);
+        float h = 0x1.4p0f * float(pos.x);
+        float r = look(a[pos.x & 3], pos.y);
+        dst() = float4(float(i * 100 + j * 10 + k), h, r, 1.0f);""")
+    assert binary != scalar and ours.tobytes() == theirs.tobytes()
+    for body, why in (("int x = pos.x * 0x9E3779B9;", "not an int in C++"),
+                      ("int x = (pos.x - 7) / 2u;", "not an int in C++"),
+                      ("int x = int(sizeof(float));", "sizeof"),
+                      ("int x = 0; int y = 0; (pos.x > 5 ? x : y) = 1, x = 7;", r"a \?: written to")):
+        with pytest.raises(simt.Unsupported, match=why):
+            simt.translation_unit(KERNEL.replace("FUNCTIONS", "").replace("BODY", body))
 
 
 def test_a_kernel_the_simt_build_does_not_carry_renders_with_the_scalar_build():

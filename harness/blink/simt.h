@@ -48,10 +48,12 @@ struct M {
     explicit M(const F& x);
     explicit M(const I& x);
     static M of(vi x) { M m; m.v = x; return m; }
-    M& operator=(const M& o) { v = pick(cur, o.v, v); return *this; }
-    M& operator&=(const M& o) { return *this = of(v & o.v); }
-    M& operator|=(const M& o) { return *this = of(v | o.v); }
-    M& operator^=(const M& o) { return *this = of(v ^ o.v); }
+    // assignments and steps on a variable only (&): a write to a temporary (a ?: that
+    // gave a copy) does not compile, so the scalar build renders that kernel
+    M& operator=(const M& o) & { v = pick(cur, o.v, v); return *this; }
+    M& operator&=(const M& o) & { return *this = of(v & o.v); }
+    M& operator|=(const M& o) & { return *this = of(v | o.v); }
+    M& operator^=(const M& o) & { return *this = of(v ^ o.v); }
 };
 inline M operator!(const M& a) { return M::of(~a.v); }
 inline M operator&(const M& a, const M& b) { return M::of(a.v & b.v); }
@@ -71,15 +73,15 @@ struct F {
     F(const I& i);
     F(const M& b) : v(pick(b.v, vf{} + 1.0f, vf{})) {}  // a bool in arithmetic, as C++ promotes it
     static F of(vf x) { F f; f.v = x; return f; }
-    F& operator=(const F& o) { v = pick(cur, o.v, v); return *this; }
-    F& operator+=(const F& o) { return *this = of(v + o.v); }
-    F& operator-=(const F& o) { return *this = of(v - o.v); }
-    F& operator*=(const F& o) { return *this = of(v * o.v); }
-    F& operator/=(const F& o) { return *this = of(v / o.v); }
-    F& operator++() { return *this = of(v + 1.0f); }
-    F& operator--() { return *this = of(v - 1.0f); }
-    F operator++(int) { F old = *this; ++*this; return old; }
-    F operator--(int) { F old = *this; --*this; return old; }
+    F& operator=(const F& o) & { v = pick(cur, o.v, v); return *this; }
+    F& operator+=(const F& o) & { return *this = of(v + o.v); }
+    F& operator-=(const F& o) & { return *this = of(v - o.v); }
+    F& operator*=(const F& o) & { return *this = of(v * o.v); }
+    F& operator/=(const F& o) & { return *this = of(v / o.v); }
+    F& operator++() & { return *this = of(v + 1.0f); }
+    F& operator--() & { return *this = of(v - 1.0f); }
+    F operator++(int) & { F old = *this; ++*this; return old; }
+    F operator--(int) & { F old = *this; --*this; return old; }
 };
 inline F operator+(const F& a, const F& b) { return F::of(a.v + b.v); }
 inline F operator-(const F& a, const F& b) { return F::of(a.v - b.v); }
@@ -110,21 +112,21 @@ struct I {
     I(const M& b) : v(b.v & 1) {}
     explicit I(float s) : v(vi{} + (int)s) {}
     static I of(vi x) { I i; i.v = x; return i; }
-    I& operator=(const I& o) { v = pick(cur, o.v, v); return *this; }
-    I& operator+=(const I& o) { return *this = of(v + o.v); }
-    I& operator-=(const I& o) { return *this = of(v - o.v); }
-    I& operator*=(const I& o) { return *this = of(v * o.v); }
-    I& operator/=(const I& o);
-    I& operator%=(const I& o);
-    I& operator&=(const I& o) { return *this = of(v & o.v); }
-    I& operator|=(const I& o) { return *this = of(v | o.v); }
-    I& operator^=(const I& o) { return *this = of(v ^ o.v); }
-    I& operator<<=(const I& o);
-    I& operator>>=(const I& o);
-    I& operator++() { return *this = of(v + 1); }
-    I& operator--() { return *this = of(v - 1); }
-    I operator++(int) { I old = *this; ++*this; return old; }
-    I operator--(int) { I old = *this; --*this; return old; }
+    I& operator=(const I& o) & { v = pick(cur, o.v, v); return *this; }
+    I& operator+=(const I& o) & { return *this = of(v + o.v); }
+    I& operator-=(const I& o) & { return *this = of(v - o.v); }
+    I& operator*=(const I& o) & { return *this = of(v * o.v); }
+    I& operator/=(const I& o) &;
+    I& operator%=(const I& o) &;
+    I& operator&=(const I& o) & { return *this = of(v & o.v); }
+    I& operator|=(const I& o) & { return *this = of(v | o.v); }
+    I& operator^=(const I& o) & { return *this = of(v ^ o.v); }
+    I& operator<<=(const I& o) &;
+    I& operator>>=(const I& o) &;
+    I& operator++() & { return *this = of(v + 1); }
+    I& operator--() & { return *this = of(v - 1); }
+    I operator++(int) & { I old = *this; ++*this; return old; }
+    I operator--(int) & { I old = *this; --*this; return old; }
 };
 inline F::F(const I& i) : v(__builtin_convertvector(i.v, vf)) {}
 inline M::M(const F& x) : v(x.v != vf{}) {}
@@ -151,10 +153,10 @@ inline I operator%(const I& a, const I& b) {
 }
 inline I operator<<(const I& a, const I& b) { return I::of(a.v << (b.v & 31)); }
 inline I operator>>(const I& a, const I& b) { return I::of(a.v >> (b.v & 31)); }
-inline I& I::operator/=(const I& o) { return *this = *this / o; }
-inline I& I::operator%=(const I& o) { return *this = *this % o; }
-inline I& I::operator<<=(const I& o) { return *this = *this << o; }
-inline I& I::operator>>=(const I& o) { return *this = *this >> o; }
+inline I& I::operator/=(const I& o) & { return *this = *this / o; }
+inline I& I::operator%=(const I& o) & { return *this = *this % o; }
+inline I& I::operator<<=(const I& o) & { return *this = *this << o; }
+inline I& I::operator>>=(const I& o) & { return *this = *this >> o; }
 inline M operator<(const I& a, const I& b) { return M::of(a.v < b.v); }
 inline M operator>(const I& a, const I& b) { return M::of(a.v > b.v); }
 inline M operator<=(const I& a, const I& b) { return M::of(a.v <= b.v); }
@@ -325,7 +327,7 @@ template <class T, int N> struct Vec : VecData<T, N> {
     Vec(const T& a, const T& b, const T& c, const T& d) {
         this->x.v = a.v; this->y.v = b.v; this->z.v = c.v; this->w.v = d.v; }
     Vec(const Vec&) = default;
-    Vec& operator=(const Vec& o) { for (int i = 0; i < N; i++) (*this)[i] = o[i]; return *this; }
+    Vec& operator=(const Vec& o) & { for (int i = 0; i < N; i++) (*this)[i] = o[i]; return *this; }
     T& operator[](int i) { return (&this->x)[i]; }
     const T& operator[](int i) const { return (&this->x)[i]; }
 };
