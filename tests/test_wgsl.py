@@ -914,3 +914,39 @@ def test_a_scalar_non_square_matrix_is_the_spec_s_in_the_ports_where_mesa_folds_
         return context().render(ES_VERTEX, src, (2, 2), {"u": 0.0}, what="probe")[0][0, 0]
     assert np.array_equal(probe("-1.0 + u"), [0, 0, 0, -1])  # Mesa's run-time constructor
     assert probe("-1.0")[:2].tolist() in ([0, 0], [-1, 0])  # its folding: (-1, 0) on 22.3.6
+
+
+def test_a_struct_declared_with_several_variables_is_declared_once_on_every_target(tmp_path):
+    """`struct L { ... } la, lb[2];` (a pasted shader's): the type checker declared the
+    struct once per declarator, and refused the second as a redeclaration."""
+    text = plate_with(tmp_path, """
+    struct L { vec3 c; float w; } la, lb[2];""", """
+    la.c = vec3(0.2); la.w = 0.5; lb[1].c = vec3(uv.x); lb[0].w = uv.y;
+    return la.c * la.w + lb[1].c + vec3(lb[0].w);""")
+    assert text.count("struct L {") == 1 and "var<private> lb: array<L, 2>;" in text
+    plate = load_plate(tmp_path / "w.glsl")
+    for target in ("td", "blink"):
+        TARGETS[target].validate(TARGETS[target].emit(plate), f"w.{target}", plate)
+    with pytest.raises(FormaError, match="expected a struct name, found 'L'"):  # two of one name
+        plate_with(tmp_path, "struct L { float a; } la;\nstruct L { float b; } lb;",
+                   "return vec3(la.a + lb.b);", name="v")
+
+
+def test_a_variable_named_like_its_struct_hides_the_type_to_its_blocks_end(tmp_path):
+    """`material material;` (pasted shaders' habit): GLSL ES hides the type in that
+    block (ES 3.00 4.2.2); the parser took the name for the type and refused it."""
+    text = plate_with(tmp_path, """
+    struct material { vec3 albedo; float rough; };
+    material pick(float x) { material m; m.albedo = vec3(x); m.rough = 0.5; return m; }""", """
+    vec3 c = vec3(0.0);
+    {
+        material material = pick(uv.x);
+        material.albedo += vec3(0.1);
+        c = material.albedo * material.rough;
+    }
+    material again = pick(uv.y);  // the type's name again, past the block
+    return c + again.albedo;""")
+    assert "var material: material = pick(uv.x);" in text
+    plate = load_plate(tmp_path / "w.glsl")
+    for target in ("td", "blink"):
+        TARGETS[target].validate(TARGETS[target].emit(plate), f"w.{target}", plate)

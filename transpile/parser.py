@@ -34,6 +34,9 @@ class Parser:
         self.toks = preprocess(tokenize(src), keep_constants)
         self.i = 0
         self.structs: set[str] = set()
+        # a block's variables named like a struct (`material material;`): in that block
+        # the name is the variable's, as GLSL ES hides the type (ES 3.00 4.2.2)
+        self.hidden: list[set] = []
         self.stray: list = []  # comments inside expressions, given to their statement
 
     # ---- token plumbing --------------------------------------------------------------
@@ -81,7 +84,8 @@ class Parser:
         return self.next()
 
     def is_type_name(self, name: str) -> bool:
-        return name in BASIC_TYPES or name in self.structs or name == "struct"
+        return name in BASIC_TYPES or name == "struct" or (
+            name in self.structs and not any(name in h for h in self.hidden))
 
     # ---- layout: comments and blank lines -------------------------------------------
     def begin(self) -> tuple[Token, list, int]:
@@ -223,6 +227,9 @@ class Parser:
 
     def _declarator(self, allow_init: bool = True) -> A.Declarator:
         """declarator : IDENT ('[' expr? ']')? ('=' initializer)?"""
+        t = self.peek()
+        if self.hidden and t.kind == "ident" and t.text in self.structs and self.is_type_name(t.text):
+            self.hidden[-1].add(t.text)  # hides the struct's name from here to the block's end
         tok = self.ident("a variable name")
         d = A.Declarator(tok.text, pos=tok.pos)
         if self.accept("["):
@@ -280,11 +287,13 @@ class Parser:
         """compound_statement : '{' statement* '}'"""
         open_ = self.expect("{")
         stmts = []
+        self.hidden.append(set())
         while not self.at("}"):
             if self.peek().kind == "eof":
                 raise self.error("expected '}' to close the block opened at line "
                                  f"{open_.pos.line}, found end of file")
             stmts.append(self._statement())
+        self.hidden.pop()
         close = self.peek()
         end_comments, close.comments = close.comments, []
         self.next()

@@ -53,6 +53,7 @@ class Checker:
             {n: Symbol(n, t, "builtin", writable=n == "gl_FragDepth")
              for n, t in BUILTIN_VARIABLES.items()}, {}]
         self.structs: dict[str, Type] = {}
+        self.declared: set = set()  # id() of the StructSpecs declared (resolve_type)
         self.functions: dict[str, list[FunctionInfo]] = {}
         self.current: Optional[FunctionInfo] = None
 
@@ -73,8 +74,11 @@ class Checker:
 
     # ---- types -----------------------------------------------------------------------
     def resolve_type(self, spec: A.TypeSpec, array: Optional[A.Expr] = None) -> Type:
-        if spec.struct is not None:
+        # a struct declared in place is declared once, however many declarators it has
+        # (struct L { ... } a, b[2];: resolved a declarator at a time)
+        if spec.struct is not None and id(spec.struct) not in self.declared:
             self.declare_struct(spec.struct)
+            self.declared.add(id(spec.struct))
         if spec.name in self.structs:
             base = self.structs[spec.name]
         elif spec.name in BASIC_TYPES:
