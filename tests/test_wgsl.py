@@ -934,7 +934,7 @@ def test_a_struct_declared_with_several_variables_is_declared_once_on_every_targ
 
 def test_a_variable_named_like_its_struct_hides_the_type_to_its_blocks_end(tmp_path):
     """`material material;` (pasted shaders' habit): GLSL ES hides the type in that
-    block (ES 3.00 4.2.2); the parser took the name for the type and refused it."""
+    block (ES 3.00 4.2, scoping); the parser took the name for the type and refused it."""
     text = plate_with(tmp_path, """
     struct material { vec3 albedo; float rough; };
     material pick(float x) { material m; m.albedo = vec3(x); m.rough = 0.5; return m; }""", """

@@ -35,7 +35,7 @@ class Parser:
         self.i = 0
         self.structs: set[str] = set()
         # a block's variables named like a struct (`material material;`): in that block
-        # the name is the variable's, as GLSL ES hides the type (ES 3.00 4.2.2)
+        # the name is the variable's, as GLSL ES hides the type (ES 3.00 4.2, scoping)
         self.hidden: list[set] = []
         self.stray: list = []  # comments inside expressions, given to their statement
 
