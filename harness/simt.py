@@ -130,7 +130,9 @@ class Kernel:
         if not decl:
             return f"{{ {SERIAL} do {{ {text} }} while (forma_simt_z.next()); }}"
         ty = a + (toks[a].text == "const")  # a declaration: declared, then stored a pass each
-        if not (at and at[0] == ty + 2 and toks[ty].text in kernel_check.TYPES
+        # declared before the passes as its type's zero (a template's T too; auto has no
+        # type without its value)
+        if not (at and at[0] == ty + 2 and toks[ty].kind == "ident" and toks[ty].text != "auto"
                 and toks[ty + 1].kind == "ident" and not self.top(a, b, {","})):
             return text
         name = toks[ty + 1].text
@@ -188,12 +190,15 @@ class Kernel:
                    for k, t in enumerate(toks[a:b], a))
 
     def pure(self, a: int, b: int) -> bool:
-        """Nothing in toks[a:b] writes but one assignment at its top: no call but a
-        conversion or a documented maths function, no ++ or --."""
+        """Nothing in toks[a:b] writes but one assignment at its top, or one step of the
+        whole (`a[k]++`): no call but a conversion or a documented maths function."""
         toks = self.toks
+        steps = [k for k in range(a, b) if toks[k].text in ("++", "--")]
+        if steps and (steps != [a] and steps != [b - 1] or self.top(a, b, ASSIGN)):
+            return False
         for k in range(a, b):
             t = toks[k]
-            if t.text in ("++", "--") or (t.text in ASSIGN and k not in self.top(a, b, ASSIGN)):
+            if t.text in ASSIGN and k not in self.top(a, b, ASSIGN):
                 return False
             if t.kind == "ident" and k + 1 < b and toks[k + 1].text == "(" and \
                     t.text not in CONVERSIONS | MATHS:

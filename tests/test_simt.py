@@ -137,9 +137,13 @@ def test_a_statement_indexing_apart_runs_a_pass_for_each_index_its_lanes_name():
         float b = a[pos.x & 3] + a[k] * 2.0f;             // a declaration, two indices
         a[k] += b;                                         // a compound store
         a[(b > 1.0f ? k : 3 - k)] -= 0.5f;                 // a ?: choosing the index
+        int n[4];
+        for (int i = 0; i < 4; i++) n[i] = i;
+        n[k]++;                                            // a step of the whole
+        --n[(k + 2) & 3];
         v[pos.y % 3].y = a[(k + 1) & 3] > 1.0f ? b : -b;   // a component, a ?: in it
         if (a[k] > 2.0f) b -= v[k % 3].x;                  // a condition
-        float c = a[k];
+        float c = a[k] + float(n[k] * 10 + n[(k + 2) & 3]);
         float d = v[pos.y % 3].y;
         dst() = float4(b, c, d, 1.0f);""")
     assert not blink.diverged(binary)  # every index apart was a statement of passes
@@ -187,7 +191,12 @@ def test_what_a_review_found_renders_the_same_bytes_or_is_not_carried():
     # a ?: in brackets inside one written to; a hex float literal; a declaration of a
     # template's type in a statement of passes
     functions = """
-    template <class T> T look(T base, int k) { T v = base + float(k) * 0.25f; return v; }"""
+    template <class T> T look(T base, int k) {
+        float tab[4];
+        for (int q = 0; q < 4; q++) tab[q] = float(q) + 0.5f;
+        T v = tab[k & 3] + base;
+        return v;
+    }"""
     ours, theirs, binary, scalar = both(functions, """
         int i = 0;
         int j = 0;
@@ -196,7 +205,7 @@ def test_what_a_review_found_renders_the_same_bytes_or_is_not_carried():
         float a[4];
         for (int q = 0; q < 4; q++) a[q] = float(q);
         float h = 0x1.4p0f * float(pos.x);
-        float r = look(a[pos.x & 3], pos.y);
+        float r = look(a[2], pos.x + pos.y);
         dst() = float4(float(i * 100 + j * 10 + k), h, r, 1.0f);""")
     assert binary != scalar and ours.tobytes() == theirs.tobytes()
     for body, why in (("int x = pos.x * 0x9E3779B9;", "not an int in C++"),
