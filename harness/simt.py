@@ -192,18 +192,18 @@ class Kernel:
     def pure(self, a: int, b: int) -> bool:
         """Nothing in toks[a:b] writes but one assignment at its top, or one step of the
         whole (`a[k]++`): no call but a conversion or a documented maths function."""
-        toks = self.toks
+        toks, stores = self.toks, self.top(a, b, ASSIGN)
         steps = [k for k in range(a, b) if toks[k].text in ("++", "--")]
-        if steps and (steps != [a] and steps != [b - 1] or self.top(a, b, ASSIGN)):
+        if len(stores) > 1 or steps and (steps != [a] and steps != [b - 1] or stores):
             return False
         for k in range(a, b):
             t = toks[k]
-            if t.text in ASSIGN and k not in self.top(a, b, ASSIGN):
+            if t.text in ASSIGN and k not in stores:
                 return False
             if t.kind == "ident" and k + 1 < b and toks[k + 1].text == "(" and \
                     t.text not in CONVERSIONS | MATHS:
                 return False
-        return len(self.top(a, b, ASSIGN)) <= 1
+        return True
 
     def if_(self, k: int, loop: str | None) -> tuple[str, int]:
         close = matching(self.toks, k + 1)

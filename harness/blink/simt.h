@@ -110,7 +110,6 @@ struct I {
     I(const I&) = default;
     explicit I(const F& f) : v(__builtin_convertvector(f.v, vi)) {}
     I(const M& b) : v(b.v & 1) {}
-    explicit I(float s) : v(vi{} + (int)s) {}
     static I of(vi x) { I i; i.v = x; return i; }
     I& operator=(const I& o) & { v = pick(cur, o.v, v); return *this; }
     I& operator+=(const I& o) & { return *this = of(v + o.v); }
