@@ -73,10 +73,17 @@ def compile_kernel(kernel_text: str, kernel_name: str, file: str, double: bool =
     pixels a run (harness/simt.py, blink/simt.h), where that carries the kernel, the same
     bytes as the scalar build's (tests/test_simt.py); else, and in double, the scalar's."""
     if double:
-        return linked([kernel_object(kernel_text, kernel_name, file, True, port)], _flags(True), "")
+        return scalar_binary(kernel_text, kernel_name, file, port, double=True)
     validate(kernel_text, kernel_name, file, port)
-    return _either([(kernel_text, kernel_name, file)], "", lambda: linked(
-        [kernel_object(kernel_text, kernel_name, file, False, port)], _flags(False), ""))
+    return _either([(kernel_text, kernel_name, file)], "",
+                   lambda: scalar_binary(kernel_text, kernel_name, file, port))
+
+
+def scalar_binary(kernel_text: str, kernel_name: str, file: str, port: bool = False,
+                  double: bool = False) -> Path:
+    """The scalar build's binary of a kernel text, a pixel a call (what the SIMT build
+    falls back to, and what tests/test_simt.py holds it to)."""
+    return linked([kernel_object(kernel_text, kernel_name, file, double, port)], _flags(double), "")
 
 
 def _either(kernels: list, listing: str, scalar) -> Path:
@@ -120,11 +127,6 @@ def not_carried(kernel_text: str) -> str:
 
 def _text_key(kernel_text: str) -> str:
     return hashlib.sha256(kernel_text.encode("utf-8", "surrogatepass")).hexdigest()[:16]
-
-
-def scalar_flags() -> list:
-    """The scalar build's compile flags (kernel_object, linked)."""
-    return _flags(False)
 
 
 def scalar_of(binary: Path, failed: str | None) -> Path | None:

@@ -33,8 +33,7 @@ def compare(plate: Plate, size=SIZE, times=(0.0, 1.7)) -> Outcome:
     face = port.interface
     file = f"{plate.name}.blink"
     binary = blink.compile_kernel(port.text, face.entry, file, port=True)
-    scalar = blink.linked([blink.kernel_object(port.text, face.entry, file, False, True)],
-                          blink.scalar_flags(), "")
+    scalar = blink.scalar_binary(port.text, face.entry, file, port=True)
     knobs = {n: v for n, v in plate.defaults().items() if n in dict(face.params)}
     images = for_plate(plate)
     images = [images[i] for i, _ in face.inputs]

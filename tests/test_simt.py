@@ -60,7 +60,7 @@ def both(functions: str, body: str, size=(13, 7), knobs=None):
     """(SIMT render, scalar render, the binary the render used, the scalar one) of a kernel."""
     text = KERNEL.replace("FUNCTIONS", functions).replace("BODY", body)
     binary = blink.compile_kernel(text, "K", "k.blink")
-    scalar = blink.linked([blink.kernel_object(text, "K", "k.blink")], blink.scalar_flags(), "")
+    scalar = blink.scalar_binary(text, "K", "k.blink")
     return (blink.render(binary, size, knobs or {}), blink.render(scalar, size, knobs or {}),
             binary, scalar)
 
@@ -159,7 +159,7 @@ def test_an_index_the_lanes_differ_on_falls_back_to_the_scalar_build_and_says_so
     simt_build = blink.simt_binary([(text, "K", "k.blink")])
     blink._diverged(simt_build).unlink(missing_ok=True)  # as on a cold cache
     ours = blink.render(blink.compile_kernel(text, "K", "k.blink"), (13, 7), {})
-    scalar = blink.linked([blink.kernel_object(text, "K", "k.blink")], blink.scalar_flags(), "")
+    scalar = blink.scalar_binary(text, "K", "k.blink")
     assert ours.tobytes() == blink.render(scalar, (13, 7), {}).tobytes()
     assert blink.diverged(simt_build)  # a marker later runs read: they go there at once
     assert blink.compile_kernel(text, "K", "k.blink") == scalar
