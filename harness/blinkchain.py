@@ -41,6 +41,7 @@ def run(mp, size, steps: list, checked: set) -> dict:
             return glchain.stepped(mp, size, steps, checked, parts,
                                    lambda: Chain(binary, size, passes, images))
         except Diverged as e:  # the SIMT build's lanes diverged: the scalar build's chain
+            # (once: only a SIMT binary raises Diverged)
             binary = blink.scalar_of(binary, e.said)
 
 
