@@ -75,9 +75,10 @@ class GL:
             try:
                 self.programs[key] = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
             except Exception as e:
-                first = str(e).strip().splitlines()
-                raise FormaError(f"the GL driver rejected the {what}: "
-                                 f"{' '.join(first[:4])}")
+                # moderngl's heading, its blank and its ===== line say nothing
+                said = [line.strip() for line in str(e).splitlines()
+                        if line.strip().strip("=") and line.strip() != "GLSL Compiler failed"]
+                raise FormaError(f"the GL driver rejected the {what}: {' '.join(said[:4])}")
         return self.programs[key]
 
     def render(self, vertex: str, fragment: str, size: tuple[int, int], uniforms: dict,

@@ -1,28 +1,28 @@
 """A multipass chain drawn on the GPU: the GL paths' render of a multipass plate (the
 canonical source and the TD emulation; harness/multipass.py picks it for a path that
 gives a Shader, harness/gl.py). Each pass's program is built once a run and drawn every
-frame into an RGBA32F framebuffer of its own, as Shadertoy draws its float buffers; what
-it hands on is a texture that stays on the GPU, bound straight to the samplers of the
-passes that read it, with the channel's wrap and the plate's bilinear filter (gl.sampled,
-the per-pass path's sampling, on a sampler object a channel, so two channels may read one
-texture two ways). A pass read as a previous frame has two (ping-pong): this frame's is
-written while the last one's is read; both start cleared, the zeros before frame 0. Only
-what a check compares comes back: every pass's output at the frames of its times; a pass
-no channel reads (the image) is drawn at those frames only.
+frame: a pass some channel reads straight into its RGBA16F hand-on texture, rounding its
+output to float16 in its own draw (below), another into an RGBA32F framebuffer, as
+Shadertoy draws its float buffers. What a pass hands on stays on the GPU, bound straight
+to the samplers of the passes that read it, with the channel's wrap and the plate's
+bilinear filter (gl.sampled, the per-pass path's sampling, on a sampler object a
+channel, so two channels may read one texture two ways). A pass read as a previous frame
+has two (ping-pong): this frame's is written while the last one's is read; both start
+cleared, the zeros before frame 0. Only what a check compares comes back: every pass's
+output at the frames of its times; a pass no channel reads (the image) is drawn at those
+frames only.
 
 Float16, kept: a pass hands on its RGBA32F output rounded to float16, in an RGBA16F
 texture, as the per-pass path does (multipass.py, inputs.as_input). Blink and WGSL stay
 on that path, and WGSL must: WebGPU filters RGBA16F but not RGBA32F (no float32-filterable
 without a feature), as WebGL2 without OES_texture_float_linear. A GL chain handing on
 float32 would be another chain than theirs, and a check would compare the two. So every
-path's buffers are Shadertoy's RGBA32F written, float16 read. The rounding is a draw of
-its own (ROUND: to nearest, ties to even, overflow to infinity, in integer arithmetic,
-numpy's astype(float16)), not the driver's conversion on writing a float to RGBA16F, whose
-rounding GL leaves to the implementation (llvmpipe's truncates toward zero: about half
-of all values would hand on another float16); a value ROUND makes is a float16, so the
-write stores it unchanged. What comes back is that texture (for a pass no channel reads, its
-RGBA32F target rounded by numpy): the per-pass path's numbers, bit for bit
-(tests/test_multipass.py compares the two, and ROUND with numpy).
+path's buffers are Shadertoy's RGBA32F written, float16 read. The rounding is
+harness/handon.py's, in the pass's own draw into that texture where the pass's output is
+found among its tokens, else a draw of its own after the pass's (handon.ROUND). What
+comes back is that texture (for a pass no channel reads, its RGBA32F target rounded by
+numpy): the per-pass path's numbers, bit for bit (tests/test_multipass.py compares the
+two, and the rounding with numpy).
 """
 from __future__ import annotations
 
@@ -30,41 +30,8 @@ import numpy as np
 
 from . import cache
 from .gl import ES_VERTEX, Shader, assign_units, context, sampled
+from .handon import ROUND, in_draw
 from .inputs import GENERATED, as_input, digest
-
-ROUND = """#version 300 es
-precision highp float;
-precision highp int;
-uniform highp sampler2D src;
-out vec4 o;
-
-// Each channel rounded to float16 (to nearest, ties to even) and back to float32, in
-// integer arithmetic; without branches: llvmpipe runs both sides of one anyway
-void main()
-{
-    uvec4 b = floatBitsToUint(texelFetch(src, ivec2(gl_FragCoord.xy), 0));
-    uvec4 a = b & 0x7fffffffu;
-    // a normal float16: the low 13 of float32's 23 bits rounded off
-    uvec4 normal = (a + 0xfffu + ((a >> 13) & 1u)) & ~0x1fffu;
-    // under 2^-14 a float16 is q * 2^-24: the significand shifted k places, rounded
-    // (k at most 25: anything shifted further is under half of 2^-24 too, and rounds to 0)
-    uvec4 k = uvec4(clamp(126 - ivec4(a >> 23), 14, 25));
-    uvec4 m = (a & 0x7fffffu) | 0x800000u;
-    uvec4 q = m >> k;
-    uvec4 h = uvec4(1u) << (k - 1u);
-    uvec4 r = m & (h + h - 1u);
-    q += uvec4(greaterThan(r, h)) | (uvec4(equal(r, h)) & q & 1u);
-    uvec4 small = floatBitsToUint(vec4(q) * 5.9604644775390625e-8);
-    uvec4 isNormal = uvec4(0) - uvec4(greaterThanEqual(a, uvec4(0x38800000u)));
-    uvec4 x = (normal & isNormal) | (small & ~isNormal);
-    uvec4 huge = uvec4(0) - uvec4(greaterThanEqual(a, uvec4(0x477ff000u)));  // 65520 and up
-    x = (0x7f800000u & huge) | (x & ~huge);
-    uvec4 nonfinite = uvec4(0) - uvec4(greaterThanEqual(a, uvec4(0x7f800000u)));
-    x = (a & nonfinite) | (x & ~nonfinite);                                   // as they are
-    o = uintBitsToFloat((b & 0x80000000u) | x);
-}
-"""
-
 
 def run(mp, shader, size, steps: list, checked: set) -> dict:
     """{frame: {pass: its output}} for each frame of `checked`, stepping `steps` in order;
@@ -113,9 +80,10 @@ def next_slot(slots: list, last):
 
 class Chain:
     """The GPU objects of one run: a program, its vertex array and a sampler a channel a
-    pass, its RGBA32F target, the RGBA16F hand-on texture(s) of a pass some channel reads
-    (two for one read as the previous frame), the generated images uploaded once;
-    released by release(). `drawn`: {pass: its Shader}."""
+    pass; the RGBA16F hand-on texture(s) of a pass some channel reads (two for one read
+    as the previous frame), and an RGBA32F target for a pass that draws it unrounded
+    (no channel reads it, or its output was not found: handon.in_draw); the generated
+    images uploaded once; released by release(). `drawn`: {pass: its Shader}."""
 
     def __init__(self, mp, drawn: dict, size):
         self.gl = context()
@@ -123,24 +91,29 @@ class Chain:
         ctx = self.gl.ctx
         self.mp, self.size = mp, tuple(size)
         self.made: list = []
+        self.read_by = mp.read
         self.passes = {}       # pass -> (Shader, program, vertex array, a sampler a channel)
+        self.rounds = set()    # the passes rounding their output in their own draw
         for p in mp.passes:
             s = drawn[p.name]
-            prog = self.gl.program(s.vertex, s.fragment, s.what)
+            fragment = in_draw(s.fragment) if p.name in self.read_by else None
+            if fragment is not None:
+                self.rounds.add(p.name)
+            prog = self.gl.program(s.vertex, fragment or s.fragment, s.what)
             assign_units(prog, [n for n, _ in s.samplers])
             for name, value in s.uniforms.items():
                 if name in prog:
                     prog[name].value = value
             samplers = [self.keep(sampled(ctx.sampler(), wrap)) for _, wrap in s.samplers]
             self.passes[p.name] = (s, prog, self.vao(prog), samplers)
-        self.read_by = mp.read
         read_last = {c.name for p in mp.passes for c in p.channels
                      if c.source == "pass" and c.previous}
         self.target = {}       # pass -> its RGBA32F framebuffer
         self.slots = {}        # pass -> [(RGBA16F texture, its framebuffer)]
         for p in mp.passes:
-            target = self.keep(ctx.texture(size, 4, dtype="f4"))
-            self.target[p.name] = self.keep(ctx.framebuffer([target]))
+            if p.name not in self.rounds:
+                target = self.keep(ctx.texture(size, 4, dtype="f4"))
+                self.target[p.name] = self.keep(ctx.framebuffer([target]))
             self.slots[p.name] = []
             for _ in range(0 if p.name not in self.read_by else 2 if p.name in read_last else 1):
                 tex = self.keep(ctx.texture(size, 4, dtype="f2"))
@@ -152,9 +125,11 @@ class Chain:
         self.now: dict = {}
         self.images = {c.name: self.keep(self.gl.upload(GENERATED[c.name]()))
                        for p in mp.passes for c in p.channels if c.source == "image"}
-        self.round = self.gl.program(ES_VERTEX, ROUND, "float16 hand-on")
-        self.round["src"].value = 0
-        self.round_vao = self.vao(self.round)
+        self.round = None      # handon.ROUND's program and vertex array, where a pass needs it
+        if any(p.name in self.read_by and p.name not in self.rounds for p in mp.passes):
+            prog = self.gl.program(ES_VERTEX, ROUND, "float16 hand-on")
+            prog["src"].value = 0
+            self.round = (prog, self.vao(prog))
 
     def keep(self, obj):
         self.made.append(obj)
@@ -179,21 +154,22 @@ class Chain:
                 sampler.use(location=unit)
             if s.clock in prog:
                 prog[s.clock].value = float(t)
-            target = self.target[p.name]
+            slots = self.slots[p.name]
+            # hand on, into the slot the last frame's is not
+            slot = next_slot(slots, self.last[p.name]) if slots else None
+            target = slot[1] if p.name in self.rounds else self.target[p.name]
             target.use()
             target.clear(0.0, 0.0, 0.0, 0.0)
             vao.render()
-            slots = self.slots[p.name]
-            if not slots:
+            if slot is None:
                 continue
-            # hand on, into the slot the last frame's is not
-            slot = next_slot(slots, self.last[p.name])
-            # unit 0 with no pass's sampler (this one's, or the last pass's left bound):
-            # ROUND reads texels whole, and a linear float sampler needs an extension
-            self.gl.ctx.clear_samplers(0, 1)
-            target.color_attachments[0].use(location=0)
-            slot[1].use()
-            self.round_vao.render()
+            if p.name not in self.rounds:
+                # unit 0 with no pass's sampler (this one's, or the last pass's left bound):
+                # ROUND reads texels whole, and a linear float sampler needs an extension
+                self.gl.ctx.clear_samplers(0, 1)
+                target.color_attachments[0].use(location=0)
+                slot[1].use()
+                self.round[1].render()
             self.now[p.name] = slot
         self.last = {**self.last, **self.now}
 

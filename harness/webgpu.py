@@ -119,13 +119,14 @@ class WebGPU:
         img = img.reshape(h, w, 4)
         return np.array(img.view(np.float32), dtype=np.float32)
 
-    def pipeline(self, text: str, file: str, target=None):
+    def pipeline(self, text: str, file: str, target=None, entry: str = "fs_main"):
         """The port's render pipeline, made once a text (naga's compile and the driver's
         were most of a render's time: a multipass chain renders a pass a frame) and kept
         for the last PIPELINES texts; it is immutable, so any render may use it. Drawn
         into the adapter's own target (`format`: where that is the bits, through
-        BITS_ENTRY), or, for a harness shader of its own, its fs_main into `target`."""
-        key = (text, target)
+        BITS_ENTRY), or, for a harness shader of its own or a harness entry point added
+        to a port, its `entry` into `target`."""
+        key = (text, target, entry)
         if key in self.pipelines:
             self.pipelines.move_to_end(key)
             return self.pipelines[key]
@@ -135,7 +136,7 @@ class WebGPU:
         made = self.device.create_render_pipeline(
             layout="auto",
             vertex={"module": module, "entry_point": "vs_main"},
-            fragment={"module": module, "entry_point": "forma_bits" if bits else "fs_main",
+            fragment={"module": module, "entry_point": "forma_bits" if bits else entry,
                       "targets": [{"format": target or self.format}]},
             primitive={"topology": wgpu.PrimitiveTopology.triangle_list})
         self.pipelines[key] = made

@@ -1,13 +1,15 @@
 """A multipass chain drawn through wgpu with its buffers kept on the device: the WGSL
 path's render of a multipass plate, as glchain.py is the GL paths'. Each pass's port is
-one pipeline a run (webgpu.WebGPU.pipeline), drawn every frame into a target of the
-adapter's own (rgba32float, or the float bits in rgba32uint on wgpu's GL back end); what
-a pass hands on is rounded on the device into an rgba16float texture (ROUND below),
-bound straight to the passes that read it with the input's wrap and the plate's linear
-filter, as the per-pass path uploads each output (webgpu.upload): the same texels, so
-the same picture bit for bit (tests/test_multipass.py compares the two). A pass read as
-a previous frame has two textures (ping-pong), both zero before frame 0, as WebGPU
-clears a new texture. Only the checked frames come back.
+one pipeline a run (webgpu.WebGPU.pipeline). What a pass hands on is rounded to float16
+on the device into an rgba16float texture, in the pass's own draw (IN_DRAW below) or, for
+a pass taking derivatives, a draw of its own (ROUND) after the pass's into a target of
+the adapter's own (rgba32float, or the float bits in rgba32uint on wgpu's GL back end),
+as a pass no channel reads is drawn. The hand-on is bound straight to the passes that
+read it with the input's wrap and the plate's linear filter, as the per-pass path uploads
+each output (webgpu.upload): the same texels, so the same picture bit for bit
+(tests/test_multipass.py compares the two). A pass read as a previous frame has two
+textures (ping-pong), both zero before frame 0, as WebGPU clears a new texture. Only the
+checked frames come back.
 """
 from __future__ import annotations
 
@@ -19,12 +21,28 @@ from transpile.backends.common import Options
 from . import glchain, webgpu
 from .inputs import GENERATED, as_input, digest
 
-# Each channel rounded to float16 (to nearest, ties to even; overflow to infinity) and
-# back to float32, in integer arithmetic: glchain.ROUND in WGSL. A driver's own
-# conversion on writing a float to rgba16float is its own choice (llvmpipe's truncates);
-# a value this makes is a float16, so that write keeps it. The row is flipped: a target
-# comes back top row first, and a texture a pass reads is bottom row first, as GL's.
-ROUND = """
+# Each channel's float bits rounded to float16 (to nearest, ties to even; overflow to
+# infinity) and back to float32, in exact arithmetic: harness/handon.py's in WGSL. A
+# driver's own conversion on writing a float to rgba16float is its own choice (llvmpipe's
+# truncates); a value this makes is a float16, so that write keeps it.
+HALF = """
+// harness only: the hand-on between the passes of a chain (harness/wgpuchain.py)
+fn forma_chain_half(b: vec4<u32>) -> vec4<f32> {
+    let a = b & vec4<u32>(0x7fffffffu);
+    // a normal float16: the low 13 of float32's 23 bits rounded off
+    var x = (a + vec4<u32>(0xfffu) + ((a >> vec4<u32>(13u)) & vec4<u32>(1u))) & vec4<u32>(~0x1fffu);
+    // under 2^-14 a float16 is a whole number of 2^-24s: that number rounded as a whole
+    // number, ties to even (WGSL's round; the scalings by powers of two are exact)
+    let small = bitcast<vec4<u32>>(round(bitcast<vec4<f32>>(a) * 16777216.0) * 5.9604644775390625e-8);
+    x = select(x, small, a < vec4<u32>(0x38800000u));
+    x = select(x, vec4<u32>(0x7f800000u), a >= vec4<u32>(0x477ff000u));  // 65520 and up
+    x = select(x, a, a >= vec4<u32>(0x7f800000u));                         // as they are
+    return bitcast<vec4<f32>>((b & vec4<u32>(0x80000000u)) | x);
+}
+"""
+# The rounding as a draw of its own, reading a pass's target. The row is flipped: a
+# target comes back top row first, and a texture a pass reads is bottom row first, as GL's.
+ROUND = HALF + """
 @group(0) @binding(0) var src: texture_2d<SCALAR>;
 
 @vertex
@@ -36,30 +54,36 @@ fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let height = i32(textureDimensions(src).y);
-    let b = BITS(textureLoad(src, vec2<i32>(i32(pos.x), height - 1 - i32(pos.y)), 0));
-    let a = b & vec4<u32>(0x7fffffffu);
-    // a normal float16: the low 13 of float32's 23 bits rounded off
-    let normal = (a + vec4<u32>(0xfffu) + ((a >> vec4<u32>(13u)) & vec4<u32>(1u))) & vec4<u32>(~0x1fffu);
-    // under 2^-14 a float16 is q * 2^-24: the significand shifted k places, rounded
-    let k = vec4<u32>(clamp(vec4<i32>(126) - vec4<i32>(a >> vec4<u32>(23u)), vec4<i32>(14), vec4<i32>(25)));
-    let m = (a & vec4<u32>(0x7fffffu)) | vec4<u32>(0x800000u);
-    var q = m >> k;
-    let h = vec4<u32>(1u) << (k - vec4<u32>(1u));
-    let r = m & (h + h - vec4<u32>(1u));
-    q += select(vec4<u32>(0u), vec4<u32>(1u), r > h) | (select(vec4<u32>(0u), vec4<u32>(1u), r == h) & q & vec4<u32>(1u));
-    let small = bitcast<vec4<u32>>(vec4<f32>(q) * 5.9604644775390625e-8);
-    var x = select(small, normal, a >= vec4<u32>(0x38800000u));
-    x = select(x, vec4<u32>(0x7f800000u), a >= vec4<u32>(0x477ff000u));  // 65520 and up
-    x = select(x, a, a >= vec4<u32>(0x7f800000u));                         // as they are
-    return bitcast<vec4<f32>>((b & vec4<u32>(0x80000000u)) | x);
+    return forma_chain_half(BITS(textureLoad(src, vec2<i32>(i32(pos.x), height - 1 - i32(pos.y)), 0)));
 }
 """
+# The rounding in the pass's own draw: an entry point appended to its port, as
+# webgpu.BITS_ENTRY is, calling the port's forma_pixel at the pixel whose row is this
+# one's flipped (HEIGHT - y: a pixel centre's, exact), so the row order is the hand-on
+# texture's without a draw to flip it. Not for a plate taking derivatives, which the
+# flipped rows would change (in_draw).
+IN_DRAW = HALF + """
+// harness only: the port's colour handed on to the next pass, rounded, rows flipped
+@fragment
+fn forma_chain_hand_on(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let flipped = vec4<f32>(position.x, HEIGHT - position.y, position.z, position.w);
+    return forma_chain_half(bitcast<vec4<u32>>(forma_pixel(flipped)));
+}
+"""
+DERIVATIVES = {"dFdx", "dFdy", "fwidth"}
 
 
 def round_source(float_target: bool) -> str:
     """ROUND reading the adapter's target: float32 texels, or their bits as uint."""
     scalar, bits = ("f32", "bitcast<vec4<u32>>") if float_target else ("u32", "")
     return ROUND.replace("SCALAR", scalar).replace("BITS", bits)
+
+
+def in_draw(plate) -> bool:
+    """Whether the pass rounds its output in its own draw (IN_DRAW): it takes no
+    derivative."""
+    from transpile import ast as A
+    return not any(isinstance(n, A.Call) and n.name in DERIVATIVES for n in plate.unit.walk())
 
 
 def port(plate):
@@ -82,19 +106,27 @@ def run(mp, size, steps: list, checked: set) -> dict:
 
 
 class Pass:
-    """One pass's device objects: its pipeline, Params buffer, target and hand-on
-    textures (none where no channel reads it, two where one reads its last frame)."""
+    """One pass's device objects: its pipeline, Params buffer, hand-on textures (none
+    where no channel reads it, two where one reads its last frame) and, where it draws
+    its output unrounded (no channel reads it, or it takes derivatives), a target."""
 
     def __init__(self, ctx, p, size, slots: int):
         wgpu, dev = ctx.wgpu, ctx.device
         self.p, self.plate = p, p.plate
-        self.pipeline = ctx.pipeline(port(p.plate), f"{p.plate.name}.wgsl")
+        text, file = port(p.plate), f"{p.plate.name}.wgsl"
+        # a pass read by a channel draws straight into its hand-on texture where it can
+        self.rounds = bool(slots) and in_draw(p.plate)
+        self.pipeline = (ctx.pipeline(text + IN_DRAW.replace("HEIGHT", f"{float(size[1])!r}"),
+                                      file, ctx.wgpu.TextureFormat.rgba16float,
+                                      "forma_chain_hand_on")
+                         if self.rounds else ctx.pipeline(text, file))
         self.bindings = wgsl_port.image_bindings(p.plate)
         nbytes = len(webgpu.pack(webgpu.params(p.plate, p.plate.defaults(), size, 0.0)))
         self.ubo = dev.create_buffer(size=nbytes, usage=wgpu.BufferUsage.UNIFORM | wgpu.BufferUsage.COPY_DST)
         use = wgpu.TextureUsage
-        self.target = dev.create_texture(size=(size[0], size[1], 1), format=ctx.format,
-                                         usage=use.RENDER_ATTACHMENT | use.TEXTURE_BINDING | use.COPY_SRC)
+        self.target = None if self.rounds else dev.create_texture(
+            size=(size[0], size[1], 1), format=ctx.format,
+            usage=use.RENDER_ATTACHMENT | use.TEXTURE_BINDING | use.COPY_SRC)
         self.slots = [dev.create_texture(size=(size[0], size[1], 1),
                                          format=wgpu.TextureFormat.rgba16float,
                                          usage=use.RENDER_ATTACHMENT | use.TEXTURE_BINDING | use.COPY_SRC)
@@ -116,8 +148,9 @@ class Chain:
         self.now: dict = {}
         self.images = {c.name: ctx.upload(GENERATED[c.name]()) for p in mp.passes
                        for c in p.channels if c.source == "image"}
-        self.round = ctx.pipeline(round_source(ctx.float_target), "float16 hand-on",
-                                  ctx.wgpu.TextureFormat.rgba16float)
+        self.round = (ctx.pipeline(round_source(ctx.float_target), "float16 hand-on",
+                                   ctx.wgpu.TextureFormat.rgba16float)
+                      if any(s.slots and not s.rounds for s in self.passes.values()) else None)
         self.staging = None  # read(): every pass's texels, made at the first
 
     def frame(self, t: float, every: bool = True) -> None:
@@ -139,12 +172,14 @@ class Chain:
                 entries.append({"binding": tb, "resource": tex.create_view()})
                 if sb is not None:
                     entries.append({"binding": sb, "resource": self.ctx.sampler(im.wrap)})
-            self.draw(enc, s.pipeline, entries, s.target)
-            if not s.slots:
-                continue
             # hand on, into the slot the last frame's is not
-            slot = glchain.next_slot(s.slots, self.last[p.name])
-            self.draw(enc, self.round, [{"binding": 0, "resource": s.target.create_view()}], slot)
+            slot = glchain.next_slot(s.slots, self.last[p.name]) if s.slots else None
+            self.draw(enc, s.pipeline, entries, slot if s.rounds else s.target)
+            if slot is None:
+                continue
+            if not s.rounds:
+                self.draw(enc, self.round, [{"binding": 0, "resource": s.target.create_view()}],
+                          slot)
             self.now[p.name] = slot
         dev.queue.submit([enc.finish()])
         self.last = {**self.last, **self.now}

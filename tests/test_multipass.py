@@ -498,6 +498,23 @@ def test_an_image_channel_is_an_in_top_of_the_network_and_the_nuke_chain_takes_i
     assert nodes["hue_rounding_buffer_a"]["inputs"] == ["Read1"]  # the selection, as alone
 
 
+# feedback (trail), an image channel (hue_rounding), alpha passes (alpha)
+SOME_CHAINS = ("trail", "hue_rounding", "alpha")
+
+
+def assert_same_chain(one, other, names) -> None:
+    """Two render paths' chains the same bit for bit, every pass at every time, on the
+    committed chains named."""
+    for name in names:
+        mp = load(EXPORTS / "plates" / f"{name}.passes.json")
+        a = chain.at_times(mp, one, SMALL, mp.times)
+        b = chain.at_times(mp, other, SMALL, mp.times)
+        for t in mp.times:
+            for p in mp.passes:
+                assert np.array_equal(a[t][p.name], b[t][p.name], equal_nan=True), \
+                    (one.name, mp.name, t, p.name)
+
+
 @pytest.mark.parametrize("path", ["canonical", "td", "wgsl", "blink"])
 def test_the_chain_on_the_device_is_the_per_pass_chain_bit_for_bit(path):
     # every committed chain: ping-pong (trail, cellular_fractal), an image channel
@@ -506,14 +523,8 @@ def test_the_chain_on_the_device_is_the_per_pass_chain_bit_for_bit(path):
     # Blink's in one process (harness/blinkchain.py) against a process a pass a frame
     draw = chain.canonical if path == "canonical" else chain.port(TARGETS[path])
     assert (draw.shader if path in ("canonical", "td") else draw.chain) is not None
-    for manifest in sorted((EXPORTS / "plates").glob("*.passes.json")):
-        mp = load(manifest)
-        gpu = chain.at_times(mp, draw, SMALL, mp.times)
-        cpu = chain.at_times(mp, chain.per_pass(draw), SMALL, mp.times)
-        for t in mp.times:
-            for p in mp.passes:
-                assert np.array_equal(gpu[t][p.name], cpu[t][p.name], equal_nan=True), \
-                    (mp.name, t, p.name)
+    assert_same_chain(draw, chain.per_pass(draw), [m.name.split(".")[0] for m in
+                                                    sorted((EXPORTS / "plates").glob("*.passes.json"))])
 
 
 def test_the_blink_chain_served_by_one_process_a_pass_is_the_chain_of_a_process_a_render(
@@ -522,15 +533,7 @@ def test_the_blink_chain_served_by_one_process_a_pass_is_the_chain_of_a_process_
     port = chain.port(TARGETS["blink"])
     assert port.session is not None
     draw = chain.RenderPath("blink", port.draw, session=port.session)  # a render a pass
-    # feedback (trail), an image channel (hue_rounding), alpha passes (alpha)
-    for name in ("trail", "hue_rounding", "alpha"):
-        mp = load(EXPORTS / "plates" / f"{name}.passes.json")
-        served = chain.at_times(mp, draw, SMALL, mp.times)
-        alone = chain.at_times(mp, chain.per_pass(draw), SMALL, mp.times)
-        for t in mp.times:
-            for p in mp.passes:
-                assert np.array_equal(served[t][p.name], alone[t][p.name], equal_nan=True), \
-                    (mp.name, t, p.name)
+    assert_same_chain(draw, chain.per_pass(draw), SOME_CHAINS)
 
 
 def rounding_cases() -> np.ndarray:
@@ -549,12 +552,22 @@ def rounding_cases() -> np.ndarray:
                   2 ** -26, 1e-40, -1e-40, 0.0, -0.0], np.float32)])
 
 
-def test_the_gpu_hands_on_float16_rounded_as_numpy_rounds_it():
-    # glchain.ROUND on the values where rounding is decided: every float16, the
-    # midpoints between neighbours and a float32 step either side, subnormal float16s,
-    # overflow, infinities, NaN; and random float32 bits. (llvmpipe's own conversion
-    # of a float written to RGBA16F truncates toward zero: hence ROUND.)
-    from harness import glchain
+# a pass handing its input on, as a pass's own draw rounds it (harness/handon.in_draw)
+PASS_ON = """#version 300 es
+precision highp float;
+uniform highp sampler2D src;
+layout(location = 0) out highp vec4 forma_half;  // the rounding's own name, taken
+void main() { forma_half = texelFetch(src, ivec2(gl_FragCoord.xy), 0); }
+"""
+
+
+@pytest.mark.parametrize("way", ["a draw of its own", "in the pass's draw"])
+def test_the_gpu_hands_on_float16_rounded_as_numpy_rounds_it(way):
+    # harness/handon.py's rounding, both ways, on the values where rounding is decided:
+    # every float16, the midpoints between neighbours and a float32 step either side,
+    # subnormal float16s, overflow, infinities, NaN; and random float32 bits.
+    # (llvmpipe's own conversion of a float written to RGBA16F truncates toward zero.)
+    from harness import handon
     from harness.gl import ES_VERTEX, context
     values = rounding_cases()
     w = 512
@@ -566,7 +579,8 @@ def test_the_gpu_hands_on_float16_rounded_as_numpy_rounds_it():
     src = ctx.texture((w, len(v) // (4 * w)), 4, data=v.tobytes(), dtype="f4")
     dst = ctx.texture(src.size, 4, dtype="f2")
     fbo = ctx.framebuffer([dst])
-    prog = gl.program(ES_VERTEX, glchain.ROUND, "float16 hand-on")
+    text = handon.ROUND if way == "a draw of its own" else handon.in_draw(PASS_ON)
+    prog = gl.program(ES_VERTEX, text, "float16 hand-on")
     vao = ctx.vertex_array(prog, [(gl.vbo, "2f", "a_pos")])
     try:
         src.use(location=0)
@@ -584,9 +598,88 @@ def test_the_gpu_hands_on_float16_rounded_as_numpy_rounds_it():
     assert np.array_equal(got[~nan], want.view(np.uint16)[~nan])
 
 
-def test_the_wgpu_chain_hands_on_float16_rounded_as_numpy_rounds_it():
-    # wgpuchain.ROUND on the same values as glchain.ROUND's test above, read from the
-    # adapter's own target format (float32, or its bits as uint), row order flipped
+def test_a_pass_rounds_in_its_own_draw_where_its_one_output_is_found():
+    from harness import handon
+    text = handon.in_draw(PASS_ON)
+    # the pass's text as it is, after its #version line; its main renamed by the
+    # preprocessor; the rounding's names clear of the pass's
+    assert text.startswith("#version 300 es\n#define main forma_pass_main\n#line 2\n"
+                           + PASS_ON.partition("\n")[2])
+    assert "vec4 forma_half_(vec4 v)" in text
+    assert text.endswith("forma_pass_main();\n    forma_half = forma_half_(forma_half);\n}\n")
+    # no output to name, or not one: None, and the chain draws the rounding apart
+    body = "void main() { o = vec4(1.0); }\n"
+    for decls in ["out vec4 o[1];\n",                                    # an array
+                  "#ifdef A\nout vec4 o;\n#else\nout vec4 p;\n#endif\n",  # two
+                  "out vec3 o;\n",                                       # not a vec4
+                  ""]:
+        assert handon.in_draw("#version 300 es\n" + decls + body) is None, decls
+    assert handon.in_draw("out vec4 o;\n" + body) is None              # no #version line
+    # a function's out parameter is not the output
+    two = "out vec4 o;\nvoid f(out vec4 x) { x = vec4(0.0); }\n" + body
+    assert handon.in_draw("#version 300 es\n" + two).endswith("o = forma_half(o);\n}\n")
+    # a name a directive spells is taken too
+    macro = "#version 300 es\n#define forma_pass_main 1\nout vec4 o;\n" + body
+    assert "#define main forma_pass_main_\n" in handon.in_draw(macro)
+
+
+def test_every_committed_chain_rounds_in_its_passes_own_draws():
+    # what the bit-for-bit tests above hold is the chain a frame a draw a pass
+    from harness import handon, wgpuchain
+    for manifest in sorted((EXPORTS / "plates").glob("*.passes.json")):
+        mp = load(manifest)
+        for p in mp.passes:
+            if p.name in mp.read:
+                for path in (chain.canonical, chain.port(TARGETS["td"])):
+                    shader = path.shader(p.plate, SMALL, 0.0)
+                    assert handon.in_draw(shader.fragment) is not None, (mp.name, p.name)
+                assert wgpuchain.in_draw(p.plate), (mp.name, p.name)
+
+
+def test_the_driver_reports_a_pass_s_error_at_its_own_line_in_the_rounding_draw():
+    from harness import handon
+    from harness.gl import ES_VERTEX, context
+    bad = ("#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() {\n"
+           "    o = vec4(1.0);\n    undeclared_name;\n}\n")
+    for text in (bad, handon.in_draw(bad)):
+        with pytest.raises(FormaError) as e:
+            context().program(ES_VERTEX, text, "pass")
+        assert "0:6(" in str(e.value), str(e.value)
+
+
+def test_the_gl_chain_rounding_in_a_draw_of_its_own_is_the_per_pass_chain_bit_for_bit(
+        monkeypatch):
+    # where a pass's output is not found (handon.in_draw gives None), handon.ROUND draws
+    # after it: the same numbers
+    from harness import glchain
+    monkeypatch.setattr(glchain, "in_draw", lambda fragment: None)
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    for path in (chain.canonical, chain.port(TARGETS["td"])):
+        assert_same_chain(path, chain.per_pass(path), SOME_CHAINS)
+
+
+# a port handing its input on (forma_pixel at the pixel asked), as a pass's own draw
+# rounds it (wgpuchain.IN_DRAW)
+WGSL_PASS_ON = """
+@group(0) @binding(0) var src: texture_2d<SCALAR>;
+
+@vertex
+fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let p = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    return vec4<f32>(p * 2.0 - 1.0, 0.0, 1.0);
+}
+
+fn forma_pixel(position: vec4<f32>) -> vec4<f32> {
+    return bitcast<vec4<f32>>(BITS(textureLoad(src, vec2<i32>(position.xy), 0)));
+}
+"""
+
+
+@pytest.mark.parametrize("way", ["a draw of its own", "in the pass's draw"])
+def test_the_wgpu_chain_hands_on_float16_rounded_as_numpy_rounds_it(way):
+    # wgpuchain's rounding, both ways, on the same values as the GL test above, read
+    # from the adapter's own target format (float32, or its bits as uint), row order
+    # flipped (by the draw of its own as it reads, by the pass's draw as it asks)
     from harness import webgpu, wgpuchain
     values = rounding_cases()
     w = 512
@@ -601,8 +694,15 @@ def test_the_wgpu_chain_hands_on_float16_rounded_as_numpy_rounds_it():
                             (w, h, 1))
     dst = dev.create_texture(size=(w, h, 1), format=wgpu.TextureFormat.rgba16float,
                              usage=use.RENDER_ATTACHMENT | use.COPY_SRC)
-    pipeline = ctx.pipeline(wgpuchain.round_source(ctx.float_target), "round.wgsl",
-                            wgpu.TextureFormat.rgba16float)
+    if way == "a draw of its own":
+        pipeline = ctx.pipeline(wgpuchain.round_source(ctx.float_target), "round.wgsl",
+                                wgpu.TextureFormat.rgba16float)
+    else:
+        scalar, bits = ("f32", "bitcast<vec4<u32>>") if ctx.float_target else ("u32", "")
+        text = (WGSL_PASS_ON.replace("SCALAR", scalar).replace("BITS", bits)
+                + wgpuchain.IN_DRAW.replace("HEIGHT", f"{float(h)!r}"))
+        pipeline = ctx.pipeline(text, "pass_on.wgsl", wgpu.TextureFormat.rgba16float,
+                                "forma_chain_hand_on")
     group = dev.create_bind_group(layout=pipeline.get_bind_group_layout(0),
                                   entries=[{"binding": 0, "resource": src.create_view()}])
     enc = dev.create_command_encoder()
@@ -621,6 +721,29 @@ def test_the_wgpu_chain_hands_on_float16_rounded_as_numpy_rounds_it():
     nan = np.isnan(v)
     assert np.isnan(got.view(np.float16)[nan]).all()
     assert np.array_equal(got[~nan], want.view(np.uint16)[~nan])
+
+
+def test_the_wgpu_chain_rounding_in_a_draw_of_its_own_is_the_per_pass_chain_bit_for_bit(
+        monkeypatch):
+    # a pass taking derivatives rounds in a draw of its own (wgpuchain.in_draw): the
+    # same numbers as the per-pass path
+    from harness import wgpuchain
+    monkeypatch.setattr(wgpuchain, "in_draw", lambda plate: False)
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    path = chain.port(TARGETS["wgsl"])
+    assert_same_chain(path, chain.per_pass(path), SOME_CHAINS)
+
+
+def test_a_wgsl_pass_taking_derivatives_rounds_in_a_draw_of_its_own(tmp_path, capsys):
+    from harness import wgpuchain
+    from transpile.plate import load_plate
+    for src, rounds in (("o = vec4(fwidth(p.x), 0.0, 0.0, 1.0);", False),
+                        ("o = vec4(p.x, 0.0, 0.0, 1.0);", True)):
+        (tmp_path / "d.glsl").write_text("void mainImage(out vec4 o, in vec2 p) {\n    "
+                                         + src + "\n}\n")
+        assert main(["import", "shadertoy", str(tmp_path / "d.glsl"), "-o",
+                     str(tmp_path / "plate.glsl"), "--plate", "1103", "--force"]) == 0
+        assert wgpuchain.in_draw(load_plate(tmp_path / "plate.glsl")) is rounds, src
 
 
 def test_the_blink_chain_hands_on_float16_rounded_as_numpy_rounds_it(tmp_path):
