@@ -121,8 +121,11 @@ class Pass:
                                       "forma_chain_hand_on")
                          if self.rounds else ctx.pipeline(text, file))
         self.bindings = wgsl_port.image_bindings(p.plate)
-        nbytes = len(webgpu.pack(webgpu.params(p.plate, p.plate.defaults(), size, 0.0)))
-        self.ubo = dev.create_buffer(size=nbytes, usage=wgpu.BufferUsage.UNIFORM | wgpu.BufferUsage.COPY_DST)
+        # a frame's Params differ in the clock alone: the rest found once
+        self.fixed = webgpu.params(p.plate, p.plate.defaults(), size, 0.0)
+        self.ubo = dev.create_buffer(size=len(webgpu.pack(self.fixed)),
+                                     usage=wgpu.BufferUsage.UNIFORM | wgpu.BufferUsage.COPY_DST)
+        self.groups: dict = {}  # the textures it reads (ids) -> its bind group
         use = wgpu.TextureUsage
         self.target = None if self.rounds else dev.create_texture(
             size=(size[0], size[1], 1), format=ctx.format,
@@ -163,23 +166,17 @@ class Chain:
                 continue
             s = self.passes[p.name]
             dev.queue.write_buffer(s.ubo, 0, webgpu.pack(
-                webgpu.params(s.plate, s.plate.defaults(), self.size, t)))
-            entries = [{"binding": 0, "resource": {"buffer": s.ubo, "offset": 0, "size": s.ubo.size}}]
-            for im, tb, sb in s.bindings:
-                c = p.channels[im.index]
-                tex = (self.images[c.name] if c.source == "image" else
-                       (self.last if c.previous else self.now)[c.name])
-                entries.append({"binding": tb, "resource": tex.create_view()})
-                if sb is not None:
-                    entries.append({"binding": sb, "resource": self.ctx.sampler(im.wrap)})
+                [(n, ty, off, float(t) if n == "u_t" else v) for n, ty, off, v in s.fixed]))
+            read = [self.images[c.name] if c.source == "image" else
+                    (self.last if c.previous else self.now)[c.name]
+                    for c in (p.channels[im.index] for im, _, _ in s.bindings)]
             # hand on, into the slot the last frame's is not
             slot = glchain.next_slot(s.slots, self.last[p.name]) if s.slots else None
-            self.draw(enc, s.pipeline, entries, slot if s.rounds else s.target)
+            self.draw(enc, s.pipeline, self.group(s, read), slot if s.rounds else s.target)
             if slot is None:
                 continue
             if not s.rounds:
-                self.draw(enc, self.round, [{"binding": 0, "resource": s.target.create_view()}],
-                          slot)
+                self.draw(enc, self.round, self.round_group(s), slot)
             self.now[p.name] = slot
         dev.queue.submit([enc.finish()])
         self.last = {**self.last, **self.now}
@@ -187,9 +184,30 @@ class Chain:
     def release(self) -> None:
         """Nothing to do: wgpu-py releases a device object when the last reference goes."""
 
-    def draw(self, enc, pipeline, entries: list, target) -> None:
-        group = self.ctx.device.create_bind_group(layout=pipeline.get_bind_group_layout(0),
-                                                  entries=entries)
+    def group(self, s: Pass, read: list):
+        """The pass's bind group reading these textures (its channels' in binding order),
+        made at the first frame that reads them: a run's textures are its own."""
+        key = tuple(id(tex) for tex in read)
+        if key not in s.groups:
+            entries = [{"binding": 0, "resource": {"buffer": s.ubo, "offset": 0,
+                                                   "size": s.ubo.size}}]
+            for (im, tb, sb), tex in zip(s.bindings, read):
+                entries.append({"binding": tb, "resource": tex.create_view()})
+                if sb is not None:
+                    entries.append({"binding": sb, "resource": self.ctx.sampler(im.wrap)})
+            s.groups[key] = (self.ctx.device.create_bind_group(
+                layout=s.pipeline.get_bind_group_layout(0), entries=entries), read)
+        return s.groups[key][0]
+
+    def round_group(self, s: Pass):
+        """ROUND's bind group reading the pass's target."""
+        if "round" not in s.groups:
+            s.groups["round"] = (self.ctx.device.create_bind_group(
+                layout=self.round.get_bind_group_layout(0),
+                entries=[{"binding": 0, "resource": s.target.create_view()}]), None)
+        return s.groups["round"][0]
+
+    def draw(self, enc, pipeline, group, target) -> None:
         rp = enc.begin_render_pass(color_attachments=[{
             "view": target.create_view(), "load_op": self.ctx.wgpu.LoadOp.clear,
             "store_op": self.ctx.wgpu.StoreOp.store, "clear_value": (0, 0, 0, 0)}])
