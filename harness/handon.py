@@ -10,7 +10,8 @@ Two ways to draw it, the same function either way:
   The pass's text is compiled token for token as it is; the GL preprocessor renames its
   `main` (a `#define` after the `#version` line, a `#line` putting the driver's line
   numbers back), and a `main` appended after it calls that and rounds the output. None
-  where the text's one vec4 output is not found among its tokens (then the second way).
+  where the text's one vec4 output is not found among its tokens, or a directive of its
+  names `main` (then the second way).
 - `ROUND`: a program of its own, a draw after the pass's, reading its RGBA32F target.
 tests/test_multipass.py holds the function to numpy over the values where rounding is
 decided, and both ways to the per-pass chain (each pass drawn alone, numpy rounding its
@@ -66,8 +67,9 @@ def in_draw(fragment: str) -> str | None:
     except FormaError:
         return None
     output = the_output(tokens)
-    if not version.startswith("#version") or not sep or output is None:
-        return None
+    if not version.startswith("#version") or not sep or output is None \
+            or "main" in words(t for t in tokens if t.kind == "preproc"):
+        return None  # a directive naming main could undo the rename (#undef main)
     names = words(tokens)
     entry, half = free("forma_pass_main", names), free("forma_half", names)
     return (f"{version}\n#define main {entry}\n#line 2\n{rest}\n#undef main\n"
@@ -97,7 +99,7 @@ def the_output(tokens: list) -> str | None:
     return found[0] if len(found) == 1 else None
 
 
-def words(tokens: list) -> set:
+def words(tokens) -> set:
     """Every identifier the text spells, its directives' included."""
     out = set()
     for t in tokens:

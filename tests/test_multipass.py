@@ -621,6 +621,9 @@ def test_a_pass_rounds_in_its_own_draw_where_its_one_output_is_found():
     # a name a directive spells is taken too
     macro = "#version 300 es\n#define forma_pass_main 1\nout vec4 o;\n" + body
     assert "#define main forma_pass_main_\n" in handon.in_draw(macro)
+    # a directive naming main could undo the rename: the rounding is drawn apart
+    for directive in ("#undef main", "#define main2 main", "#if defined(main)\n#endif"):
+        assert handon.in_draw(f"#version 300 es\n{directive}\nout vec4 o;\n" + body) is None
 
 
 def test_every_committed_chain_rounds_in_its_passes_own_draws():
