@@ -28,10 +28,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from transpile.errors import FormaError
+
 from . import cache
 from .gl import ES_VERTEX, Shader, assign_units, context, sampled
 from .handon import ROUND, in_draw
 from .inputs import GENERATED, as_input, digest
+
 
 def run(mp, shader, size, steps: list, checked: set) -> dict:
     """{frame: {pass: its output}} for each frame of `checked`, stepping `steps` in order;
@@ -96,10 +99,11 @@ class Chain:
         self.rounds = set()    # the passes rounding their output in their own draw
         for p in mp.passes:
             s = drawn[p.name]
-            fragment = in_draw(s.fragment) if p.name in self.read_by else None
-            if fragment is not None:
+            prog = self.rounding(s) if p.name in self.read_by else None
+            if prog is not None:
                 self.rounds.add(p.name)
-            prog = self.gl.program(s.vertex, fragment or s.fragment, s.what)
+            else:
+                prog = self.gl.program(s.vertex, s.fragment, s.what)
             assign_units(prog, [n for n, _ in s.samplers])
             for name, value in s.uniforms.items():
                 if name in prog:
@@ -130,6 +134,18 @@ class Chain:
             prog = self.gl.program(ES_VERTEX, ROUND, "float16 hand-on")
             prog["src"].value = 0
             self.round = (prog, self.vao(prog))
+
+    def rounding(self, s: Shader):
+        """The pass's program rounding its output in its draw (handon.in_draw), or None:
+        its output not found, or that program not compiling where the pass alone may
+        (then the pass alone is built, and its error, if any, is its own)."""
+        fragment = in_draw(s.fragment)
+        if fragment is None:
+            return None
+        try:
+            return self.gl.program(s.vertex, fragment, s.what)
+        except FormaError:
+            return None
 
     def keep(self, obj):
         self.made.append(obj)

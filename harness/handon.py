@@ -11,7 +11,8 @@ Two ways to draw it, the same function either way:
   `main` (a `#define` after the `#version` line, a `#line` putting the driver's line
   numbers back), and a `main` appended after it calls that and rounds the output. None
   where the text's one vec4 output is not found among its tokens, or a directive of its
-  names `main` (then the second way).
+  names `main` (then the second way). The pass's macros are undefined before the code
+  appended, which they would otherwise rewrite.
 - `ROUND`: a program of its own, a draw after the pass's, reading its RGBA32F target.
 tests/test_multipass.py holds the function to numpy over the values where rounding is
 decided, and both ways to the per-pass chain (each pass drawn alone, numpy rounding its
@@ -67,14 +68,34 @@ def in_draw(fragment: str) -> str | None:
     except FormaError:
         return None
     output = the_output(tokens)
-    if not version.startswith("#version") or not sep or output is None \
-            or "main" in words(t for t in tokens if t.kind == "preproc"):
+    directives = [t for t in tokens if t.kind == "preproc"]
+    macros = sorted(defined(directives))
+    if not version.startswith("#version") or "/*" in version or not sep or output is None \
+            or "main" in words(directives) or output in macros:
         return None  # a directive naming main could undo the rename (#undef main)
     names = words(tokens)
     entry, half = free("forma_pass_main", names), free("forma_half", names)
-    return (f"{version}\n#define main {entry}\n#line 2\n{rest}\n#undef main\n"
+    # a blank line first, should the pass's last line end in a backslash; then its macros
+    # undone, so none reaches the rounding's words (its locals, builtins, precisions)
+    return (f"{version}\n#define main {entry}\n#line 2\n{rest}\n\n#undef main\n"
+            + "".join(f"#undef {m}\n" for m in macros)
             + HALF.replace("NAME", half)
             + f"void main()\n{{\n    {entry}();\n    {output} = {half}({output});\n}}\n")
+
+
+def defined(directives: list) -> set:
+    """The names the `#define`s among these directives define."""
+    out = set()
+    for t in directives:
+        parts = t.text[1:].split(None, 1)
+        if len(parts) == 2 and parts[0] == "define":
+            name = ""
+            for ch in parts[1]:
+                if not (ch.isascii() and (ch.isalnum() or ch == "_")):
+                    break
+                name += ch
+            out.add(name)
+    return out - {""}
 
 
 def the_output(tokens: list) -> str | None:

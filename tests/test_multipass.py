@@ -639,6 +639,81 @@ def test_every_committed_chain_rounds_in_its_passes_own_draws():
                 assert wgpuchain.in_draw(p.plate), (mp.name, p.name)
 
 
+def drawn(text: str, values: np.ndarray, dtype: str) -> np.ndarray:
+    """A pass's text drawn over `values` (its src texture, RGBA32F, 512 wide) into a
+    target of `dtype` ("f4", "f2"), read back as that."""
+    from harness.gl import ES_VERTEX, context
+    gl = context()
+    gl.current()
+    ctx = gl.ctx
+    src = ctx.texture((512, len(values) // 2048), 4, data=values.tobytes(), dtype="f4")
+    dst = ctx.texture(src.size, 4, dtype=dtype)
+    fbo = ctx.framebuffer([dst])
+    prog = gl.program(ES_VERTEX, text, "pass")
+    vao = ctx.vertex_array(prog, [(gl.vbo, "2f", "a_pos")])
+    try:
+        src.use(location=0)
+        if "src" in prog:
+            prog["src"].value = 0
+        fbo.use()
+        fbo.clear(0.0, 0.0, 0.0, 0.0)
+        vao.render()
+        return np.frombuffer(fbo.read(components=4, dtype=dtype), np.float16 if dtype == "f2"
+                             else np.float32).copy()
+    finally:
+        for obj in (vao, fbo, dst, src):
+            obj.release()
+
+
+PASS_HEAD = "#version 300 es\nprecision highp float;\nuniform highp sampler2D src;\nout vec4 o;\n"
+PASS_MAIN = "void main() { o = texelFetch(src, ivec2(gl_FragCoord.xy), 0) * 1.5; }\n"
+# what the pass's own text may hold that the rounding appended after it must survive
+# (review: a plate's macros rewrote the rounding's words, one silently)
+PASSES = {
+    "a macro named as a local": PASS_HEAD + "#define b (uvec4(0))\n#define x 2.0\n" + PASS_MAIN,
+    "a macro for a builtin": PASS_HEAD + "#define lessThan greaterThan\n" + PASS_MAIN,
+    "a macro for a precision": "#version 300 es\n#define highp mediump\nprecision highp float;\n"
+                               "uniform highp sampler2D src;\nout vec4 o;\n" + PASS_MAIN,
+    "a tab in a define": PASS_HEAD + "#define\troundEven(a) (a)\n" + PASS_MAIN,
+    "a last line continued": PASS_HEAD + PASS_MAIN + "// the end \\",
+    "a comment opened on the version line": "#version 300 es /* the\n plate */\n"
+                                            + PASS_HEAD.partition("\n")[2] + PASS_MAIN,
+    "a discard and an early return": PASS_HEAD + "void main() {\n"
+        "    o = texelFetch(src, ivec2(gl_FragCoord.xy), 0);\n"
+        "    if (gl_FragCoord.x < 8.0) discard;\n    if (gl_FragCoord.y < 2.0) return;\n"
+        "    o *= 3.0;\n}\n",
+}
+
+
+@pytest.mark.parametrize("name", sorted(PASSES))
+def test_a_pass_rounding_in_its_draw_is_the_pass_alone_rounded_by_numpy(name):
+    from harness import handon
+    values = rounding_cases()
+    v = np.zeros(-(-len(values) // 2048) * 2048, np.float32)
+    v[:len(values)] = values
+    alone = drawn(PASSES[name], v, "f4")
+    fused = handon.in_draw(PASSES[name])
+    if fused is None:  # drawn apart: the draw of its own's test above holds that
+        assert name == "a comment opened on the version line"
+        return
+    got = drawn(fused, v, "f2")
+    with np.errstate(over="ignore", invalid="ignore"):
+        want = alone.astype(np.float16)
+    nan = np.isnan(alone)
+    assert np.isnan(got[nan]).all()
+    assert np.array_equal(got[~nan].view(np.uint16), want[~nan].view(np.uint16))
+
+
+def test_the_gl_chain_draws_the_rounding_apart_where_the_pass_s_rounding_draw_fails(
+        monkeypatch):
+    # a rounding text the driver refuses (no such one is known): the pass alone and
+    # handon.ROUND, the same numbers
+    from harness import glchain
+    monkeypatch.setattr(glchain, "in_draw", lambda fragment: "#version 300 es\nbroken\n")
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    assert_same_chain(chain.canonical, chain.per_pass(chain.canonical), ["hue_rounding"])
+
+
 def test_the_driver_reports_a_pass_s_error_at_its_own_line_in_the_rounding_draw():
     from harness import handon
     from harness.gl import ES_VERTEX, context
