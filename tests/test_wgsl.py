@@ -274,13 +274,13 @@ def test_a_pipeline_made_once_a_text_renders_each_render_its_own_values(tmp_path
                   for n, ty, off in layout]
         return ctx.render(text, (8, 4), values, "w.wgsl")[0]
     first, other, again = drawn(0.5), drawn(0.75), drawn(0.5)
-    assert list(ctx.pipelines).count((text, None)) == 1
+    assert list(ctx.pipelines).count((text, None, "fs_main")) == 1
     assert np.array_equal(first, again) and first[0, 0, 0] == 0.5 and other[0, 0, 0] == 0.75
     bad = "fn f() -> f32 {\n    let y: i32 = 1.5;\n    return 1.0;\n}\n"
     for _ in range(2):
         with pytest.raises(FormaError, match="i32"):
             ctx.pipeline(bad, "bad.wgsl")
-    assert (bad, None) not in ctx.pipelines
+    assert (bad, None, "fs_main") not in ctx.pipelines
 
 
 def test_isnan_and_isinf_read_the_bits_and_render_as_gl(tmp_path):
