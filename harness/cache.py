@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import threading
 import time
 from contextlib import contextmanager
 from functools import lru_cache
@@ -65,29 +66,63 @@ def making(name: str):
     """Held while this process makes the cache entry `name` (a hex key): a check's
     workers run a plate's targets side by side, each needing the same canonical renders,
     maps and kernel binaries; the second waits for the first's instead of making it
-    again. Nothing made asks for another entry inside, so a process holds one lock at a
-    time; past LOCK_PATIENCE, or without fcntl (Windows), it makes the entry anyway:
-    the worst is an entry made twice, never a hang."""
+    again. An entry may be made inside another's (a render whose SIMT build diverged
+    links the scalar build; a chain's run compiles its kernels on threads): a stripe this
+    process holds already is not waited for again, by any of its threads (two entries of
+    one process in one stripe are two entries; flock would make the second wait for the
+    first, which waits for it). Past LOCK_PATIENCE, or without fcntl (Windows), it makes
+    the entry anyway: the worst is an entry made twice, never a hang."""
     try:
         import fcntl
     except ImportError:  # pragma: no cover - not on the platforms CI runs
         yield
         return
+    stripe = int(name[:8], 16) % LOCKS
+    with _HELD_LOCK:
+        if stripe in _HELD:
+            _HELD[stripe][1] += 1
+            nested = True
+        else:
+            nested = False
+    if nested:
+        try:
+            yield
+        finally:
+            _leave(stripe, fcntl)
+        return
     try:  # a cache this process cannot write has no locks: the writer says why, after
         folder = cache_dir() / "locks"
         folder.mkdir(parents=True, exist_ok=True)
         # flock needs no write access: another user's lock file serves as well
-        fd = os.open(folder / f"{int(name[:8], 16) % LOCKS:02d}", os.O_RDONLY | os.O_CREAT, 0o666)
+        fd = os.open(folder / f"{stripe:02d}", os.O_RDONLY | os.O_CREAT, 0o666)
     except OSError:
         yield
         return
+    held = _lock(fd, fcntl)
+    with _HELD_LOCK:
+        _HELD[stripe] = [fd, 1, held]
     try:
-        held = _lock(fd, fcntl)
-        try:
-            yield
-        finally:
-            if held:
-                fcntl.flock(fd, fcntl.LOCK_UN)
+        yield
+    finally:
+        _leave(stripe, fcntl)
+
+
+_HELD: dict = {}   # stripe -> [its fd, how many of this process's entries are in it, locked]
+_HELD_LOCK = threading.Lock()
+
+
+def _leave(stripe: int, fcntl) -> None:
+    """One entry of the stripe made: the last of this process's lets it go."""
+    with _HELD_LOCK:
+        entry = _HELD[stripe]
+        entry[1] -= 1
+        if entry[1]:
+            return
+        del _HELD[stripe]
+    fd, _, held = entry
+    try:
+        if held:
+            fcntl.flock(fd, fcntl.LOCK_UN)
     finally:
         os.close(fd)
 

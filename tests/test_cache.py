@@ -146,6 +146,65 @@ def test_two_workers_wanting_one_image_draw_it_once(tmp_path, monkeypatch):
     assert log.read_text().count("drawn") == 2  # "one image" once, "another" once
 
 
+def _hold_briefly(args):
+    """In a worker process: hold the entry's stripe a while."""
+    import time
+    name, held = args
+    with cache.making(name):
+        open(held, "w").close()
+        time.sleep(1.0)
+    return time.monotonic()
+
+
+def test_an_entry_made_inside_another_of_its_stripe_waits_for_no_one(tmp_path, monkeypatch):
+    """A render whose SIMT build diverged links the scalar build inside the render's own
+    entry, and a chain compiles its kernels on threads inside its run's: an entry in a
+    stripe this process holds is made at once, by this thread or another of this
+    process's (flock alone made it wait LOCK_PATIENCE for itself: a CI run stood 300 s)."""
+    import threading
+    monkeypatch.setenv("FORMA_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(cache, "LOCK_PATIENCE", 10 ** 6)
+    same = [f"{k * cache.LOCKS:08x}" + "0" * 24 for k in range(3)]  # one stripe
+    assert len({int(n[:8], 16) % cache.LOCKS for n in same}) == 1
+    made = []
+
+    def nested():
+        with cache.making(same[0]):
+            with cache.making(same[1]):            # this thread
+                inner = threading.Thread(target=lambda: made.append(_in(same[2])))
+                inner.start()                      # another of this process's
+                inner.join()
+                made.append("inner")
+        made.append("outer")
+
+    def _in(name):
+        with cache.making(name):
+            return "thread"
+    t = threading.Thread(target=nested, daemon=True)
+    t.start()
+    t.join(timeout=30)
+    assert made == ["thread", "inner", "outer"]
+    assert not cache._HELD  # every stripe let go
+
+
+def test_another_process_still_waits_for_a_stripe_this_one_holds(tmp_path, monkeypatch):
+    import multiprocessing
+    import time
+    monkeypatch.setenv("FORMA_CACHE", str(tmp_path / "cache"))
+    held = tmp_path / "held"
+    name = "0" * 32
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(1) as pool:
+        ended = pool.map_async(_hold_briefly, [(name, str(held))])
+        while not held.exists():
+            time.sleep(0.01)
+        with cache.making(name[:7] + "1" + name[8:]):  # another entry, another stripe
+            quick = time.monotonic()
+        with cache.making(f"{cache.LOCKS:08x}" + name[8:]):  # its stripe: after it
+            waited = time.monotonic()
+        assert quick < ended.get()[0] <= waited
+
+
 def test_a_cache_that_cannot_be_written_says_so_through_a_render(tmp_path, monkeypatch):
     """The wait for another worker's entry needs a lock file; where none can be made the
     render goes on without one, and the cache's own error says what to do."""
