@@ -20,8 +20,6 @@ import tempfile
 import threading
 from pathlib import Path
 
-import numpy as np
-
 from transpile.errors import FormaError, Pos
 
 from transpile.files import write_atomic
@@ -384,6 +382,7 @@ def render(binary: Path, size: tuple[int, int], knobs: dict, inputs: list = ()) 
 
 
 def _run(binary: Path, size: tuple[int, int], knobs: dict, inputs: list = ()) -> np.ndarray:
+    import numpy as np  # here: the setup scripts' children compile kernels, render none
     w, h = size
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "out.raw"

@@ -18,8 +18,6 @@ from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
 
-import numpy as np
-
 from transpile.files import cache_dir, cache_folder, cache_hit, write_atomic
 
 HERE = Path(__file__).resolve().parent
@@ -41,6 +39,7 @@ def key(*parts) -> str:
 
 def image(parts: list, compute) -> np.ndarray:
     """The cached image for `parts`, or compute(), store and count it."""
+    import numpy as np  # here: the setup scripts' children import this module, not numpy
     if os.environ.get("FORMA_NO_CACHE"):
         COUNT["renders"] += 1
         return compute()

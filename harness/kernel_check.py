@@ -22,8 +22,10 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass
+from pathlib import Path
 
 from transpile.errors import FormaError, Pos
+from transpile.files import cache_dir, cache_hit, write_atomic
 
 PUNCT = sorted("""
 <<= >>= -> :: ++ -- << >> <= >= == != && || += -= *= /= %= &= |= ^= [[
@@ -136,8 +138,21 @@ def check(text: str, file: str, port: bool = False) -> None:
     key = (hashlib.sha256(text.encode("utf-8", "surrogatepass")).digest(), port)
     if key in _PASSED:
         return
-    _check(text, file, port)
+    mark = passed_mark(key)
+    if not cache_hit(mark):  # a marker: the setup scripts' children check the text again
+        _check(text, file, port)
+        write_atomic(mark, lambda t: Path(t).write_text(""))
     _PASSED.add(key)
+
+
+def passed_mark(key: tuple) -> Path:
+    """The marker of a text check() passed: its key, with this checker's source and the
+    Blink table's (the constructs it holds a text to) in the name."""
+    import transpile
+    h = hashlib.sha256(key[0] + bytes([key[1]]))
+    for f in (Path(__file__), Path(transpile.__file__).parent / "backends" / "blink" / "table.py"):
+        h.update(f.read_bytes())
+    return cache_dir() / "blink" / f"{h.hexdigest()[:24]}.checked"
 
 
 def _check(text: str, file: str, port: bool = False) -> None:

@@ -214,6 +214,25 @@ def test_the_emulation_refuses_what_blink_lacks(body, why, says):
     assert says in e.value.message, (why, e.value.message)  # and the reason is its own
 
 
+def test_a_text_the_token_check_passed_passes_in_another_process_by_its_marker(
+        tmp_path, monkeypatch):
+    # the setup scripts' children compile the kernel again (Nuke's Recompile): a marker
+    # in the cache, named by the text, the flag and the checker's and table's sources,
+    # answers there; another text, or the same as a port, is checked
+    from harness import kernel_check
+    monkeypatch.setenv("FORMA_CACHE", str(tmp_path / "cache"))
+    text = KERNEL.replace("BODY", "v.x = 1.0f;")
+    kernel_check.check(text, "k.blink")
+    monkeypatch.setattr(kernel_check, "_PASSED", set())  # as a new process
+    asked = []
+    monkeypatch.setattr(kernel_check, "_check", lambda t, f, port=False: asked.append(port))
+    kernel_check.check(text, "k.blink")
+    assert asked == []
+    kernel_check.check(text, "k.blink", port=True)
+    kernel_check.check(text.replace("1.0f", "2.0f"), "k.blink")
+    assert asked == [True, False]
+
+
 FUNCTIONS = """kernel K : ImageComputationKernel<ePixelWise>
 {
     Image<eWrite> dst;
