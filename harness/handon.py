@@ -70,9 +70,11 @@ def in_draw(fragment: str) -> str | None:
     output = the_output(tokens)
     directives = [t for t in tokens if t.kind == "preproc"]
     macros = sorted(defined(directives))
+    # the rename needs a #version line to follow (not one opening a comment), and no
+    # directive naming main (an #undef main would undo it); the rounding, a named output
     if not version.startswith("#version") or "/*" in version or not sep or output is None \
             or "main" in words(directives) or output in macros:
-        return None  # a directive naming main could undo the rename (#undef main)
+        return None
     names = words(tokens)
     entry, half = free("forma_pass_main", names), free("forma_half", names)
     # a blank line first, should the pass's last line end in a backslash; then its macros
