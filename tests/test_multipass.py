@@ -812,6 +812,30 @@ def test_the_wgpu_chain_rounding_in_a_draw_of_its_own_is_the_per_pass_chain_bit_
     assert_same_chain(path, chain.per_pass(path), SOME_CHAINS)
 
 
+def test_a_wgsl_chain_taking_derivatives_is_the_per_pass_chain_bit_for_bit(tmp_path,
+                                                                          monkeypatch):
+    # trail's buffer, read by itself and by the image, with a dFdy in its colour (whose
+    # sign the in-draw rounding's flipped rows would turn): drawn, then rounded apart
+    import shutil
+    from harness import wgpuchain
+    for f in (EXPORTS / "plates").glob("trail*"):
+        shutil.copy(f, tmp_path / f.name)
+    plate = tmp_path / "trail_buffer_a.glsl"
+    line = "    fragColor = vec4(max(last, vec3(d, d * 0.6, 0.2 * d)), 1.0);"
+    assert line in plate.read_text()
+    plate.write_text(plate.read_text().replace(line, line.replace(
+        "1.0);", "1.0) + vec4(0.0, 0.0, 8.0 * dFdy(d), 0.0);")))
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    mp = load(tmp_path / "trail.passes.json")
+    assert [wgpuchain.in_draw(p.plate) for p in mp.passes] == [False, True]
+    path = chain.port(TARGETS["wgsl"])
+    gpu = chain.at_times(mp, path, SMALL, mp.times)
+    cpu = chain.at_times(mp, chain.per_pass(path), SMALL, mp.times)
+    for t in mp.times:
+        for p in mp.passes:
+            assert np.array_equal(gpu[t][p.name], cpu[t][p.name], equal_nan=True), (t, p.name)
+
+
 def test_a_wgsl_pass_taking_derivatives_rounds_in_a_draw_of_its_own(tmp_path, capsys):
     from harness import wgpuchain
     from transpile.plate import load_plate
