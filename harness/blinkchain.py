@@ -4,7 +4,7 @@ pass's kernel is the object its single render links (blink.kernel_object); one b
 links them all (blink.compile_chain), and `runner --chain` (harness/blink/runner.cpp)
 renders each pass as a render of its own renders it (made and define()d afresh, its
 knobs, u_t, its inputs, init, every row), then hands its output on in memory, rounded to
-float16 as numpy rounds it (runner.cpp's half(), glchain.ROUND's arithmetic), as Nuke
+float16 as numpy rounds it (runner.cpp's half(), harness/handon.py's rule), as Nuke
 hands a node's output to the next. The per-pass path (multipass._per_pass) hands it on
 through files and numpy: the same numbers bit for bit (tests/test_multipass.py). A pass
 read as a previous frame reads the last frame's output, zeros before frame 0; only the

@@ -850,7 +850,7 @@ def test_a_wgsl_pass_taking_derivatives_rounds_in_a_draw_of_its_own(tmp_path, ca
 
 def test_the_blink_chain_hands_on_float16_rounded_as_numpy_rounds_it(tmp_path):
     # runner.cpp's half(), which the Blink chain hands each pass on through, on the same
-    # values as glchain.ROUND's test above
+    # values as handon's test above
     from harness import blink
     from transpile.backends import blink as blink_port
     plate = load(EXPORTS / "plates" / "trail.passes.json").passes[0].plate

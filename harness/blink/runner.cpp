@@ -196,7 +196,7 @@ int serve() {
 
 // float32 to the nearest float16 (ties to even, overflow to infinity, a NaN's payload
 // cut to ten bits) and back: numpy's astype(float16) and astype(float32) bit for bit, in
-// integer arithmetic as glchain.ROUND (which leaves a NaN to the driver)
+// integer arithmetic (harness/handon.py's rule, which leaves a NaN to the driver)
 float half(float v) {
     uint32_t b;
     std::memcpy(&b, &v, 4);
