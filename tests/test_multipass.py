@@ -627,15 +627,19 @@ def test_a_pass_rounds_in_its_own_draw_where_its_one_output_is_found():
 
 
 def test_every_committed_chain_rounds_in_its_passes_own_draws():
-    # what the bit-for-bit tests above hold is the chain a frame a draw a pass
+    # what the bit-for-bit tests above hold is the chain a frame a draw a pass: every
+    # pass some channel reads has its rounding program, and the driver builds it
     from harness import handon, wgpuchain
+    from harness.gl import context
     for manifest in sorted((EXPORTS / "plates").glob("*.passes.json")):
         mp = load(manifest)
         for p in mp.passes:
             if p.name in mp.read:
                 for path in (chain.canonical, chain.port(TARGETS["td"])):
                     shader = path.shader(p.plate, SMALL, 0.0)
-                    assert handon.in_draw(shader.fragment) is not None, (mp.name, p.name)
+                    fused = handon.in_draw(shader.fragment)
+                    assert fused is not None, (mp.name, p.name)
+                    context().program(shader.vertex, fused, f"{mp.name} {p.name}")
                 assert wgpuchain.in_draw(p.plate), (mp.name, p.name)
 
 
