@@ -61,7 +61,7 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
 # webgpu.BITS_ENTRY is, calling the port's forma_pixel at the pixel whose row is this
 # one's flipped (HEIGHT - y: a pixel centre's, exact), so the row order is the hand-on
 # texture's without a draw to flip it. Not for a plate taking derivatives, which the
-# flipped rows would change (in_draw).
+# flipped rows would change (rounds_in_draw).
 IN_DRAW = HALF + """
 // harness only: the port's colour handed on to the next pass, rounded, rows flipped
 @fragment
@@ -79,7 +79,7 @@ def round_source(float_target: bool) -> str:
     return ROUND.replace("SCALAR", scalar).replace("BITS", bits)
 
 
-def in_draw(plate) -> bool:
+def rounds_in_draw(plate) -> bool:
     """Whether the pass rounds its output in its own draw (IN_DRAW): it takes no
     derivative."""
     from transpile import ast as A
@@ -115,7 +115,7 @@ class Pass:
         self.p, self.plate = p, p.plate
         text, file = port(p.plate), f"{p.plate.name}.wgsl"
         # a pass read by a channel draws straight into its hand-on texture where it can
-        self.rounds = bool(slots) and in_draw(p.plate)
+        self.rounds = bool(slots) and rounds_in_draw(p.plate)
         self.pipeline = (ctx.pipeline(text + IN_DRAW.replace("HEIGHT", f"{float(size[1])!r}"),
                                       file, ctx.wgpu.TextureFormat.rgba16float,
                                       "forma_chain_hand_on")

@@ -640,7 +640,7 @@ def test_every_committed_chain_rounds_in_its_passes_own_draws():
                     fused = handon.in_draw(shader.fragment)
                     assert fused is not None, (mp.name, p.name)
                     context().program(shader.vertex, fused, f"{mp.name} {p.name}")
-                assert wgpuchain.in_draw(p.plate), (mp.name, p.name)
+                assert wgpuchain.rounds_in_draw(p.plate), (mp.name, p.name)
 
 
 def drawn(text: str, values: np.ndarray, dtype: str) -> np.ndarray:
@@ -807,10 +807,10 @@ def test_the_wgpu_chain_hands_on_float16_rounded_as_numpy_rounds_it(way):
 
 def test_the_wgpu_chain_rounding_in_a_draw_of_its_own_is_the_per_pass_chain_bit_for_bit(
         monkeypatch):
-    # a pass taking derivatives rounds in a draw of its own (wgpuchain.in_draw): the
+    # a pass taking derivatives rounds in a draw of its own (wgpuchain.rounds_in_draw): the
     # same numbers as the per-pass path
     from harness import wgpuchain
-    monkeypatch.setattr(wgpuchain, "in_draw", lambda plate: False)
+    monkeypatch.setattr(wgpuchain, "rounds_in_draw", lambda plate: False)
     monkeypatch.setenv("FORMA_NO_CACHE", "1")
     path = chain.port(TARGETS["wgsl"])
     assert_same_chain(path, chain.per_pass(path), SOME_CHAINS)
@@ -831,7 +831,7 @@ def test_a_wgsl_chain_taking_derivatives_is_the_per_pass_chain_bit_for_bit(tmp_p
         "1.0);", "1.0) + vec4(0.0, 0.0, 8.0 * dFdy(d), 0.0);")))
     monkeypatch.setenv("FORMA_NO_CACHE", "1")
     mp = load(tmp_path / "trail.passes.json")
-    assert [wgpuchain.in_draw(p.plate) for p in mp.passes] == [False, True]
+    assert [wgpuchain.rounds_in_draw(p.plate) for p in mp.passes] == [False, True]
     path = chain.port(TARGETS["wgsl"])
     gpu = chain.at_times(mp, path, SMALL, mp.times)
     cpu = chain.at_times(mp, chain.per_pass(path), SMALL, mp.times)
@@ -849,7 +849,7 @@ def test_a_wgsl_pass_taking_derivatives_rounds_in_a_draw_of_its_own(tmp_path, ca
                                          + src + "\n}\n")
         assert main(["import", "shadertoy", str(tmp_path / "d.glsl"), "-o",
                      str(tmp_path / "plate.glsl"), "--plate", "1103", "--force"]) == 0
-        assert wgpuchain.in_draw(load_plate(tmp_path / "plate.glsl")) is rounds, src
+        assert wgpuchain.rounds_in_draw(load_plate(tmp_path / "plate.glsl")) is rounds, src
 
 
 def test_the_blink_chain_hands_on_float16_rounded_as_numpy_rounds_it(tmp_path):
