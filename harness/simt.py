@@ -123,13 +123,13 @@ class Kernel:
             return text
         toks = self.toks
         at = self.top(a, b, ASSIGN)
-        lead = a + (toks[a].text == "const")
+        ty = a + (toks[a].text == "const")
         # a declaration: a type's name, then the variable's (T v = ..., auto v = ...)
-        decl = toks[a].text == "const" or (toks[a].kind == "ident" and lead + 1 < b
-                                            and toks[lead + 1].kind == "ident")
+        decl = toks[a].text == "const" or (toks[a].kind == "ident" and ty + 1 < b
+                                            and toks[ty + 1].kind == "ident")
         if not decl:
             return f"{{ {SERIAL} do {{ {text} }} while (forma_simt_z.next()); }}"
-        ty = a + (toks[a].text == "const")  # a declaration: declared, then stored a pass each
+        # a declaration: declared, then stored a pass each
         # declared before the passes as its type's zero (a template's T too; auto has no
         # type without its value)
         if not (at and at[0] == ty + 2 and toks[ty].kind == "ident" and toks[ty].text != "auto"
