@@ -18,7 +18,6 @@ the same values, a switched-off feature's `true` made `false` on the tree.
 """
 from __future__ import annotations
 
-import copy
 import statistics
 import tempfile
 import time
@@ -28,17 +27,15 @@ from pathlib import Path
 
 import numpy as np
 
-from transpile import ast as A
 from transpile.backends.common import Options
 from transpile.errors import FormaError
 from transpile.plate import Plate, load_plate
-from transpile.writer import Writer
 
 from . import images
 from .check import thresholds
 from .gl import ES_VERTEX, context
 from .progen import program
-from .render import canonical_textures, canonical_uniforms
+from .render import canonical_source, canonical_textures, canonical_uniforms
 from .targets import TARGETS
 
 RENDERED = ("td", "blink", "wgsl")
@@ -108,15 +105,9 @@ def variant_of(plate: Plate, variant: str):
 
 def source_without(plate: Plate, off) -> str:
     """The canonical source with each switched-off feature's `true` made `false`: one
-    literal changed on the tree, nothing else (no specialiser)."""
-    if not off:
-        return plate.source
-    unit = copy.deepcopy(plate.unit)
-    names = {f.name for f in plate.features if f.key in off}
-    for d in unit.decls:
-        if isinstance(d, A.VarDecl) and d.declarators and d.declarators[0].name in names:
-            d.declarators[0].init = A.Literal("bool", "false")
-    return Writer().unit(unit)
+    literal changed on the tree, nothing else (no specialiser); compiled at highp as
+    every reference render is (render.canonical_source)."""
+    return canonical_source(plate, off)
 
 
 def canonical(plate: Plate, values: dict, size, off=frozenset(), nudge: bool = False):

@@ -83,9 +83,10 @@ LOWER = ("mediump", "lowp")
 def canonical_source(plate: Plate, off=frozenset()) -> str:
     """The source every reference render compiles (moderngl's and the page's): the
     canonical file unmodified, unless features are `off` (canonical_without) or it asks
-    for mediump or lowp anywhere: the page's users' desktop GPUs run those as highp,
-    and so does every port, where llvmpipe (moderngl, ANGLE over Mesa) runs mediump in
-    half floats; so those are printed as highp (docs/checking.md, "mediump is highp")."""
+    for mediump or lowp anywhere, a fragment shader's ints by default: the page's users'
+    desktop GPUs run those as highp, and so does every port, where llvmpipe (moderngl,
+    ANGLE over Mesa) runs mediump floats in half floats and mediump ints in 16 bits; so
+    those are printed as highp (docs/checking.md, "mediump is highp")."""
     if not off and not asks_lower_precision(plate):
         return plate.source
     return canonical_without(plate, off)
@@ -93,6 +94,8 @@ def canonical_source(plate: Plate, off=frozenset()) -> str:
 
 def asks_lower_precision(plate: Plate) -> bool:
     from transpile import ast as A
+    if ints_default_to_mediump(plate.unit):
+        return True
     for n in plate.unit.walk():
         if isinstance(n, (A.Precision, A.Field)) and n.precision in LOWER:
             return True
@@ -100,6 +103,18 @@ def asks_lower_precision(plate: Plate) -> bool:
                                     *(getattr(n, "ret_quals", None) or [])]):
             return True
     return False
+
+
+def ints_default_to_mediump(unit) -> bool:
+    """Whether the unit computes with ints under GLSL ES 3.00's fragment default,
+    `precision mediump int`: it states no precision for int, and some value is an int
+    (measured on llvmpipe: x * 1000 + y past 16 bits wraps, and float() of a mediump
+    int is a mediump float, past 65504 infinite; tests/plates/mediump_int.glsl)."""
+    from transpile import ast as A
+    if any(isinstance(d, A.Precision) and d.type.name == "int" for d in unit.decls):
+        return False
+    return any(isinstance(n, A.Expr) and n.ty is not None and n.ty.scalar in ("int", "uint")
+               for n in unit.walk())
 
 
 def as_highp(decls: list) -> None:
@@ -139,6 +154,12 @@ def canonical_decls(plate: Plate, off=frozenset()) -> list:
                 if x.name in names:
                     x.init = A.Literal("bool", "false", ty=BOOL, const=True, pos=x.init.pos)
     as_highp(decls)
+    if ints_default_to_mediump(plate.unit):  # after #version and #extension, unconditional
+        lead = 0
+        while lead < len(decls) and isinstance(decls[lead], A.Preproc) and \
+                decls[lead].text.lstrip("# \t").split()[:1] in (["version"], ["extension"]):
+            lead += 1
+        decls.insert(lead, A.Precision("highp", A.TypeSpec("int")))
     return decls
 
 
@@ -186,7 +207,7 @@ def render_perturbed(plate: Plate, uniforms: dict, size=CARD, off=frozenset(),
     vertex stage, so only the inputs move; or the `source` given (the map's builtins
     nudged). Cached like every render."""
     if source is None:
-        source = plate.source if not off else canonical_without(plate, off)
+        source = canonical_source(plate, off)  # as the map's reference is drawn
     return context().render(ES_VERTEX, source, size, uniforms,
                             what=f"canonical source {plate.path.name} (perturbed)",
                             textures=canonical_textures(plate, inputs))[0]

@@ -214,3 +214,16 @@ def test_mediump_is_highp_on_every_path_as_on_the_page():
                                      render.canonical_uniforms(plate, plate.defaults(), size),
                                      what="mediump as written")
     assert len(np.unique(as_written[..., 0])) <= 3
+
+
+def test_ints_with_no_precision_are_highp_on_the_page_as_on_every_path():
+    """A fragment shader's ints default to mediump; SwiftShader runs them in 32 bits, as
+    desktop GPUs do, and the page on ANGLE over Mesa draws the highp source the harness
+    gives it (tests/test_render.py holds the canonical render to numpy and the ports)."""
+    need_page()
+    plate = load_plate(ROOT / "tests" / "plates" / "mediump_int.glsl")
+    size = (64, 32)
+    ref = render.render_canonical(plate, plate.defaults(), size)[0]
+    for angle in ("swiftshader", "gl"):
+        img, _ = page.render_page(plate, plate.defaults(), size, angle=angle)
+        assert np.abs(img[..., :3] - ref[..., :3]).max() < 1e-6, angle

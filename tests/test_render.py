@@ -37,6 +37,43 @@ def test_check_passes_at_every_tuple(path, tmp_path):
     assert sum(r.tuple.startswith("#") for r in rows) == len(plate.tuples()) * len(rendered)
 
 
+MEDIUMP_INT = ROOT / "tests" / "plates" / "mediump_int.glsl"
+
+
+def test_ints_with_no_precision_are_highp_on_every_path():
+    """A GLSL ES 3.00 fragment shader's ints default to mediump: desktop GPUs, the
+    page's, run them in 32 bits, llvmpipe in 16, and float() of one as a half float.
+    The reference compiles them highp (render.canonical_source), the sensitivity map's
+    renders too, and it and every port draw x * 1000 + y whole."""
+    from harness.gl import ES_VERTEX, context
+    plate = load_plate(MEDIUMP_INT)
+    size = (64, 32)
+    x = np.floor((np.arange(size[0]) + 0.5) / size[0] * 318.0)[None, :]
+    y = np.floor((np.arange(size[1]) + 0.5) / size[1] * 255.0)[:, None]  # top row first
+    n = (x * 1000 + y).astype(np.float32)  # float32's arithmetic, as the shader's
+    want = np.stack(np.broadcast_arrays(n / np.float32(318256), (n * np.float32(0.001)) % 1,
+                                        (n % 97) / np.float32(96)), -1)
+    assert n.max() > 2 ** 16  # past a 16-bit int, and a float16
+    ref = render.render_canonical(plate, plate.defaults(), size)[0]
+    assert np.abs(ref[..., :3] - want).max() < 1e-6
+    uniforms = render.canonical_uniforms(plate, plate.defaults(), size)
+    assert np.array_equal(render.render_perturbed(plate, uniforms, size), ref)
+    for t in ("td", "blink", "wgsl"):
+        assert np.abs(TARGETS[t].render(plate, plate.defaults(), size)[0] - ref).max() < 1e-6, t
+    # the file as written, on llvmpipe: 16-bit ints, which is why the harness says highp
+    as_written, _ = context().render(ES_VERTEX, plate.source, size, uniforms, what="as written")
+    assert np.abs(as_written[..., :3] - want).max() > 0.5
+
+
+def test_a_plate_stating_its_int_precision_is_compiled_as_written():
+    for path in PLATES:
+        plate = load_plate(path)
+        states = "precision highp int;" in plate.source
+        assert (render.canonical_source(plate) is plate.source) == states, path.name
+    head = render.canonical_source(load_plate(MEDIUMP_INT)).splitlines()[:3]
+    assert head == ["#version 300 es", "precision highp int;", "precision highp float;"]
+
+
 def test_bulb_tuples_are_the_seeds_twenty(bulb):
     tuples = bulb.tuples()
     assert len(tuples) == 20
