@@ -98,8 +98,9 @@ def test_the_sdf_kernel_declares_no_struct_and_renders_as_the_page():
 
 
 def single_exit_glsl(plate) -> str:
-    """The plate as GLSL, with only the single-exit pass applied to every function."""
-    decls = base.lowered_copy(plate.unit.decls)
+    """The plate as GLSL, with only the single-exit pass applied to every function (to
+    the declarations every reference render compiles: ints highp, render.canonical_decls)."""
+    decls = render.canonical_decls(plate)
     single_exit.run(decls, base.Namer(decls))
     w = Writer()
     for d in decls:
