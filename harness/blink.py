@@ -268,7 +268,7 @@ def linked(objs: list, base: list, listing: str) -> Path:
     """The binary of these kernel objects, runner.cpp's and `listing` (C++, or ""),
     linked once."""
     runner = runner_object(base)
-    key = _key(base[0], *base, *[o.name for o in objs], listing, "runner.cpp", "table.h")
+    key = _key(base[0], *base, *[o.name for o in objs], runner.name, listing, "table.h")
     binary = cache.cache_dir() / "blink" / key[:24]
     if cache.cache_hit(binary):
         return binary
@@ -289,9 +289,16 @@ def linked(objs: list, base: list, listing: str) -> Path:
     return binary
 
 
+# runner.cpp is the loop over the pixels, the knobs and the files: -O1 compiles it in
+# 0.65x the time of -O3 (0.9 s against 1.4, once a set of flags), the bulb's frame the
+# same (blink_bench.py: 69.9 and 70.3 ms against 71.0); no level changes a value
+RUNNER_LEVEL = "-O1"
+
+
 def runner_object(base: list) -> Path:
     """runner.cpp compiled once a compiler and flags: the part of every kernel's binary
     that is not the kernel (its standard headers were most of a small kernel's compile)."""
+    base = [RUNNER_LEVEL if f.startswith("-O") else f for f in base]
     key = _key(base[0], *base, "runner.cpp", "table.h")
     obj = cache.cache_dir() / "blink" / f"runner-{key[:24]}.o"
     if cache.cache_hit(obj):

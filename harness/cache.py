@@ -44,16 +44,31 @@ def image(parts: list, compute) -> np.ndarray:
         COUNT["renders"] += 1
         return compute()
     path = cache_dir() / "renders" / f"{key(*parts)[:32]}.npy"
-    if cache_hit(path):
-        return np.load(path)
+    img = _load(path)
+    if img is not None:
+        return img
     with making(path.stem):
-        if cache_hit(path):  # another worker drew it while this one waited
-            return np.load(path)
+        img = _load(path)  # another worker drew it while this one waited
+        if img is not None:
+            return img
         img = compute()
         COUNT["renders"] += 1
+        # not synced to the disk, as a cold check writes hundreds: a power cut may leave
+        # one empty, which _load reads as absent
         write_atomic(cache_folder("renders", img.nbytes) / path.name,
-                     lambda tmp: np.save(tmp, img))  # tmp ends in .npy
+                     lambda tmp: np.save(tmp, img), durable=False)  # tmp ends in .npy
     return img
+
+
+def _load(path: Path):
+    """A cached render, or None where there is none or it cannot be read whole."""
+    import numpy as np
+    if not cache_hit(path):
+        return None
+    try:
+        return np.load(path)
+    except (OSError, ValueError, EOFError):
+        return None
 
 
 LOCKS = 64         # stripes: two entries rarely share one, and the files are never removed

@@ -3,6 +3,8 @@ now, every source validates, and every port renders what the page renders at the
 plate's tuples."""
 from __future__ import annotations
 
+import contextlib
+
 import difflib
 import hashlib
 import sys
@@ -106,7 +108,9 @@ class Checker:
         def port(values, t):
             return target.render(plate, values, render.CARD, t, options=self.options,
                                  inputs=self.images(plate))[0]
-        self.tuples(plate, target.name, port, limits, target.backend.default_mode)
+        # a tuple a render of one port text: Blink's binary kept running for them
+        with (target.session or contextlib.nullcontext)():
+            self.tuples(plate, target.name, port, limits, target.backend.default_mode)
 
     def page(self, plate: Plate, angle: str):
         """The canonical source as the page draws it, on one of ANGLE's back ends,
@@ -134,17 +138,20 @@ class Checker:
             # where no pixel differs beyond the tolerance and the whole image passes, the
             # map cannot move the verdict: it is measured for the report only (a cold
             # check's cost, docs/checking.md); a sub-level mean difference needs its floor
-            pair = images.Pair(canon, other)  # its arrays made once for every figure below
+            # the canonical side's arrays made once for the row and the map's nudges, the
+            # pair's for every figure below
+            ref = images.Side(canon)
+            pair = images.Pair(ref, other)
             moved = sensitivity.moved(pair).any()
             whole = None if moved else pair.agreement()  # judge's, when no map
-            smap = (self.sensitivity(plate, values, t, canon)
+            smap = (self.sensitivity(plate, values, t, ref)
                     if self.report_dir is not None or moved
                     or whole.failures(limits, own_nonfinite=True) else None)
             row = self.judged(plate, name, f"#{i + 1}/{len(tuples)}", values, canon, other,
                               smap, limits, whole, pair)
             if row.verdict == "FAIL" and smap is not None and not smap.libm:
                 # the libm nudges cost as much again: only where the uniforms' fail
-                smap = self.sensitivity(plate, values, t, canon, libm=True)
+                smap = self.sensitivity(plate, values, t, ref, libm=True)
                 row = self.judged(plate, name, row.tuple, values, canon, other, smap, limits,
                                   whole, pair)
             if row.verdict == "FAIL":

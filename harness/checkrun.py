@@ -133,7 +133,8 @@ class Run:
         misses = [u for u in todo if u.index not in done]
         # one unit to run is run here, unless workers are up already: starting one costs more
         if self.jobs > 1 and (self.pool is not None or len(misses) > 1):
-            futures = {u.index: self._pool().submit(_unit, u) for u in side_by_side(misses)}
+            futures = {u.index: self._pool().submit(_unit, u)
+                       for u in side_by_side(misses, table or target_table())}
         try:
             return self._gather(todo, keys, done, futures)
         finally:
@@ -159,13 +160,16 @@ class Run:
         return rows
 
 
-def side_by_side(todo: list[Unit]) -> list[Unit]:
+def side_by_side(todo: list[Unit], table: dict) -> list[Unit]:
     """The order units go to the workers: a target across the plates, then the next, so
     workers side by side draw different plates (a plate's targets share its canonical
-    renders and maps, which one draws while the other waits, harness/cache.making);
-    rows are still given in the run's order."""
+    renders and maps, which one draws while the other waits, harness/cache.making); the
+    targets that render first, the text-only ones (a few tenths of a second a unit)
+    last, where they fill the time one worker would otherwise wait for the other's
+    last render (`table`: target_table's). Rows are still given in the run's order."""
     names = list(dict.fromkeys(u.target for u in todo))
-    return sorted(todo, key=lambda u: (names.index(u.target), u.index))
+    return sorted(todo, key=lambda u: (not table.get(u.target, [None, True])[1],
+                                       names.index(u.target), u.index))
 
 
 def dedupe(rows: list, loads: set) -> list:

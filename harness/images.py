@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -67,30 +68,58 @@ def buf(img: np.ndarray) -> oiio.ImageBuf:
     return b
 
 
+class Side:
+    """One render as every comparison of it reads it, each array made once: its clamped
+    RGB, their levels, its finiteness and OpenImageIO's buffer of it. A check's canonical
+    render is one side of its row and of each of the map's nudges (harness/check.py)."""
+
+    def __init__(self, img: np.ndarray):
+        self.img = img
+
+    @cached_property
+    def clamped(self) -> np.ndarray:
+        return clamped(self.img)
+
+    @cached_property
+    def levels(self) -> np.ndarray:
+        return levels(self.clamped)
+
+    @cached_property
+    def finite(self) -> np.ndarray:
+        return np.isfinite(self.img[..., :3])
+
+    @cached_property
+    def buf(self) -> oiio.ImageBuf:
+        return buf(self.clamped)
+
+
+def side(img) -> Side:
+    """A render as a Side: as it is where it is one (shared), else its own."""
+    return img if isinstance(img, Side) else Side(img)
+
+
 class Pair:
     """Two renders compared, each array derived from them made once however many
     figures are asked of the pair (a check row's whole image, its stable pixels, its
-    differing pixels; a sensitivity map's nudge, its instability and its floor)."""
+    differing pixels; a sensitivity map's nudge, its instability and its floor); either
+    may be a Side shared with other pairs."""
 
-    def __init__(self, a: np.ndarray, b: np.ndarray):
-        self.a, self.b = a, b
-        self._d = self._clamped = self._finite = self._oiio = None
+    def __init__(self, a, b):
+        self.sa, self.sb = side(a), side(b)
+        self.a, self.b = self.sa.img, self.sb.img
+        self._d = self._oiio = None
 
     @property
     def d(self) -> np.ndarray:
         """|a - b| per channel in levels of 255, clamped (H x W x 3): each level exact,
         their difference rounded once."""
         if self._d is None:
-            ca, cb = clamped(self.a), clamped(self.b)
-            self._d = np.abs(levels(ca) - levels(cb))
-            self._clamped = ca, cb
+            self._d = np.abs(self.sa.levels - self.sb.levels)
         return self._d
 
     @property
     def finite(self) -> tuple[np.ndarray, np.ndarray]:
-        if self._finite is None:
-            self._finite = np.isfinite(self.a[..., :3]), np.isfinite(self.b[..., :3])
-        return self._finite
+        return self.sa.finite, self.sb.finite
 
     def differing(self, by: float = 1.0) -> np.ndarray:
         """Pixels where any channel differs by more than `by` levels (bool, H x W)."""
@@ -113,8 +142,7 @@ class Pair:
         always over the whole image."""
         d = self.d
         if self._oiio is None:
-            ca, cb = self._clamped
-            res = oiio.ImageBufAlgo.compare(buf(ca), buf(cb), 1.0 / 255.0, 1.0 / 255.0)
+            res = oiio.ImageBufAlgo.compare(self.sa.buf, self.sb.buf, 1.0 / 255.0, 1.0 / 255.0)
             self._oiio = float(res.meanerror * 255.0), float(res.maxerror * 255.0)
         fa, fb = self.finite
         apart = apart_classes(self.a[..., :3], self.b[..., :3], fa, fb)

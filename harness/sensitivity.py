@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import render
-from .images import Pair
+from .images import Pair, side
 
 TOLERANCE = 1.0  # levels of 255: the default ch>1 threshold's per-channel tolerance
 # past this share of unstable pixels (%) a render says too little about a port: FAIL
@@ -98,9 +98,10 @@ def moved(pair: Pair) -> np.ndarray:
 
 
 def sensitivity(plate, values: dict, size=render.CARD, t: float = 0.0, off=frozenset(),
-                inputs: list | None = None, base: np.ndarray | None = None,
+                inputs: list | None = None, base=None,
                 libm: bool = True) -> Map:
-    """The map of one tuple; `base` is its canonical render, where the caller has it.
+    """The map of one tuple; `base` is its canonical render (or its images.Side), where
+    the caller has it.
     Without `libm`, only the uniforms are nudged: the check asks for the builtins' two
     renders only where a port fails without them (they cost as much again)."""
     uniforms = render.canonical_uniforms(plate, values, size, t)
@@ -113,11 +114,13 @@ def sensitivity(plate, values: dict, size=render.CARD, t: float = 0.0, off=froze
     return measured(base, renders, libm)
 
 
-def measured(base: np.ndarray, renders: list, libm: bool) -> Map:
-    """The map of a render and its nudged renders: unstable wherever any moved it, the
-    floor the worst nudge's mean difference on the rest."""
+def measured(base, renders: list, libm: bool) -> Map:
+    """The map of a render (an array, or a Side shared with the check's row) and its
+    nudged renders: unstable wherever any moved it, the floor the worst nudge's mean
+    difference on the rest."""
+    base = side(base)
     pairs = [Pair(base, other) for other in renders]
-    mask = np.zeros(base.shape[:2], dtype=bool)
+    mask = np.zeros(base.img.shape[:2], dtype=bool)
     for pair in pairs:
         mask |= moved(pair)
     floor = max((pair.mean(~mask) for pair in pairs), default=0.0)

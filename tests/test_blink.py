@@ -954,3 +954,35 @@ def test_every_helper_is_one_mechanism_a_template_or_functions():
     assert "template" in found and "overload" in found  # both mechanisms, each on its own
     assert not set(found) & (blink_table.AVOIDED | {k for k, row in blink_table.CONSTRUCTS.items()
                                                     if not row[2]})
+
+
+def test_a_check_renders_a_plates_blink_tuples_with_one_process_of_its_binary(tmp_path,
+                                                                               monkeypatch):
+    """Checker.renders runs a target's tuples in its session: every Blink tuple of a
+    plate is a request to one served process of the kernel's binary, not a process a
+    tuple, and the rows are the same."""
+    from harness.check import Checker
+    from harness.targets import TARGETS
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    plate = load_plate(ROOT / "shaders" / "gabor.glsl")
+    started = []
+    monkeypatch.setattr(harness_blink, "Server", lambda b, made=harness_blink.Server:
+                        started.append(b) or made(b))
+    checker = Checker(tmp_path, quiet=True)
+    checker.target(plate, TARGETS["blink"])
+    rows = [r for r in checker.report.rows if r.tuple.startswith("#")]
+    assert len(rows) == len(plate.tuples()) > 1 and all(r.verdict == "ok" for r in rows)
+    assert len(started) == 1 and harness_blink._SERVERS is None
+
+
+def test_the_runner_at_its_level_renders_the_bytes_it_renders_at_o3(bulb, monkeypatch):
+    """runner.cpp is compiled at blink.RUNNER_LEVEL, not the kernel's -O3 (a cold check
+    compiles it once a set of flags): the same bytes either way."""
+    monkeypatch.setenv("FORMA_NO_CACHE", "1")
+    text, knobs = blink.emit(bulb), {"p_power": 5.0}
+    ours = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink")
+    monkeypatch.setattr(harness_blink, "RUNNER_LEVEL", "-O3")
+    o3 = harness_blink.compile_kernel(text, "Forma_mandelbulb", "mandelbulb.blink")
+    assert o3 != ours  # another binary: the runner's level is in its key
+    assert np.array_equal(harness_blink.run_kernel(o3, (40, 24), knobs),
+                          harness_blink.run_kernel(ours, (40, 24), knobs), equal_nan=True)

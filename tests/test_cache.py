@@ -217,3 +217,23 @@ def test_a_cache_that_cannot_be_written_says_so_through_a_render(tmp_path, monke
     with pytest.raises(FormaError) as e:
         cache.image(["an image"], lambda: np.zeros((2, 2, 4), np.float32))
     assert "FORMA_CACHE" in e.value.headline()
+
+
+def test_a_cached_render_left_empty_or_cut_short_is_drawn_again(tmp_path, monkeypatch):
+    """Render entries are not synced to the disk (a cold check writes hundreds), so a
+    power cut may leave one empty or short: it is read as absent, drawn again and
+    replaced, never loaded as an image."""
+    import numpy as np
+    monkeypatch.setenv("FORMA_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv("FORMA_NO_CACHE", raising=False)
+    img = np.arange(24, dtype=np.float32).reshape(2, 3, 4)
+    assert np.array_equal(cache.image(["torn"], lambda: img), img)
+    (entry,) = (tmp_path / "cache" / "renders").glob("*.npy")
+    whole = entry.read_bytes()
+    for torn in (b"", whole[:len(whole) - 8]):
+        entry.write_bytes(torn)
+        drawn = []
+        got = cache.image(["torn"], lambda: drawn.append(1) or img + 1)
+        assert drawn == [1] and np.array_equal(got, img + 1)
+        assert np.array_equal(np.load(entry), img + 1)  # replaced whole
+        entry.write_bytes(whole)

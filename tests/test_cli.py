@@ -272,3 +272,18 @@ def test_bench_atlas_times_each_plate_and_target_cold_warm_and_transpiled(tmp_pa
     assert all(x["verdict"] == "ok" and x["replayed"] and x["rows"] >= 1 and x["cold_s"] > 0
                and x["transpile_ms"] > 0 for x in doc["rows"])
     assert set(doc["per_target_median"]) == {"td", "nk"} and "self_reads" in doc["per_plate_sum"]
+
+
+def test_workers_take_the_rendering_units_first_a_target_across_the_plates():
+    """checkrun.side_by_side: a target across the plates (so two workers draw different
+    plates), the targets that render before the text-only ones, which then fill the
+    time one worker would wait for the other's last render."""
+    from pathlib import Path
+    from harness import checkrun
+    table = {"td": [".td.glsl", True], "tdsetup": [".td.py", False], "blink": [".blink", True],
+             "nk": [".nk", False]}
+    todo = checkrun.units([Path("a.glsl"), Path("b.glsl")], list(table), ["swiftshader"])
+    order = [(u.path.stem, u.target) for u in checkrun.side_by_side(todo, table)]
+    assert order == [("a", "td"), ("b", "td"), ("a", "blink"), ("b", "blink"),
+                     ("a", "page/swiftshader"), ("b", "page/swiftshader"),
+                     ("a", "tdsetup"), ("b", "tdsetup"), ("a", "nk"), ("b", "nk")]

@@ -273,3 +273,27 @@ def test_the_agreement_figures_of_a_small_case_worked_by_hand():
     assert (top.nonfinite, top.source_nonfinite, top.nonfinite_apart) == (0, 0, 0)
     assert images.differing(a, b).tolist() == [[True, True], [False, False]]
     assert images.finite_pixels(a).tolist() == [[True, True], [False, False]]
+
+
+def test_a_render_shared_by_pairs_is_derived_once_and_gives_each_the_same_figures(monkeypatch):
+    """A check's canonical render is one side of its row and of each of the map's nudges
+    (images.Side): its clamped levels, finiteness and OpenImageIO buffer are made once,
+    and every figure is what a pair of plain arrays gives."""
+    rng = np.random.default_rng(5)
+    canon = rng.random((6, 5, 4), dtype=np.float32)
+    canon[0, 0, 0], canon[1, 1, 1] = np.nan, np.inf
+    others = [canon + rng.normal(0, s, canon.shape).astype(np.float32) for s in (0.001, 0.01, 0.1)]
+    where = np.ones(canon.shape[:2], bool)
+    where[2] = False
+
+    def figures(pair):
+        return (pair.agreement(), pair.agreement(where), pair.differing().tolist(),
+                pair.finite_apart().tolist(), pair.mean(where))
+    alone = [figures(images.Pair(canon, o)) for o in others]
+    made = []
+    real = images.clamped
+    monkeypatch.setattr(images, "clamped", lambda img: made.append(img) or real(img))
+    ref = images.Side(canon)
+    assert [figures(images.Pair(ref, o)) for o in others] == alone
+    assert sum(img is canon for img in made) == 1  # the canonical side, once for three pairs
+    assert len(made) == 1 + len(others)

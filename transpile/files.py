@@ -38,8 +38,11 @@ def _folder(path: Path) -> None:
         raise FormaError("cannot write: a folder stands there", file=str(path))
 
 
-def _temporary(path: Path, write: Callable[[str], None], mode: int = 0o666) -> str:
-    """Write through `write(tmp)` to a temporary beside `path`; its name."""
+def _temporary(path: Path, write: Callable[[str], None], mode: int = 0o666,
+               durable: bool = True) -> str:
+    """Write through `write(tmp)` to a temporary beside `path`; its name. `durable`: on
+    the disk before it is renamed into place, so a power cut leaves the old file or the
+    new, never an empty one (a cache entry needs no more than whole or absent)."""
     _folder(path)
     try:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=PREFIX, suffix=path.suffix)
@@ -49,8 +52,9 @@ def _temporary(path: Path, write: Callable[[str], None], mode: int = 0o666) -> s
     try:
         write(tmp)
         os.chmod(tmp, mode & ~_umask())  # mkstemp makes it 0600; a written file is not private
-        with open(tmp, "rb+") as f:
-            os.fsync(f.fileno())
+        if durable:
+            with open(tmp, "rb+") as f:
+                os.fsync(f.fileno())
     except BaseException as e:
         _remove(tmp)
         if isinstance(e, OSError):
@@ -66,10 +70,12 @@ def _remove(tmp: str) -> None:
         pass
 
 
-def write_atomic(path: Path, write: Callable[[str], None], mode: int = 0o666) -> None:
-    """One file, whole or not at all; `write(tmp)` writes it to the path it is given."""
+def write_atomic(path: Path, write: Callable[[str], None], mode: int = 0o666,
+                 durable: bool = True) -> None:
+    """One file, whole or not at all; `write(tmp)` writes it to the path it is given
+    (`durable`: _temporary's)."""
     path = Path(path)
-    tmp = _temporary(path, write, mode)
+    tmp = _temporary(path, write, mode, durable)
     try:
         os.replace(tmp, path)
     except BaseException as e:
