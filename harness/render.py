@@ -2,6 +2,8 @@
 each port as a user pastes it, behind an emulation of what its host declares."""
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
 from transpile.backends import td
@@ -89,7 +91,17 @@ def canonical_source(plate: Plate, off=frozenset()) -> str:
     those are printed as highp (docs/checking.md, "mediump is highp")."""
     if not off and not asks_lower_precision(plate):
         return plate.source
-    return canonical_without(plate, off)
+    key = (id(plate), frozenset(off))
+    kept = _PRINTED.get(key)
+    # printed once a plate (a check asks for it a render: 14 ms a time for the bulb)
+    if kept is None or kept[0]() is not plate or kept[1] is not plate.source:
+        kept = _PRINTED[key] = (weakref.ref(plate), plate.source, canonical_without(plate, off))
+        weakref.finalize(plate, _PRINTED.pop, key, None)
+    return kept[2]
+
+
+# (id of a plate, off) -> (the plate, weakly; the source it was printed from; the text)
+_PRINTED: dict = {}
 
 
 def asks_lower_precision(plate: Plate) -> bool:

@@ -74,6 +74,21 @@ def test_a_plate_stating_its_int_precision_is_compiled_as_written():
     assert head == ["#version 300 es", "precision highp int;", "precision highp float;"]
 
 
+def test_a_printed_reference_is_printed_once_a_plate(monkeypatch):
+    """A plate whose reference is printed from the tree (here its ints made highp) is
+    printed once for every render that asks, again for another plate; the text is the
+    one printed afresh."""
+    plate = load_plate(MEDIUMP_INT)
+    printed = []
+    real = render.canonical_without
+    monkeypatch.setattr(render, "canonical_without",
+                        lambda p, off: printed.append(off) or real(p, off))
+    texts = [render.canonical_source(plate) for _ in range(3)]
+    assert len(printed) == 1 and texts[0] == real(plate, frozenset())
+    again = load_plate(MEDIUMP_INT)
+    assert render.canonical_source(again) == texts[0] and len(printed) == 2
+
+
 def test_bulb_tuples_are_the_seeds_twenty(bulb):
     tuples = bulb.tuples()
     assert len(tuples) == 20
