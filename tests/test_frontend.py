@@ -247,3 +247,20 @@ def test_td_keywords_are_names_in_es_and_words_in_vulkan_glsl():
         if not es or vk.returncode == 0:
             wrong.append(w)
     assert wrong == [], f"not ES names refused by Vulkan GLSL: {wrong}"
+
+
+def test_walk_is_the_recursive_pre_order_of_children_on_every_shader():
+    """ast.walk, on its explicit stack with children pushed inline, visits what a
+    recursive pre-order over ast.children visits, in that order, on every shader here
+    (a lowered copy too, whose lists and nodes are fresh)."""
+    from transpile.passes.base import lowered_copy
+
+    def pre_order(n):
+        yield n
+        for k in A.children(n):
+            yield from pre_order(k)
+    for path in ALL_SHADERS:
+        unit = parse(path.read_text(encoding="utf-8"))
+        check(unit)
+        for tree in (unit, A.Unit(lowered_copy(unit.decls))):
+            assert [id(n) for n in tree.walk()] == [id(n) for n in pre_order(tree)], path.name

@@ -41,14 +41,25 @@ class Node:
         read when it is reached, after the caller has seen it (as a recursive walk reads
         them), on an explicit stack: nested generators cost a frame a level."""
         stack = [self]
-        pop, extend = stack.pop, stack.extend
+        pop, push, extend = stack.pop, stack.append, stack.extend
+        nodes, backwards = _NODES, _BACKWARDS
         while stack:
             n = pop()
             yield n
-            kids = _kids(n)
-            if kids:
-                kids.reverse()
-                extend(kids)
+            # _kids(n) pushed last first, inline: this loop is most of every pass's time
+            d, cls = n.__dict__, type(n)
+            names = backwards.get(cls) or _backwards(cls)
+            for name in names:
+                v = d[name]
+                t = type(v)
+                if t in nodes:
+                    push(v)
+                elif t is list:
+                    if v:
+                        extend([x for x in reversed(v) if type(x) in nodes])
+                elif t is not str and t not in _IMMUTABLE and isinstance(v, (Node, list)):
+                    extend(reversed([v] if isinstance(v, Node) else
+                                    [x for x in v if isinstance(x, Node)]))
 
 
 def plain_deepcopy(obj, memo: dict):
@@ -106,6 +117,14 @@ _NODES: set = {Node}  # every Node class (Node.__init_subclass__): a type test, 
 
 _HOLDERS: dict = {}
 _LEAF_TYPES = {"str", "bool", "int", "float", "Optional[str]", "Optional[bool]"}
+
+
+_BACKWARDS: dict = {}  # holder_fields, last first (walk's stack)
+
+
+def _backwards(cls) -> tuple:
+    _BACKWARDS[cls] = tuple(reversed(holder_fields(cls)))
+    return _BACKWARDS[cls]
 
 
 def holder_fields(cls) -> tuple:
