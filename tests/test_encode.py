@@ -38,6 +38,30 @@ def test_a_python_literal_reads_back_equal(text):
         assert "\r" not in lit and "\x00" not in lit
 
 
+@SETTINGS
+@given(st.text(st.characters(max_codepoint=0x7F), max_size=60))
+def test_an_ascii_python_literal_is_the_general_one(text):
+    """py_string's ASCII path (one translate) writes what its loop writes: the loop's
+    output for the same text with one visible non-ASCII letter after it, less that
+    letter."""
+    t = "first line\n" + text
+    lit = py_string(t)
+    assert ast.literal_eval(lit) == t
+    assert lit == py_string(t + "\u00e9")[:-4] + '"""'
+    assert not any(ord(c) < 0x20 and c not in "\n\t" or c == "\x7f" for c in lit)
+
+
+@SETTINGS
+@given(st.text(st.characters(max_codepoint=0x7F), max_size=60))
+def test_an_ascii_comment_shows_what_the_character_loop_shows(text):
+    """encode._shown's ASCII path (one translate) is its loop, for each set of kept
+    characters the comment encoders keep."""
+    from transpile import encode
+    for keep in ("", "\n\t", "\t"):
+        assert encode._shown(text, keep) == "".join(c if c in keep else encode._visible(c)
+                                                    for c in text)
+
+
 @settings(max_examples=1, deadline=None, database=None, derandomize=True)
 @given(st.lists(TEXT, min_size=200, max_size=200))
 def test_tcl_and_cpp_words_read_back_equal(texts):

@@ -264,3 +264,23 @@ def test_walk_is_the_recursive_pre_order_of_children_on_every_shader():
         check(unit)
         for tree in (unit, A.Unit(lowered_copy(unit.decls))):
             assert [id(n) for n in tree.walk()] == [id(n) for n in pre_order(tree)], path.name
+
+
+def test_a_lowered_copy_is_the_tree_again_sharing_no_node_and_no_symbol():
+    """passes/base.lowered_copy (ast.plain_deepcopy, called directly where deepcopy would
+    call it): an equal tree, no node of the original in it, and each symbol copied once,
+    so two names of one variable still name one (copied) variable."""
+    from transpile.passes.base import lowered_copy
+    for path in ALL_SHADERS:
+        unit = parse(path.read_text(encoding="utf-8"))
+        check(unit)
+        copied = A.Unit(lowered_copy(unit.decls))
+        assert copied.decls == unit.decls, path.name
+        old = list(unit.walk())
+        new = list(copied.walk())
+        assert not {id(n) for n in old} & {id(n) for n in new}, path.name
+        pairs = {}
+        for a, b in zip(old, new):
+            sym_a, sym_b = getattr(a, "sym", None), getattr(b, "sym", None)
+            if sym_a is not None:
+                assert sym_b is not sym_a and pairs.setdefault(id(sym_a), sym_b) is sym_b, path.name

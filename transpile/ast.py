@@ -48,7 +48,9 @@ class Node:
             yield n
             # _kids(n) pushed last first, inline: this loop is most of every pass's time
             d, cls = n.__dict__, type(n)
-            names = backwards.get(cls) or _backwards(cls)
+            names = backwards.get(cls)
+            if names is None:  # not `or`: a leaf's is (), and empty
+                names = _backwards(cls)
             for name in names:
                 v = d[name]
                 t = type(v)
@@ -81,13 +83,21 @@ def _copied(v, memo: dict):
     got = memo.get(id(v), memo)
     if got is not memo:
         return got
-    if type(v) is list:
+    t = type(v)
+    if t is list:
         out = []
         memo[id(v)] = out
         memo.setdefault(id(memo), []).append(v)  # kept alive while the copy runs, as deepcopy does
         out.extend(_copied(x, memo) for x in v)
         return out
-    return copy.deepcopy(v, memo)
+    plain = _PLAIN.get(t)
+    if plain is None:
+        plain = _PLAIN[t] = t in _NODES or getattr(t, "__deepcopy__", None) is plain_deepcopy
+    # what copy.deepcopy would call, called: its dispatch was a third of a tree's copy
+    return plain_deepcopy(v, memo) if plain else copy.deepcopy(v, memo)
+
+
+_PLAIN: dict = {}  # type -> whether its deep copy is plain_deepcopy (a node, a Symbol)
 
 
 def children(node: "Node") -> list:
@@ -99,7 +109,8 @@ def _kids(node: "Node") -> list:
     out = []
     d = node.__dict__
     cls = type(node)
-    for name in _HOLDERS.get(cls) or holder_fields(cls):
+    names = _HOLDERS.get(cls)
+    for name in names if names is not None else holder_fields(cls):
         v = d[name]
         t = type(v)
         if t in _NODES:

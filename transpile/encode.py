@@ -34,10 +34,25 @@ def _visible(c: str) -> str:
     return _escape(c) if unicodedata.category(c) in _HIDDEN else c
 
 
+def _shown(text: str, keep: str = "") -> str:
+    """Every character of `text` but those in `keep` _visible: an ASCII text in one C
+    call (its only hidden characters are the controls, Unicode's Cc)."""
+    if text.isascii():
+        table = _ASCII_SHOWN.get(keep)
+        if table is None:
+            table = _ASCII_SHOWN[keep] = {c: _escape(chr(c)) for c in (*range(0x20), 0x7F)
+                                          if chr(c) not in keep}
+        return text.translate(table)
+    return "".join(c if c in keep else _visible(c) for c in text)
+
+
+_ASCII_SHOWN: dict = {}  # keep -> the translate table of ASCII's hidden characters
+
+
 def comment_text(text: str) -> str:
     """`text` made safe to stand after a line-comment marker: one line, nothing hidden,
     nothing that continues it onto the next line."""
-    out = "".join(_visible(c) for c in text).rstrip(" ")
+    out = _shown(text).rstrip(" ")
     if out.endswith("\\"):
         out = out[:-1] + "\\x5c"
     return out
@@ -46,7 +61,7 @@ def comment_text(text: str) -> str:
 def block_comment_text(text: str) -> str:
     """The body of a block comment the plate wrote: its line breaks and tabs kept, every
     other hidden character made visible (the lexer already ended it at its `*/`)."""
-    return "".join(c if c in "\n\t" else _visible(c) for c in text)
+    return _shown(text, "\n\t")
 
 
 # ---- numbers (every target) -----------------------------------------------------------
@@ -130,7 +145,7 @@ def plate_comment(text: str, nesting: bool = False) -> str:
     (WGSL's, W 3.2), so a `/*` inside one (GLSL's `//*/`, which ends it there) is
     written `/ *`, or the comment would run on to the end of the file."""
     if text.startswith("//"):
-        body = "".join(c if c == "\t" else _visible(c) for c in text[2:]).rstrip(" \t")
+        body = _shown(text[2:], "\t").rstrip(" \t")
         return "//" + (body[:-1] + "\\x5c" if body.endswith("\\") else body)
     out = block_comment_text(text)
     return out[:2] + out[2:].replace("/*", "/ *") if nesting else out
@@ -164,6 +179,8 @@ def py_string(text: str) -> str:
     triple-quoted string, kept readable, for text of several lines (a shader)."""
     if "\n" not in text:
         return repr(text)
+    if text.isascii():  # the loop below, for ASCII, in one C call (a shader is 10 kB)
+        return '"""' + text.translate(_PY_ASCII) + '"""'
     out = []
     for c in text:
         if c == "\\":
@@ -177,6 +194,12 @@ def py_string(text: str) -> str:
         else:
             out.append(c)
     return '"""' + "".join(out) + '"""'
+
+
+# py_string's loop for an ASCII character: \\ and " escaped, newline and tab kept, the
+# other control characters (Unicode's Cc, the only hidden ASCII) written as escapes
+_PY_ASCII = {**{c: _escape(chr(c)) for c in (*range(0x20), 0x7F) if c not in (9, 10)},
+             ord("\\"): "\\\\", ord('"'): '\\"'}
 
 
 # ---- Tcl (the .nk node) ---------------------------------------------------------------
@@ -221,7 +244,7 @@ def html_text(text: str) -> str:
     """Text or a double-quoted attribute value in HTML: markup characters as entities,
     hidden characters made visible, so a plate's words never become markup."""
     import html
-    return html.escape("".join(c if c in "\n\t" else _visible(c) for c in text), quote=True)
+    return html.escape(_shown(text, "\n\t"), quote=True)
 
 
 # ---- JSON in a block comment (a plate's header) ---------------------------------------

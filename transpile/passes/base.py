@@ -25,13 +25,8 @@ class Namer:
     """Fresh names that collide with nothing the plate declares."""
 
     def __init__(self, decls: list):
-        self.taken = set()
-        for d in decls:
-            for n in d.walk():
-                for attr in ("name",):
-                    v = getattr(n, attr, None)
-                    if isinstance(v, str):
-                        self.taken.add(v)
+        self.taken = {v for d in decls for n in d.walk()
+                      if isinstance(v := n.__dict__.get("name"), str)}
         self.count = {}
         self.symbols: dict = {}
 
