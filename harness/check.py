@@ -4,7 +4,6 @@ plate's tuples."""
 from __future__ import annotations
 
 import contextlib
-
 import difflib
 import hashlib
 import sys

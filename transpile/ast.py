@@ -92,7 +92,7 @@ def _copied(v, memo: dict):
         return out
     plain = _PLAIN.get(t)
     if plain is None:
-        plain = _PLAIN[t] = t in _NODES or getattr(t, "__deepcopy__", None) is plain_deepcopy
+        plain = _PLAIN[t] = getattr(t, "__deepcopy__", None) in (Node.__deepcopy__, plain_deepcopy)
     # what copy.deepcopy would call, called: its dispatch was a third of a tree's copy
     return plain_deepcopy(v, memo) if plain else copy.deepcopy(v, memo)
 
