@@ -47,6 +47,7 @@ class Node:
             n = pop()
             yield n
             # _kids(n) pushed last first, inline: this loop is most of every pass's time
+            # (a call to _kids instead: a whole emit of the bulb 6 % slower, measured)
             d, cls = n.__dict__, type(n)
             names = backwards.get(cls)
             if names is None:  # not `or`: a leaf's is (), and empty

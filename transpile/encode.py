@@ -16,6 +16,7 @@ string to end its comment or literal early, so nothing a plate says becomes code
 """
 from __future__ import annotations
 
+import functools
 import unicodedata
 
 # Unicode categories written as escapes in a comment: controls, format characters
@@ -38,15 +39,15 @@ def _shown(text: str, keep: str = "") -> str:
     """Every character of `text` but those in `keep` _visible: an ASCII text in one C
     call (its only hidden characters are the controls, Unicode's Cc)."""
     if text.isascii():
-        table = _ASCII_SHOWN.get(keep)
-        if table is None:
-            table = _ASCII_SHOWN[keep] = {c: _escape(chr(c)) for c in (*range(0x20), 0x7F)
-                                          if chr(c) not in keep}
-        return text.translate(table)
+        return text.translate(_ascii_hidden(keep))
     return "".join(c if c in keep else _visible(c) for c in text)
 
 
-_ASCII_SHOWN: dict = {}  # keep -> the translate table of ASCII's hidden characters
+@functools.lru_cache(maxsize=None)
+def _ascii_hidden(keep: str) -> dict:
+    """A translate table of ASCII's hidden characters (the controls, Unicode's Cc: the
+    only hidden ASCII) but those in `keep`, each as its escape."""
+    return {c: _escape(chr(c)) for c in (*range(0x20), 0x7F) if chr(c) not in keep}
 
 
 def comment_text(text: str) -> str:
@@ -196,10 +197,8 @@ def py_string(text: str) -> str:
     return '"""' + "".join(out) + '"""'
 
 
-# py_string's loop for an ASCII character: \\ and " escaped, newline and tab kept, the
-# other control characters (Unicode's Cc, the only hidden ASCII) written as escapes
-_PY_ASCII = {**{c: _escape(chr(c)) for c in (*range(0x20), 0x7F) if c not in (9, 10)},
-             ord("\\"): "\\\\", ord('"'): '\\"'}
+# py_string's loop for ASCII: the hidden characters but newline and tab, \\ and "
+_PY_ASCII = {**_ascii_hidden("\n\t"), ord("\\"): "\\\\", ord('"'): '\\"'}
 
 
 # ---- Tcl (the .nk node) ---------------------------------------------------------------
