@@ -98,8 +98,11 @@ def simt_binary(kernels: list, listing: str = "") -> Path | None:
     """The SIMT build's binary of these kernels (text, name, file), or None where it
     does not carry one of them."""
     from concurrent.futures import ThreadPoolExecutor
-    with ThreadPoolExecutor(min(len(kernels), os.cpu_count() or 1)) as pool:  # side by side
-        objs = list(pool.map(lambda k: simt_object(*k), kernels))
+    if len(kernels) == 1:  # a render's kernel: no thread to start
+        objs = [simt_object(*kernels[0])]
+    else:
+        with ThreadPoolExecutor(min(len(kernels), os.cpu_count() or 1)) as pool:  # side by side
+            objs = list(pool.map(lambda k: simt_object(*k), kernels))
     return None if None in objs else linked(objs, _flags(False, simt=True), listing)
 
 
@@ -326,8 +329,19 @@ def _key(exe: str, *parts: str) -> str:
 
 
 def _files() -> dict:
-    """The emulation's files by name, as they are now: harness/blink/*.h and runner.cpp."""
-    return {f.name: f.read_text() for f in sorted(HERE.iterdir()) if f.suffix in (".h", ".cpp")}
+    """The emulation's files by name, as they are now: harness/blink/*.h and runner.cpp,
+    read again only when one's size or time changes (a render asks four times: a stat
+    of each is a tenth of reading them)."""
+    paths = [f for f in sorted(HERE.iterdir()) if f.suffix in (".h", ".cpp")]
+    state = tuple((f.name, st.st_mtime_ns, st.st_size) for f in paths for st in [f.stat()])
+    with _LOCK:
+        if state not in _FILES:
+            _FILES.clear()
+            _FILES[state] = {f.name: f.read_text() for f in paths}
+        return _FILES[state]
+
+
+_FILES: dict = {}  # (name, mtime, size) of each emulation file -> {name: its text}
 
 
 def _compile(cmd: list, tu: str, obj: Path, file: str, kernel_text: str) -> Path:

@@ -7,7 +7,7 @@ import weakref
 import numpy as np
 
 from transpile.backends import td
-from transpile.backends.common import kit_value
+from transpile.backends.common import kit_values
 from transpile.plate import Plate
 
 from .gl import ES_VERTEX, TD_VERTEX, Shader, context
@@ -37,8 +37,9 @@ def canonical_uniforms(plate: Plate, values: dict, size: tuple[int, int], t: flo
     """What the page sets: the kit's uniforms and every param at `values`."""
     u = {"u_res": (float(size[0]), float(size[1])), "u_t": float(t),
          "u_phase": float(plate.header["PHASE"])}
+    kit = kit_values(plate)
     for n in ("u_pal_a", "u_pal_b", "u_pal_c", "u_pal_d"):
-        u[n] = tuple(float(x) for x in kit_value(plate, n))
+        u[n] = tuple(float(x) for x in kit[n])
     for p in plate.params:
         v = values.get(p.name, p.default)
         u[p.name] = int(v) if p.type.name == "int" else float(v)
@@ -89,18 +90,19 @@ def canonical_source(plate: Plate, off=frozenset()) -> str:
     desktop GPUs run those as highp, and so does every port, where llvmpipe (moderngl,
     ANGLE over Mesa) runs mediump floats in half floats and mediump ints in 16 bits; so
     those are printed as highp (docs/checking.md, "mediump is highp")."""
-    if not off and not asks_lower_precision(plate):
-        return plate.source
     key = (id(plate), frozenset(off))
     kept = _PRINTED.get(key)
-    # printed once a plate (a check asks for it a render: 14 ms a time for the bulb)
+    # decided and printed once a plate: a check asks for it a render (14 ms a time for
+    # the bulb's print; the walk deciding it, up to a millisecond for a plate with no int)
     if kept is None or kept[0]() is not plate or kept[1] is not plate.source:
-        kept = _PRINTED[key] = (weakref.ref(plate), plate.source, canonical_without(plate, off))
+        text = canonical_without(plate, off) if off or asks_lower_precision(plate) \
+            else plate.source
+        kept = _PRINTED[key] = (weakref.ref(plate), plate.source, text)
         weakref.finalize(plate, _PRINTED.pop, key, None)
     return kept[2]
 
 
-# (id of a plate, off) -> (the plate, weakly; the source it was printed from; the text)
+# (id of a plate, off) -> (the plate, weakly; the source it was decided for; the text)
 _PRINTED: dict = {}
 
 

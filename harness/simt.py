@@ -16,6 +16,8 @@ another variable; one assigned to is a store to each side on its own lanes).
 """
 from __future__ import annotations
 
+import functools
+
 from . import kernel_check
 from .kernel_check import matching
 
@@ -40,8 +42,10 @@ class Unsupported(Exception):
     """The kernel holds what the SIMT build does not carry; the scalar build renders it."""
 
 
+@functools.lru_cache(maxsize=128)
 def translation_unit(text: str) -> str:
-    """The SIMT build's translation unit of this kernel text."""
+    """The SIMT build's translation unit of this kernel text (the text's alone: made
+    once, where a render asks for it every time)."""
     toks = kernel_check.tokens(text)
     for t in toks:
         if t.text in REFUSED:

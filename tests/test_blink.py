@@ -986,3 +986,21 @@ def test_the_runner_at_its_level_renders_the_bytes_it_renders_at_o3(bulb, monkey
     assert o3 != ours  # another binary: the runner's level is in its key
     assert np.array_equal(harness_blink.run_kernel(o3, (40, 24), knobs),
                           harness_blink.run_kernel(ours, (40, 24), knobs), equal_nan=True)
+
+
+def test_the_emulation_is_read_again_when_a_file_of_it_changes(tmp_path, monkeypatch):
+    """A binary's key holds the emulation's texts: read once while no file changes (a
+    render asks four times), and again when one does, so an edited header is a new key."""
+    import os
+    import shutil
+    here = tmp_path / "blink"
+    shutil.copytree(harness_blink.HERE, here)
+    monkeypatch.setattr(harness_blink, "HERE", here)
+    first = harness_blink._files()
+    assert harness_blink._files() is first and first["blink.h"] == (here / "blink.h").read_text()
+    key = harness_blink._key("g++", "blink.h")
+    with open(here / "blink.h", "a") as f:
+        f.write("// edited\n")
+    os.utime(here / "blink.h", ns=(1, 1))  # another time even where the clock is coarse
+    again = harness_blink._files()
+    assert again["blink.h"].endswith("// edited\n") and harness_blink._key("g++", "blink.h") != key

@@ -89,6 +89,19 @@ def test_a_printed_reference_is_printed_once_a_plate(monkeypatch):
     assert render.canonical_source(again) == texts[0] and len(printed) == 2
 
 
+def test_whether_a_reference_is_printed_is_decided_once_a_plate(monkeypatch):
+    """The walk deciding whether a plate is compiled as written runs once for every
+    render that asks, and the answer is the file itself while its source is the same."""
+    plate = load_plate(next(p for p in PLATES if "precision highp int;" in p.read_text()))
+    asked = []
+    real = render.asks_lower_precision
+    monkeypatch.setattr(render, "asks_lower_precision", lambda p: asked.append(p) or real(p))
+    texts = [render.canonical_source(plate) for _ in range(3)]
+    assert len(asked) == 1 and all(t is plate.source for t in texts)
+    plate.source = plate.source + "\n"  # another text: decided again
+    assert render.canonical_source(plate) is plate.source and len(asked) == 2
+
+
 def test_bulb_tuples_are_the_seeds_twenty(bulb):
     tuples = bulb.tuples()
     assert len(tuples) == 20

@@ -195,9 +195,14 @@ class _Relaid:
 
 def kit_value(plate: Plate, name: str):
     """The value a kit uniform has on the page, for targets that bake it in."""
+    return kit_values(plate)[name]
+
+
+def kit_values(plate: Plate) -> dict:
+    """Every kit uniform's value on the page (the palette file read once)."""
     pal = plate.palette()
     return {"u_phase": plate.header["PHASE"], "u_pal_a": pal["A"], "u_pal_b": pal["B"],
-            "u_pal_c": pal["C"], "u_pal_d": pal["D"]}[name]
+            "u_pal_c": pal["C"], "u_pal_d": pal["D"]}
 
 
 def kit_constants(plate: Plate, names: list[str]) -> list[tuple]:
