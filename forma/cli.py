@@ -418,7 +418,15 @@ def check_output(args, rows: list) -> int:
               (f" ({cached} of {len(rows)} replayed from the verdict cache)" if cached else ""))
         if args.report:
             print(f"wrote {Path(args.report) / 'index.html'}")
+        if any(r.verdict == "FAIL" and r.tuple.startswith("#") for r in rows):
+            print(RENDERED_FAIL)
     return 0 if all(r.verdict == "ok" for r in rows) else 1
+
+
+# what a user reads under a rendered FAIL: where to look, and the one way to accept one
+RENDERED_FAIL = ("a rendered FAIL: its images are in the folder its row names; where the "
+                 "difference is float32's own and the map does not see it, the plate states "
+                 "THRESHOLDS with its measured WHY (docs/checking.md)")
 
 
 def check_merge(args) -> int:

@@ -9,6 +9,13 @@ the ports differ (iq_noise_simplex_2d's fract(sin(p) * 43758.5)). So the map als
 the canonical tree with each such result moved one ulp in magnitude, up and then down:
 a pixel that moves is float32's, not a port's.
 
+The sums GLSL leaves in no order are nudged too: dot, length, distance and normalize
+of three or four components. llvmpipe sums a vec3 dot as x + (y + z) or (x + z) + y,
+the Blink emulation (and g++) as (x + y) + z: Dave Hoskins' hash12, on countless
+Shadertoy shaders, is dot(p3, p3.yzx + 33.33) at a lattice point, a last bit apart at
+about one cell in 200, each a star in one render and not the other
+(tests/plates/hoskins_hash.glsl).
+
 Products are not nudged: one ulp on every product at once moves every hash of a grain
 (99.9 % of noby_film_grain's pixels), where the engines differ at 0.07 %: a model that
 loose would judge nothing. Where a plate's ports differ by a product's rounding
@@ -31,6 +38,9 @@ from . import render
 ULP_BUILTINS = frozenset({
     "sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "asinh", "acosh",
     "atanh", "pow", "exp", "log", "exp2", "log2", "sqrt", "inversesqrt"})
+# the builtins summing products in an order GLSL ES leaves open (of two terms there is
+# one order: those are not nudged)
+SUMS = frozenset({"dot", "length", "distance", "normalize"})
 ULPS = 1
 HELPER = {1: "forma_ulp_up", -1: "forma_ulp_down"}
 VECS = ("float", "vec2", "vec3", "vec4")
@@ -51,7 +61,11 @@ def inexact(e) -> str | None:
     """What an expression is, where its float result is one the map nudges."""
     if not isinstance(e, A.Expr) or e.ty is None or e.ty.name not in VECS or e.ty.array is not None:
         return None
-    if isinstance(e, A.Call) and e.fn == "builtin" and e.name in ULP_BUILTINS:
+    if not isinstance(e, A.Call) or e.fn != "builtin":
+        return None
+    if e.name in ULP_BUILTINS:
+        return e.name
+    if e.name in SUMS and e.args and e.args[0].ty is not None and e.args[0].ty.name in VECS[2:]:
         return e.name
     return None
 

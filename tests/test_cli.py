@@ -287,3 +287,17 @@ def test_workers_take_the_rendering_units_first_a_target_across_the_plates():
     assert order == [("a", "td"), ("b", "td"), ("a", "blink"), ("b", "blink"),
                      ("a", "page/swiftshader"), ("b", "page/swiftshader"),
                      ("a", "tdsetup"), ("b", "tdsetup"), ("a", "nk"), ("b", "nk")]
+
+
+def test_a_rendered_fail_says_where_its_images_are_and_how_a_plate_accepts_one(capsys):
+    """Under a rendered FAIL (not a golden row's), one line: where the images are, and
+    that a difference of float32's own is stated with THRESHOLDS and a WHY."""
+    from types import SimpleNamespace as Row
+    from forma import cli
+    args = Row(json=False, report=None)
+    golden = Row(verdict="FAIL", tuple="static", cached=False)
+    assert cli.check_output(args, [golden]) == 1
+    assert cli.RENDERED_FAIL not in capsys.readouterr().out
+    rendered = Row(verdict="FAIL", tuple="#1/2", cached=False)
+    assert cli.check_output(args, [golden, rendered]) == 1
+    assert cli.RENDERED_FAIL in capsys.readouterr().out

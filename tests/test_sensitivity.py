@@ -192,3 +192,51 @@ def test_a_port_that_is_nan_elsewhere_or_finite_there_fails():
     assert same.verdict == "ok" and same.metrics["source_nonfinite"] == int((~np.isfinite(canon[..., :3])).sum())
     # measuring.md's own count is kept for every other caller: NaN in either render
     assert images.compare(canon, canon.copy()).failures(images.THRESHOLDS)
+
+
+def test_a_dot_summed_in_another_order_is_float32s_and_a_wrong_star_still_fails(tmp_path):
+    """tests/plates/hoskins_hash.glsl: llvmpipe sums a vec3 dot in another order than the
+    Blink emulation, and at a lattice point only that moves Hoskins' hash12, a star in
+    one render and not the other. The uniforms' nudges cannot see it (the old FAIL); with
+    dot's result nudged an ulp the port's every difference is float32's, and it passes.
+    A star drawn where neither render has one still fails."""
+    from harness import ulp_nudge
+    plate = load_plate(ROOT / "tests" / "plates" / "hoskins_hash.glsl")
+    values, t = tuple_of(plate)
+    canon, _ = render.render_canonical(plate, values, render.CARD, t)
+    blink = TARGETS["blink"].render(plate, values, render.CARD, t)[0]
+    differ = images.differing(canon, blink)
+    assert differ.any() and images.compare(canon, blink).failures(images.THRESHOLDS)
+    uniforms_only = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon, libm=False)
+    assert (differ & uniforms_only.stable).any()
+    called, _ = ulp_nudge.source(plate, frozenset(), 1)
+    assert "dot" in called
+    smap = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon)
+    assert not (differ & smap.stable).any() and smap.share < 5.0
+    assert judge(plate.name, "blink", "#1", values, canon, blink, smap,
+                 images.THRESHOLDS).verdict == "ok"
+    wrong = blink.copy()
+    cell = (slice(0, 6), slice(0, 8))  # one lattice cell's star (318 / 40 by 256 / 40)
+    assert smap.stable[cell].all() and canon[cell][..., 0].max() < 0.2
+    wrong[cell + (slice(0, 3),)] = 1.0
+    assert judge(plate.name, "blink", "#1", values, canon, wrong, smap,
+                 images.THRESHOLDS).verdict == "FAIL"
+
+
+def test_only_sums_of_three_or_four_terms_are_nudged(tmp_path):
+    """A vec2 dot has one order of its sum, so it is not nudged; a vec3 dot, a vec4
+    length and a vec3 normalize are."""
+    from harness import ulp_nudge
+    from transpile import ast as A
+    text = (ROOT / "tests" / "plates" / "hoskins_hash.glsl").read_text()
+    start, end = text.index("vec3 plate(vec2 uv){"), text.index("// @kit main")
+    body = ("vec3 plate(vec2 uv){\n    float a = dot(uv, uv) + dot(uv.xyx, uv.yxy);\n"
+            "    return normalize(vec3(a, length(uv.xyxy), 1.0));\n}\n\n")
+    path = tmp_path / "sums.glsl"
+    path.write_text(text[:start] + body + text[end:])
+    plate = load_plate(path)
+    fn = plate.function("plate")
+    calls = {(n.name, n.args[0].ty.name): ulp_nudge.inexact(n) for n in fn.walk()
+             if isinstance(n, A.Call) and n.name in ulp_nudge.SUMS}
+    assert calls == {("dot", "vec2"): None, ("dot", "vec3"): "dot",
+                     ("length", "vec4"): "length", ("normalize", "vec3"): "normalize"}
