@@ -173,20 +173,31 @@ def test_the_export_json_gives_title_author_and_address(tmp_path, capsys):
     assert h["SOURCE"] == "https://www.shadertoy.com/view/Xs3Bz8" and h["FORMULA"] == ["a gradient"]
 
 
-@pytest.mark.parametrize("passes, message", [
+@pytest.mark.parametrize("passes, message, at", [
     ([{"type": "buffer", "name": "Buffer A", "code": "void mainImage(out vec4 o, in vec2 p)"
        "{ o = vec4(1.0); }"}, {"type": "sound", "name": "Sound"}],
-     "its pass Sound (sound) is not carried: forma carries a Common tab, Buffer A-D and Image"),
-    ([], "has passes none besides 0 image pass(es)"),
+     "its pass Sound is a sound pass (Shadertoy's audio output: a plate draws a picture), which "
+     "is not carried: forma carries a Common tab, Buffer A-D and Image", '{"type": "sound"'),
+    # a sound pass beside the image alone: the same reason, not "multipass is not carried"
+    ([{"type": "sound", "name": "Sound", "code": "vec2 mainSound(int s, float t) { return "
+       "vec2(0.0); }"}], "its pass Sound is a sound pass", '{"type": "sound"'),
+    ([{"type": "common", "name": "Common", "code": ""}, {"type": "common", "name": "Common",
+                                                         "code": ""}],
+     "the export has Common twice", '{"type": "common", "name": "Common", "code": ""}]'),
+    ([], "the export's renderpass list is empty: it has no Image pass to import", '"renderpass"'),
 ])
-def test_what_multipass_cannot_carry_is_refused_in_one_line_naming_the_pass(tmp_path, capsys, passes, message):
+def test_what_multipass_cannot_carry_is_refused_in_one_line_naming_the_pass(tmp_path, capsys, passes,
+                                                                            message, at):
     image = [{"type": "image", "name": "Image", "inputs": [], "code": "void mainImage(out vec4 o, in vec2 p){ o = vec4(1.0); }"}]
     doc = {"Shader": {"info": {}, "renderpass": (image if passes else []) + passes}}
     src = tmp_path / "multi.json"
     src.write_text(json.dumps(doc), encoding="utf-8")
-    out = tmp_path / ("m.passes.json" if passes else "m.glsl")  # a multipass plate's manifest
+    buffers = any(p["type"] == "buffer" for p in passes)
+    out = tmp_path / ("m.passes.json" if buffers else "m.glsl")  # a multipass plate's manifest
     status, _, err = run(["import", "shadertoy", str(src), "-o", str(out)], capsys)
-    assert status == 2 and len(err.strip().splitlines()) >= 1 and message in err.splitlines()[0]
+    col = src.read_text(encoding="utf-8").index(at) + 1  # json.dumps writes one line
+    assert status == 2 and len(err.splitlines()) == 1, err
+    assert err.startswith(f"{src}:1:{col}: error: {message}"), err
     assert list(tmp_path.iterdir()) == [src]
 
 
@@ -233,7 +244,26 @@ def test_a_buffer_or_cubemap_channel_in_the_export_is_refused(tmp_path, capsys):
     src = tmp_path / "cube.json"
     src.write_text(json.dumps(doc), encoding="utf-8")
     status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "c.glsl")], capsys)
-    assert status == 2 and "iChannel1 (cubemap): forma carries image (texture) inputs only" in err
+    assert status == 2 and "Image reads iChannel1, a cube map (cubemap): forma carries buffers " \
+        "and image (texture) inputs only" in err, err
+
+
+@pytest.mark.parametrize("code, message", [
+    ("void mainImage(out vec4 o, in vec2 p)\n{\n    vec3 d = normalize(vec3(p, 1.0));\n"
+     "    o = textureLod(iChannel2, d, 0.0);\n}\n",
+     ":4:9: error: textureLod(iChannel2, vec3) reads a cube map, and cube maps are not carried"),
+    ("vec3 sky(samplerCube s, vec3 d) { return texture(s, d).rgb; }\n"
+     "void mainImage(out vec4 o, in vec2 p) { o = vec4(sky(iChannel0, vec3(p, 1.0)), 1.0); }\n",
+     ":1:10: error: samplerCube is a cube map, and cube maps are not carried: a plate's image "
+     "inputs are 2D images"),
+])
+def test_a_cube_map_in_the_code_alone_is_refused_by_name(tmp_path, capsys, code, message):
+    """Pasted code has no export to say a channel is a cube map: its reads say so."""
+    src = tmp_path / "cube.glsl"
+    src.write_text(code, encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "c.glsl")], capsys)
+    assert status == 2 and err.startswith(f"{src}{message}"), err
+    assert list(tmp_path.iterdir()) == [src]
 
 
 @pytest.mark.parametrize("code, message", [
@@ -534,18 +564,68 @@ def test_the_common_tab_comes_before_the_image_pass(tmp_path, capsys):
     assert abs(img[0, 15, 0] - 0.5 * 15.5 / 16) < 1e-3
 
 
-@pytest.mark.parametrize("common, image, where", [
-    ("float shade(float x) {\n  return x * nope; }", "o = vec4(shade(1.0));", " (Common tab):2:14:"),
-    ("float shade(float x) {\n  return x * ; }", "o = vec4(shade(1.0));", " (Common tab):2:14:"),
-    ("float shade(float x) {\n  return x; }", "o = vec4(shade(nope));", ":2:17:"),
+def json_place(text: str, code: str, line: int, col: int) -> str:
+    """LINE:COL in the JSON text (written by json.dumps) of the code's line:col: the
+    longest stretch of the string's raw text that json decodes to the characters before
+    it (the test's own count, apart from the importer's)."""
+    i = text.index(json.dumps(code)) + 1
+    target = sum(len(x) + 1 for x in code.split("\n")[:line - 1]) + col - 1
+    j = i
+    for k in range(i, len(text)):
+        try:
+            if len(json.loads('"' + text[i:k] + '"')) == target:
+                j = k
+        except ValueError:  # the middle of an escape
+            pass
+    before = text[:j]
+    return f"{before.count(chr(10)) + 1}:{j - before.rfind(chr(10))}"
+
+
+@pytest.mark.parametrize("common, image, tab, line, col", [
+    ("float shade(float x) {\n  return x * nope; }", "o = vec4(shade(1.0));", "Common", 2, 14),
+    ("float shade(float x) {\n  return x * ; }", "o = vec4(shade(1.0));", "Common", 2, 14),
+    ("float shade(float x) {\n  return x; }", "o = vec4(shade(nope));", "Image", 2, 17),
+    # escapes before the place: a tab, an e acute, an emoji (a surrogate pair with ASCII)
+    ("float shade(float x) {\n  return x; }", "\to = vec4(shade(1.0)) /* \u00e9 \U0001f600 */ "
+     "+ nope;", "Image", 2, 36),
 ])
-def test_an_error_with_a_common_tab_is_at_its_tab_and_line(tmp_path, capsys, common, image, where):
+@pytest.mark.parametrize("indent", [None, 2])
+def test_an_error_in_an_export_is_at_its_place_in_the_json_naming_the_tab(
+        tmp_path, capsys, common, image, tab, line, col, indent):
+    """The code is a JSON string: its line:col is the place of that character in the
+    file, each escape counted as the file spells it (\\n, \\t, \\u00e9, a surrogate pair),
+    the tab and its own line named, that line shown under the error."""
     doc = export(code="void mainImage(out vec4 o, in vec2 p){\n " + image + " }")
     doc["Shader"]["renderpass"].append({"type": "common", "name": "Common", "code": common})
     src = tmp_path / "c.json"
-    src.write_text(json.dumps(doc), encoding="utf-8")
+    src.write_text(json.dumps(doc, indent=indent), encoding="utf-8")
     status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "c.glsl")], capsys)
-    assert status == 2 and err.startswith(f"{src}{where} error:"), err
+    text = src.read_text(encoding="utf-8")
+    code = doc["Shader"]["renderpass"][0 if tab == "Image" else 1]["code"]
+    assert status == 2 and err.startswith(
+        f"{src}:{json_place(text, code, line, col)}: error: {tab}, line {line}:{col}: "), err
+    shown, caret = err.splitlines()[1:3]
+    assert shown == "    " + code.split("\n")[line - 1] and caret.index("^") == 4 + col - 1
+    assert not (tmp_path / "c.glsl").exists()
+
+
+def test_an_error_in_a_buffer_pass_names_it_at_its_place(tmp_path, capsys):
+    """A multipass export: the pass named, its line at the file's place."""
+    buffer = "void mainImage(out vec4 o, in vec2 p)\n{\n    vec2 q = (2.0 * p - iResolution.xy;\n" \
+             "    o = vec4(q, 0.0, 1.0);\n}\n"
+    doc = {"Shader": {"info": {"name": "t"}, "renderpass": [
+        {"type": "image", "name": "Image", "inputs": [{"id": 257, "channel": 0, "ctype": "buffer"}],
+         "code": "void mainImage(out vec4 o, in vec2 p) { o = texture(iChannel0, p); }"},
+        {"type": "buffer", "name": "Buffer A", "inputs": [], "outputs": [{"id": 257, "channel": 0}],
+         "code": buffer}]}}
+    src = tmp_path / "two.json"
+    src.write_text(json.dumps(doc, indent=1), encoding="utf-8")
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "two.passes.json")],
+                         capsys)
+    assert status == 2 and err.startswith(
+        f"{src}:{json_place(src.read_text(), buffer, 3, 39)}: error: Buffer A, line 3:39: "
+        "expected ')'"), err
+    assert list(tmp_path.iterdir()) == [src]
 
 
 # ---- ISF's desktop GLSL ------------------------------------------------------------------
@@ -670,3 +750,17 @@ def test_a_uniform_the_shader_declares_itself_is_refused_at_it(tmp_path, capsys,
     status, _, err = run(["import", kind, str(src), "-o", str(tmp_path / "u.glsl")], capsys)
     assert status == 2 and err.startswith(f"{src}:{where}: error: the shader declares its own "
                                           "uniform"), err
+
+
+@pytest.mark.parametrize("kind, name, data", [
+    ("shadertoy", "empty.glsl", b""), ("shadertoy", "blank.json", b"\n  \n"),
+    ("isf", "empty.fs", b""), ("glslsandbox", "bom.glsl", b"\xef\xbb\xbf\n"),
+])
+def test_an_empty_file_is_said_to_be_empty_not_to_lack_a_version_line(tmp_path, capsys, kind,
+                                                                       name, data):
+    """A host's code has no #version line to lack: the error says what is wrong."""
+    src = tmp_path / name
+    src.write_bytes(data)
+    status, _, err = run(["import", kind, str(src), "-o", str(tmp_path / "x.glsl")], capsys)
+    assert status == 2 and err == f"{src}:1:1: error: empty file: no shader code in it to import\n"
+    assert list(tmp_path.iterdir()) == [src]

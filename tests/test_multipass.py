@@ -112,10 +112,11 @@ def test_a_pass_reading_a_later_buffer_reads_its_previous_frame(tmp_path, capsys
     (_export(READ, READ, buffer_inputs=[{"id": 1, "channel": 0, "ctype": "keyboard"}]),
      "Buffer A reads iChannel0, the keyboard (keyboard)"),
     (_export(PLAIN, READ, extra=[{"type": "cubemap", "name": "Cube A", "code": PLAIN}]),
-     "its pass Cube A (cubemap) is not carried"),
+     "its pass Cube A is a cube map pass (a plate's image inputs are 2D), which is not carried"),
     (_export(PLAIN, READ, image_inputs=[{"id": 257, "channel": 0, "ctype": "buffer",
                                          "sampler": {"filter": "nearest"}}]),
-     "Image reads iChannel0 (filter nearest) by texture(): a plate's image input is read bilinear"),
+     "Image, line 1:50: Image reads iChannel0 (filter nearest) by texture(): a plate's image "
+     "input is read bilinear"),
     (_export("void mainImage(out vec4 o, in vec2 p) { o = vec4(0.5); }",
              "void mainImage(out vec4 o, in vec2 p) { int i = 0; o = texelFetch(iChannel0, "
              "ivec2(p) + ivec2(i++), 0).aaaa; }"),

@@ -21,12 +21,15 @@ class FormaError(Exception):
     """A user-facing error: one line, with the place it points at."""
 
     def __init__(self, message: str, file: str | None = None, pos: Pos | None = None,
-                 source: str | None = None):
+                 source: str | None = None, shown: tuple | None = None):
         super().__init__(message)
         self.message = message
         self.file = file
         self.pos = pos
         self.source = source
+        # (text, Pos): the line shown under the headline, where the file's own line is no
+        # fit to show (code held in a JSON string is one line of the file for all of it)
+        self.shown = shown
 
     def located(self, file: str, source: str | None = None) -> "FormaError":
         """Fill in the file (and source, for the caret) where a stage did not know it."""
@@ -48,13 +51,14 @@ class FormaError(Exception):
     def render(self) -> str:
         """The headline, then the source line and a caret where the column is known."""
         out = [self.headline()]
-        if self.source is not None and self.pos is not None and self.pos.line > 0:
-            lines = self.source.splitlines()
-            if self.pos.line <= len(lines):
-                text = lines[self.pos.line - 1]
+        source, pos = self.shown or (self.source, self.pos)
+        if source is not None and pos is not None and pos.line > 0:
+            lines = source.splitlines()
+            if pos.line <= len(lines):
+                text = lines[pos.line - 1]
                 out.append("    " + text)
-                if self.pos.col:
-                    pad = "".join(c if c == "\t" else " " for c in text[: self.pos.col - 1])
+                if pos.col:
+                    pad = "".join(c if c == "\t" else " " for c in text[: pos.col - 1])
                     out.append("    " + pad + "^")
         return "\n".join(out)
 

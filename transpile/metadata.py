@@ -31,11 +31,13 @@ _SCALARS = json.JSONDecoder(parse_constant=_refuse_constant)
 
 class Located:
     """A JSON value and, for each path (a tuple of keys and indexes), the offset of its
-    key (an object member) or of itself (an item, the root) in the text."""
+    key (an object member) or of itself (an item, the root) in the text; `values`, the
+    offset of the value itself (a string's opening quote)."""
 
     def __init__(self, text: str, start: int = 0):
         self.text = text
         self.at: dict[tuple, int] = {}
+        self.values: dict[tuple, int] = {}
         end, self.value = self._value(start, ())
         end = self._ws(end)
         if end != len(text):
@@ -49,6 +51,7 @@ class Located:
     def _value(self, i: int, path: tuple) -> tuple[int, Any]:
         i = self._ws(i)
         self.at.setdefault(path, i)
+        self.values[path] = i
         if len(path) > MAX_DEPTH:
             raise JSONDecodeError("nested too deeply", self.text, i)
         c = self.text[i: i + 1]

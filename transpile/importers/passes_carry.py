@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import copy
 
-from ..errors import FormaError
 from . import passes_alpha
 from .plate_text import ImportedImage
 
@@ -28,8 +27,9 @@ vec3 plate(vec2 uv){
 """
 
 
-def carry(manifest: dict, out: list, file: str, codes: dict) -> None:
-    """Add the alpha passes the manifest needs, in place (manifest and [(plate, Imported)])."""
+def carry(manifest: dict, out: list, placers: dict) -> None:
+    """Add the alpha passes the manifest needs, in place (manifest and [(plate, Imported)]);
+    `placers`: {pass name: (message, pos) -> the error at its place in the export}."""
     passes = {m["NAME"]: (m, imp) for m, (_, imp) in zip(manifest["PASSES"], out)}
     reads = [(m, c, passes_alpha.read_kinds(passes[m["NAME"]][1].decls, c["INPUT"],
                                             m["NAME"] == manifest["OUTPUT"]))
@@ -45,28 +45,26 @@ def carry(manifest: dict, out: list, file: str, codes: dict) -> None:
                and not passes_alpha.writes_alpha_one(passes[n][1].decls)]
     for m, c, kinds in reads:
         if c["PASS"] in carried:
-            _split_channel(m, c, kinds, passes[m["NAME"]][1], file, codes[m["NAME"]])
+            _split_channel(m, c, kinds, passes[m["NAME"]][1], placers[m["NAME"]])
     for name in carried:
         _add_alpha_pass(manifest, out, name)
 
 
-def _split_channel(m: dict, c: dict, kinds: list, imp, file: str, code: str) -> None:
+def _split_channel(m: dict, c: dict, kinds: list, imp, at) -> None:
     alpha = c["INPUT"] + "_alpha"
     calls = {}
     for call, kind in kinds:
         if kind == "rgb":
             continue
         if getattr(call.fn, "defs", None):  # a function of the shader, not a builtin
-            raise FormaError(f"{m['HOST']} hands {c['INPUT']} to {call.name}(), whose result may "
-                             f"be a sample of it with its alpha: a sample is split into its alpha "
-                             f"pass only where the shader calls texture() or texelFetch() itself",
-                             f"{file} ({m['HOST']})", call.pos, code)
+            raise at(f"{m['HOST']} hands {c['INPUT']} to {call.name}(), whose result may be a "
+                     f"sample of it with its alpha: a sample is split into its alpha pass only "
+                     f"where the shader calls texture() or texelFetch() itself", call.pos)
         bad = passes_alpha.effects(call)
         if bad is not None:
-            raise FormaError(f"{m['HOST']} reads {c['INPUT']} whole ({call.name}()) with an "
-                             "argument that has an effect: its alpha comes from a second read "
-                             "of the same texel, which would run it twice", f"{file} ({m['HOST']})",
-                             bad.pos, code)
+            raise at(f"{m['HOST']} reads {c['INPUT']} whole ({call.name}()) with an argument "
+                     "that has an effect: its alpha comes from a second read of the same texel, "
+                     "which would run it twice", bad.pos)
         calls[id(call)] = alpha
     if not calls:
         return

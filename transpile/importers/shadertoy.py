@@ -95,31 +95,34 @@ ENTRY_PIXEL = ENTRY_HEAD + "    mainImage(colour, fragCoord, vec4(fragCoord, 0.0
 def read(path: Path) -> tuple[str, dict, list]:
     """(the image pass's code, Common's first, what the export says of the shader,
     [Note]); info["channels"] is the image pass's texture inputs, {channel: what
-    Shadertoy bound there}, and info["common"] the Common tab's lines."""
+    Shadertoy bound there}, info["common"] the Common tab's lines, info["placed"] each
+    tab's code as it stands in the file (formats.Embedded) and info["filters"] {channel:
+    (filter, Pos)} for a texture the export filters other than linear."""
     text, notes = source.read(path)
     if path.suffix.lower() != ".json":
         return text, {}, notes
-    doc, _ = formats.load(text, str(path), "shadertoy", "a Shadertoy export")
-    shader = doc["Shader"] if "Shader" in doc else doc
+    # the multipass import's checks of passes and channels, so both say the same words
+    from .shadertoy_passes import channels_of, output_ids, pass_hosts
+    file = str(path)
+    doc, where = formats.load(text, file, "shadertoy", "a Shadertoy export")
+    top = ("Shader",) if "Shader" in doc else ()
+    shader = doc["Shader"] if top else doc
     info, passes = shader.get("info", {}), shader["renderpass"]
-    others = [p.get("name") or p["type"] for p in passes if p["type"] not in ("image", "common")]
-    images = [p for p in passes if p["type"] == "image"]
-    commons = [p for p in passes if p["type"] == "common"]
-    if others or len(images) != 1 or len(commons) > 1:
-        raise FormaError(f"this Shadertoy shader has passes {', '.join(others) or 'none'} besides "
-                         f"{len(images)} image pass(es): forma imports one image pass and its "
-                         "Common tab (multipass is not carried)", str(path), Pos(1, 0))
-    inputs = images[0].get("inputs") or []
-    others = [i for i in inputs if i.get("ctype", i.get("type")) != "texture"]
-    if others:
-        chans = ", ".join(f"iChannel{i['channel']} ({i.get('ctype', i.get('type', '?'))})"
-                          for i in others)
-        raise FormaError(f"its image pass reads {chans}: forma carries image (texture) inputs "
-                         "only", str(path), Pos(1, 0))
-    channels = {i["channel"]: i for i in inputs}
-    common = commons[0]["code"] if commons else ""
-    return with_common(common, images[0]["code"]), dict(info, channels=channels,
-                                                        common=common), notes
+    found = pass_hosts(passes, file, where, top)  # no buffer here (is_multipass): the Image alone
+    (i,) = found
+    _, channels = channels_of(passes[i], "Image", output_ids(passes, found), [i], found, file,
+                              where(*top, "renderpass", i))
+    filters = {inp["channel"]: (inp["sampler"]["filter"],
+                                where(*top, "renderpass", i, "inputs", k, "sampler", "filter"))
+               for k, inp in enumerate(passes[i].get("inputs") or [])
+               if (inp.get("sampler") or {}).get("filter", "linear") != "linear"}
+    placed = {"image": where.code(file, "Image", *top, "renderpass", i, "code")}
+    c = next((k for k, p in enumerate(passes) if p["type"] == "common"), None)
+    if c is not None:
+        placed["common"] = where.code(file, "Common", *top, "renderpass", c, "code")
+    common = passes[c]["code"] if c is not None else ""
+    return with_common(common, passes[i]["code"]), dict(info, channels=channels, common=common,
+                                                        placed=placed, filters=filters), notes
 
 
 def with_common(common: str, image: str, what: str = "image pass") -> str:
@@ -200,15 +203,61 @@ def shift(unit: A.Unit, n: int) -> None:
 
 def relocated(e: FormaError, n: int, file: str, info: dict) -> FormaError:
     """An error at its line in the image pass, or in the Common tab (parse's errors
-    count the lines of the text parsed: n more than the image pass's)."""
-    if e.pos is None or e.file is not None:
+    count the lines of the text parsed: n more than the image pass's); in a JSON export,
+    at that line's place in the file, naming the tab (info["placed"])."""
+    placed = info.get("placed") or {}
+    if e.file not in (None, file) or (e.pos is None and "image" not in placed):
         return e
+    if e.pos is None:
+        return placed["image"].error(e.message, None)
     common = info.get("common") or ""
     line = e.pos.line - n
     above = common.count("\n") + 2  # Common's lines and the comment before the image pass
     if line < 1 and common and line + above >= 1:
-        return FormaError(e.message, f"{file} (Common tab)", Pos(line + above, e.pos.col), common)
-    return FormaError(e.message, file, Pos(max(line, 1), e.pos.col), e.source)
+        pos = Pos(line + above, e.pos.col)
+        if "common" in placed:
+            return placed["common"].error(e.message, pos)
+        return FormaError(e.message, f"{file} (Common tab)", pos, common)
+    pos = Pos(max(line, 1), e.pos.col)
+    if "image" in placed:
+        return placed["image"].error(e.message, pos)
+    return FormaError(e.message, file, pos, e.source)
+
+
+CUBE = ("and cube maps are not carried: a plate's image inputs are 2D images (a JSON export's "
+        "cubemap channel is refused alike)")
+CUBE_READS = {"texture", "textureLod", "textureGrad"}
+
+
+def cube_map(e: FormaError, code: str) -> FormaError:
+    """A parse error at a samplerCube, said as what it is: the front end knows only that
+    the word is no type it carries."""
+    from ..lexer import Lexer
+    try:
+        toks = Lexer(code).tokenize()
+    except FormaError:
+        return e
+    if any(t.text == "samplerCube" and t.pos == e.pos for t in toks):
+        return FormaError(f"samplerCube is a cube map, {CUBE}", e.file, e.pos, e.source)
+    return e
+
+
+def cube_read(e: FormaError, unit: A.Unit) -> FormaError:
+    """A type error at a texture read of an iChannel at a vec3 direction, Shadertoy's read
+    of a cube map, said as what it is (the channels are declared sampler2D here, so the
+    type checker finds only no overload for it)."""
+    for n in unit.walk():
+        if isinstance(n, A.Call) and n.pos == e.pos and n.name in CUBE_READS \
+                and len(n.args) > 1 and isinstance(n.args[0], A.Ident) \
+                and n.args[0].name in CHANNELS and str(getattr(n.args[1], "ty", "")) == "vec3":
+            return FormaError(f"{n.name}({n.args[0].name}, vec3) reads a cube map, {CUBE}",
+                              e.file, e.pos, e.source)
+    return e
+
+
+def in_pass(info: dict, file: str):
+    """(message, pos in the pass's tree) -> the error at its place, as relocated puts it."""
+    return lambda message, pos: relocated(FormaError(message, pos=pos), 0, file, info)
 
 
 def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
@@ -217,18 +266,22 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
     shadertoy_passes.py), else read from the file; `table`: Shadertoy's inputs mapped."""
     code, info, notes = pre or read(path)
     file = str(path)
-    source.refuse_other_kind(code, file, "shadertoy")
+    try:
+        source.refuse_other_kind(code, file, "shadertoy")
+    except FormaError as e:  # of the whole tab: at its first line
+        raise relocated(FormaError(e.message, pos=Pos(1, 1)), 0, file, info)
     if not source.defines(code, "mainImage") and source.defines(code, "main"):
-        raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader; it has "
-                         "a main(), as GLSL Sandbox's (`forma import glslsandbox`) and ISF's "
-                         "(`forma import isf`) do", file, Pos(1, 0))
+        raise relocated(FormaError(
+            "no mainImage(out vec4, in vec2): not a Shadertoy image shader; it has a main(), as "
+            "GLSL Sandbox's (`forma import glslsandbox`) and ISF's (`forma import isf`) do",
+            pos=Pos(1, 0)), 0, file, info)
     image = code[len(with_common(info["common"], "", info.get("what", "image pass"))):] \
         if info.get("common") else code
     n = before_image(with_prefix(code), info)
     try:
         unit = parse(with_prefix(code))
     except FormaError as e:  # at the line of the text parsed: the image pass's, or Common's
-        raise relocated(e, n, file, info).located(file, image)
+        raise relocated(cube_map(e, with_prefix(code)), n, file, info).located(file, image)
     shift(unit, n)
     try:
         prelude = parse(DECLARED).decls
@@ -238,7 +291,7 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
         check(A.Unit(prelude + unit.decls))
         refuse_unmapped(unit, file, image)
     except FormaError as e:  # the tree's lines are the image pass's already
-        raise relocated(e, 0, file, info).located(file, image)
+        raise relocated(cube_read(e, unit), 0, file, info).located(file, image)
     if not any(isinstance(d, A.FunctionDef) and d.name == "mainImage" and d.body is not None
                for d in unit.decls):
         raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,

@@ -50,9 +50,11 @@ def import_passes(path: Path, name: str, given: dict) -> tuple[dict, list]:
     top = ("Shader",) if "Shader" in doc else ()
     shader = doc["Shader"] if top else doc
     info, rp = shader.get("info", {}), shader["renderpass"]
-    hosts = _hosts(rp, file, where, top)
-    common = next((p["code"] for p in rp if p["type"] == "common"), "")
-    ids = _output_ids(rp, hosts)
+    hosts = pass_hosts(rp, file, where, top)
+    common_pass = next((p for p in rp if p["type"] == "common"), None)
+    common = common_pass["code"] if common_pass else ""
+    placers = {}  # pass name: its errors' places (shadertoy.in_pass)
+    ids = output_ids(rp, hosts)
     order = sorted(hosts, key=lambda i: ORDER.index(hosts[i]))
     manifest = {"FORMA_PASSES": 1, "TITLE": given.get("title") or info.get("name") or name,
                 "FPS": FPS, "OUTPUT": "image", "COMMON": bool(common), "PASSES": []}
@@ -65,9 +67,14 @@ def import_passes(path: Path, name: str, given: dict) -> tuple[dict, list]:
     for k, i in enumerate(order):
         p, host = rp[i], hosts[i]
         at = where(*top, "renderpass", i)
-        chans, bound = _channels(p, host, ids, order, hosts, file, at)
+        chans, bound = channels_of(p, host, ids, order, hosts, file, at)
+        placed = {"image": where.code(file, host, *top, "renderpass", i, "code")}
+        if common:  # each pass's errors in the Common tab at its place in the export
+            placed["common"] = where.code(file, "Common", *top, "renderpass",
+                                          rp.index(common_pass), "code")
         info_k = dict(info, channels=bound, common=common, what=f"{host} pass",
-                      name=f"{info.get('name') or name}: {host}")
+                      name=f"{info.get('name') or name}: {host}", placed=placed)
+        placers[pass_name(host)] = shadertoy.in_pass(info_k, file)
         plate = f"{name}_{pass_name(host)}.glsl"
         imp = shadertoy.import_shader(path, f"{name}_{pass_name(host)}",
                                       dict(given, number=given["number"] + k,
@@ -77,38 +84,47 @@ def import_passes(path: Path, name: str, given: dict) -> tuple[dict, list]:
                                            notes if k == 0 else []), table=FRAMES)
         imp.intro.append(f"Shadertoy's {host} pass of a multipass shader: {name}.passes.json "
                          "says what each channel reads.")
-        refuse_filters(bound, imp, host, f"{file} ({host})", p["code"])
+        refuse_filters(bound, imp, host, placers[pass_name(host)])
         manifest["PASSES"].append({"NAME": pass_name(host), "PLATE": plate, "HOST": host,
                                    "CHANNELS": [c for c in chans if c["INPUT"] in
                                                 {im.name for im in imp.images}]})
         out.append((plate, imp))
-    passes_carry.carry(manifest, out, file, {pass_name(hosts[i]): rp[i]["code"] for i in order})
+    passes_carry.carry(manifest, out, placers)
     passes_carry.renumber(out, given["number"])
     return manifest, out
 
 
-def _hosts(rp: list, file: str, where, top) -> dict:
-    """{renderpass index: Buffer A..D or Image}; any other pass refused by name."""
+# what a pass of another type is, for its refusal
+PASS_KINDS = {"sound": "a sound pass (Shadertoy's audio output: a plate draws a picture)",
+              "cubemap": "a cube map pass (a plate's image inputs are 2D)"}
+
+
+def pass_hosts(rp: list, file: str, where, top) -> dict:
+    """{renderpass index: Buffer A..D or Image}; any other pass refused by name, and so is
+    a Common tab, or a pass, given twice."""
     hosts, seen = {}, set()
+    if not rp:
+        raise FormaError("the export's renderpass list is empty: it has no Image pass to import",
+                         file, where(*top, "renderpass"))
     for i, p in enumerate(rp):
-        if p["type"] == "common":
-            continue
-        host = "Image" if p["type"] == "image" else p.get("name", "")
-        if p["type"] not in ("image", "buffer") or host not in ORDER:
+        host = {"image": "Image", "common": "Common"}.get(p["type"], p.get("name", ""))
+        if p["type"] not in ("image", "buffer", "common") or host not in (*ORDER, "Common"):
             what = p.get("name") or p["type"]
-            raise FormaError(f"its pass {what} ({p['type']}) is not carried: forma carries a "
+            kind = PASS_KINDS.get(p["type"], f"a pass of type {p['type']}")
+            raise FormaError(f"its pass {what} is {kind}, which is not carried: forma carries a "
                              "Common tab, Buffer A-D and Image", file, where(*top, "renderpass", i))
         if host in seen or "code" not in p:
             why = "twice" if host in seen else "without its code"
             raise FormaError(f"the export has {host} {why}", file, where(*top, "renderpass", i))
         seen.add(host)
-        hosts[i] = host
+        if host != "Common":
+            hosts[i] = host
     if "Image" not in seen:
-        raise FormaError("the export has no Image pass", file, Pos(1, 0))
+        raise FormaError("the export has no Image pass", file, where(*top, "renderpass"))
     return hosts
 
 
-def _output_ids(rp: list, hosts: dict) -> dict:
+def output_ids(rp: list, hosts: dict) -> dict:
     """{output id as a string: Buffer A..D}: the export's outputs, else Shadertoy's ids."""
     ids = dict(BUFFER_IDS)
     for i, host in hosts.items():
@@ -123,7 +139,7 @@ NOT_CARRIED = {"cubemap": "a cube map", "keyboard": "the keyboard", "music": "so
                "webcam": "the webcam", "volume": "a 3D texture"}
 
 
-def _channels(p: dict, host: str, ids: dict, order: list, hosts: dict, file: str, at) -> tuple:
+def channels_of(p: dict, host: str, ids: dict, order: list, hosts: dict, file: str, at) -> tuple:
     """(the manifest's channels, {channel: what the importer labels it})."""
     chans, bound = [], {}
     ranks = [hosts[i] for i in order]
@@ -151,12 +167,12 @@ def _channels(p: dict, host: str, ids: dict, order: list, hosts: dict, file: str
     return chans, bound
 
 
-def refuse_filters(rp_inputs: dict, imp, host: str, file: str, code: str) -> None:
-    """A channel filtered nearest or mipmap, read by texture(): a plate reads bilinear."""
+def refuse_filters(rp_inputs: dict, imp, host: str, at) -> None:
+    """A channel filtered nearest or mipmap, read by texture(): a plate reads bilinear
+    (`at`: shadertoy.in_pass's, the error at its place)."""
     for k, inp in rp_inputs.items():
         f = (inp.get("sampler") or {}).get("filter", "linear")
         read = passes_alpha.filtered_read(imp.decls, f"iChannel{k}") if f != "linear" else None
         if read is not None:
-            raise FormaError(f"{host} reads iChannel{k} (filter {f}) by {read.name}(): a plate's "
-                             "image input is read bilinear (texelFetch reads it unfiltered)",
-                             file, read.pos, code)
+            raise at(f"{host} reads iChannel{k} (filter {f}) by {read.name}(): a plate's image "
+                     "input is read bilinear (texelFetch reads it unfiltered)", read.pos)

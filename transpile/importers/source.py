@@ -42,7 +42,10 @@ def read(path: Path) -> tuple[str, list]:
     try:
         data = path.read_bytes()
     except (FileNotFoundError, IsADirectoryError):
-        data = b""  # read_source says which
+        return read_source(path), []  # which it says
+    if not (data[len(BOM):] if data.startswith(BOM) else data).strip():
+        # read_source's own words speak of a plate's first line, which a host's code lacks
+        raise FormaError("empty file: no shader code in it to import", str(path), Pos(1, 1))
     if not data.startswith(BOM):
         return read_source(path), []
     import tempfile
