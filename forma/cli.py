@@ -609,22 +609,26 @@ def cmd_kit(args) -> int:
     return 0
 
 
-def next_plate_number(folder: Path, besides: Path) -> int:
-    """The first plate number from 700 that no plate in `folder` has but `besides` (the
-    one being replaced)."""
+def next_plate_number(folder: Path, besides, count: int = 1) -> int:
+    """The first plate number from 700 that starts a run of `count` numbers no plate has,
+    in `folder` or in the project's shaders/ (a plate written elsewhere may be moved there,
+    and a number is the plate's name in the header and the check's seed), but the plates
+    of `besides` (those being replaced)."""
     import json as _json
+    replaced = {Path(p).resolve() for p in besides}
     taken = set()
-    for path in folder.glob("*.glsl"):
-        if path.resolve() == besides.resolve():
-            continue
-        text = path.read_text(encoding="utf-8", errors="replace")
-        start, end = text.find("/*{"), text.find("}*/")
-        try:
-            taken.add(int(_json.loads(text[start + 2:end + 1]).get("PLATE")))
-        except (ValueError, TypeError, AttributeError):
-            continue
+    for where in dict.fromkeys([Path(folder).resolve(), project.active().shaders.resolve()]):
+        for path in where.glob("*.glsl"):
+            if path.resolve() in replaced:
+                continue
+            text = path.read_text(encoding="utf-8", errors="replace")
+            start, end = text.find("/*{"), text.find("}*/")
+            try:
+                taken.add(int(_json.loads(text[start + 2:end + 1]).get("PLATE")))
+            except (ValueError, TypeError, AttributeError):
+                continue
     n = 700
-    while n in taken:
+    while taken & set(range(n, n + count)):
         n += 1
     return n
 
@@ -695,7 +699,7 @@ def cmd_import(args) -> int:
         other = "another -o" if args.out else "--name ANOTHER"
         raise FormaError(f"{out} exists: give {other}, or --force to replace it")
     given = {"author": args.author, "licence": args.licence, "source": args.source,
-             "title": args.title, "number": args.plate or next_plate_number(out.parent, out)}
+             "title": args.title, "number": args.plate or next_plate_number(out.parent, [out])}
     importer = {"shadertoy": shadertoy, "isf": isf, "glslsandbox": glslsandbox}[args.kind]
     imported = importer.import_shader(src, name, given)
     if args.header:  # keys the user adds (THRESHOLDS with their WHY, CHECK): the schema judges

@@ -15,6 +15,7 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
     transpile/importers/shadertoy_passes.py or isf_passes.py."""
     from transpile import multipass
     from transpile.importers import plate_text
+    from transpile.importers.passes_carry import renumber
     name = args.name or src.stem
     if args.out and not multipass.is_manifest(args.out):
         raise FormaError(f"a multipass export imports as a manifest: give -o NAME"
@@ -26,10 +27,14 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
     check_file_name(folder / f"{name}_image.glsl")  # each pass plate's name is NAME_<pass>
     if out.exists() and not args.force:
         raise FormaError(f"{out} exists: give --name ANOTHER (or another -o), or --force")
-    number = args.plate or next_number(folder, out)
     given = {"author": args.author, "licence": args.licence, "source": args.source,
-             "title": args.title, "number": number}
+             "title": args.title, "number": args.plate or 700}
     manifest, passes = importer.import_passes(src, name, given)
+    # numbered once the passes are known (an alpha pass adds one): a run of free numbers,
+    # the plates this import replaces aside
+    number = args.plate or next_number(folder, [out, *(folder / p for p, _ in passes)],
+                                       len(passes))
+    renumber(passes, number)
     files = {}
     for plate, imported in passes:
         if args.header:

@@ -764,3 +764,30 @@ def test_an_empty_file_is_said_to_be_empty_not_to_lack_a_version_line(tmp_path, 
     status, _, err = run(["import", kind, str(src), "-o", str(tmp_path / "x.glsl")], capsys)
     assert status == 2 and err == f"{src}:1:1: error: empty file: no shader code in it to import\n"
     assert list(tmp_path.iterdir()) == [src]
+
+
+def test_a_plate_number_is_free_in_the_project_s_shaders_and_beside_the_output(tmp_path, capsys,
+                                                                              monkeypatch):
+    """A plate written outside shaders/ (-o) takes no number a plate of shaders/ has, nor
+    one beside it; a chain's passes take a run of free numbers, one a pass."""
+    proj = tmp_path / "proj"
+    assert main(["init", str(proj)]) == 0
+    monkeypatch.chdir(proj)
+    src = tmp_path / "waves.glsl"
+    src.write_text(WAVES, encoding="utf-8")
+    for argv in (["--name", "a"], ["--name", "b", "--plate", "702"]):  # shaders/: 700 and 702
+        assert run(["import", "shadertoy", str(src), *argv], capsys)[0] == 0
+    (proj / "work").mkdir()
+    monkeypatch.chdir(proj / "work")
+    status, out, err = run(["import", "shadertoy", str(src), "-o", "c.glsl"], capsys)
+    assert status == 0 and "(PL. 701)" in out, err
+    status, out, err = run(["import", "shadertoy", str(ROOT / "tests" / "multipass" / "blur.json"),
+                            "-o", "blur.passes.json"], capsys)
+    assert status == 0 and "2 pass plates (PL. 703-704)" in out, err
+    numbers = {p.name: load_plate(p).number for p in (proj / "work").glob("*.glsl")}
+    assert numbers == {"c.glsl": 701, "blur_buffer_a.glsl": 703, "blur_image.glsl": 704}
+    assert load_plate(proj / "work" / "blur_image.glsl").header["CHECK"]["SEED"] == 704
+    # replaced with --force, a chain keeps its own numbers free for itself
+    status, out, err = run(["import", "shadertoy", str(ROOT / "tests" / "multipass" / "blur.json"),
+                            "-o", "blur.passes.json", "--force"], capsys)
+    assert status == 0 and "(PL. 703-704)" in out, err
