@@ -358,8 +358,9 @@ def cmd_check(args) -> int:
     if args.shard:
         todo = checkrun.shard(todo, *checkrun.parse_shard(args.shard))
     if args.input:
-        from harness.inputs import parse as parse_inputs
+        from harness.inputs import check_plates, parse as parse_inputs
         inputs = parse_inputs(args.input)
+        check_plates(paths, inputs)
     else:
         inputs = {}
     cache = not args.no_cache and not os.environ.get("FORMA_NO_CACHE")

@@ -131,9 +131,12 @@ def multipass_angles(args) -> list:
 
 def check_multipass(paths: list, chosen: list, as_json: bool, angles=()) -> int:
     from harness import multipass as chain
+    from transpile.plate import read_source
     if not chosen and not angles:
         raise FormaError("--target none checks nothing here: chromium, for the page's rows, "
                          "is missing")
+    for path in paths:  # a manifest not there is the command line's mistake, not a failed
+        read_source(Path(path))  # check: said before chromium starts (a row said it after)
     if angles and not as_json:
         from forma.cli import page_line
         print(page_line(angles))

@@ -71,11 +71,29 @@ def from_file(path: Path) -> np.ndarray:
 def for_plate(plate, given: dict | None = None) -> list[np.ndarray]:
     """One image per input of the plate, in its order: given by index, else its DEFAULT."""
     given = given or {}
+    check_indices(plate, given)
+    return [given[i] if i in given else GENERATED[im.default]() for i, im in enumerate(plate.images)]
+
+
+def check_indices(plate, given: dict) -> None:
     extra = sorted(set(given) - set(range(len(plate.images))))
     if extra:
         raise FormaError(f"--input {extra[0]}: {plate.name} has {len(plate.images)} image "
                          "input(s), numbered from 0")
-    return [given[i] if i in given else GENERATED[im.default]() for i, im in enumerate(plate.images)]
+
+
+def check_plates(paths: list, given: dict) -> None:
+    """--input's indexes held to every plate before a check starts: in the check's units
+    an index a plate lacks would be that plate's failed row, where it is the command
+    line's mistake (exit 2, as forma render says it). A plate that does not load is left
+    to the check, whose row says why."""
+    from transpile.plate import load_plate
+    for path in paths:
+        try:
+            plate = load_plate(path)
+        except FormaError:
+            continue
+        check_indices(plate, given)
 
 
 def parse(pairs: list[str]) -> dict:

@@ -287,3 +287,17 @@ def test_workers_take_the_rendering_units_first_a_target_across_the_plates():
     assert order == [("a", "td"), ("b", "td"), ("a", "blink"), ("b", "blink"),
                      ("a", "page/swiftshader"), ("b", "page/swiftshader"),
                      ("a", "tdsetup"), ("b", "tdsetup"), ("a", "nk"), ("b", "nk")]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["nosuch.passes.json"], "nosuch.passes.json: error: no such file"),
+    (["mandelbrot", "--target", "wgsl", "--input", "3=ramp"],
+     "forma: error: --input 3: mandelbrot has 0 image input(s), numbered from 0"),
+])
+def test_the_check_s_bad_input_is_one_line_and_exit_2_before_anything_starts(tmp_path, args,
+                                                                             message):
+    """A missing manifest and an --input index the plate lacks are the command line's
+    mistakes, not failed rows: nothing is drawn (no page line, no table) before them."""
+    r = forma("check", *args, "--out", str(tmp_path / "out"), cwd=ROOT)
+    assert r.returncode == 2 and r.stderr == message + "\n", r.stderr
+    assert r.stdout == "" and not (tmp_path / "out").exists()
