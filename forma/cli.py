@@ -235,8 +235,9 @@ def cmd_render(args) -> int:
     else:
         if args.target not in TARGETS or TARGETS[args.target].render is None:
             from harness.targets import PATHS
+            known = (PATHS[0], "page", *PATHS[1:])  # the page renders too, though no bench path
             raise FormaError(f"cannot render target '{args.target}'"
-                             f"{did_you_mean(args.target, PATHS)} ({', '.join(PATHS)})")
+                             f"{did_you_mean(args.target, known)} ({', '.join(known)})")
         if args.target == "td":
             print(render.td_version()[1], file=sys.stderr)
         extra = {"double": True} if args.double and args.target == "blink" else {}
@@ -742,7 +743,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("init", help="make a project here (or in FOLDER): forma.toml, the kit, "
                        "one example plate")
-    p.add_argument("folder", nargs="?", default=".")
+    p.add_argument("folder", nargs="?", default=".",
+                   help="where to make it (default: here; made if it is not there)")
     p.set_defaults(fn=cmd_init, in_project=False)
 
     p = sub.add_parser("port", help="emit the ports of plates into ports/")
@@ -757,7 +759,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_port)
 
     p = sub.add_parser("render", help="render a plate through one path to EXR + PNG")
-    p.add_argument("plate")
+    p.add_argument("plate", help="a plate's name in shaders/ or a path to its .glsl")
     p.add_argument("--target", default="canonical",
                    help="canonical, page (the canonical source in headless chromium), td, blink or wgsl")
     p.add_argument("--angle", help="--target page: ANGLE's back end, swiftshader (default, "
@@ -773,14 +775,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_render)
 
     p = sub.add_parser("diff", help="agreement metrics between two images, and a diff image")
-    p.add_argument("a")
-    p.add_argument("b")
+    p.add_argument("a", help="an image (any file OpenImageIO reads: EXR, PNG, ...)")
+    p.add_argument("b", help="the image to hold against A, of A's size")
     p.add_argument("-o", "--output", help="write the diff image here")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="the metrics as JSON on stdout")
     p.set_defaults(fn=cmd_diff, in_project=False)
 
     p = sub.add_parser("check", help="the CI check: golden ports, validation, render agreement")
-    p.add_argument("plates", nargs="*")
+    p.add_argument("plates", nargs="*", help="plate names or paths, or NAME.passes.json "
+                   "manifests (default: all in shaders/)")
     p.add_argument("--target", default="all", help="the ports to check (comma-separated), "
                    "all, or none (with --page: the page only)")
     p.add_argument("--page", action="store_true", help="also the page: the canonical source in "
@@ -823,7 +826,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "the transpile time per plate and target, over every plate the repository holds")
     p.add_argument("--target", default="all", help="--atlas: the targets (comma-separated) or all")
     p.add_argument("--sizes", default="card,drawer", help="card (318x256), drawer (890x593)")
-    p.add_argument("--warmup", type=int, default=1)
+    p.add_argument("--warmup", type=int, default=1,
+                   help="frames drawn and not timed before a setting's (default 1)")
     p.add_argument("--repeat", type=int, default=7, help="frames timed a setting (default 7)")
     p.add_argument("--quick", action="store_true",
                    help=f"the plate's QUICK settings, the card only, {QUICK_FRAMES} frames; "
@@ -840,7 +844,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_bench)
 
     p = sub.add_parser("stress", help="numerical stability: float32 paths against float64")
-    p.add_argument("plates", nargs="*")
+    p.add_argument("plates", nargs="*", help="plate names or paths (default: all in shaders/)")
     p.add_argument("--n", type=int, default=200, help="jittered tuples (default 200)")
     p.add_argument("--seed", type=int, help="default: the plate's number")
     p.add_argument("--size", default="159x128", help="WIDTHxHEIGHT (default: half the card)")
@@ -864,16 +868,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_import)
 
     p = sub.add_parser("compose", help="compose plates into one validated unit, or list clashes")
-    p.add_argument("plates", nargs="+")
-    p.add_argument("-o", "--output")
+    p.add_argument("plates", nargs="+", help="plate names or paths")
+    p.add_argument("-o", "--output", help="write the unit here (default: stdout)")
     p.set_defaults(fn=cmd_compose)
 
     p = sub.add_parser("kit", help="restamp shaders/kit/ into every plate")
-    p.add_argument("plates", nargs="*")
+    p.add_argument("plates", nargs="*", help="plate names or paths (default: all in shaders/)")
     p.set_defaults(fn=cmd_kit)
 
     p = sub.add_parser("params", help="a plate's params: label, default, range, mode per target")
-    p.add_argument("plate")
+    p.add_argument("plate", help="a plate's name in shaders/ or a path to its .glsl")
     add_port_options(p)
     p.set_defaults(fn=cmd_params)
 

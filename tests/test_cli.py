@@ -301,3 +301,19 @@ def test_the_check_s_bad_input_is_one_line_and_exit_2_before_anything_starts(tmp
     r = forma("check", *args, "--out", str(tmp_path / "out"), cwd=ROOT)
     assert r.returncode == 2 and r.stderr == message + "\n", r.stderr
     assert r.stdout == "" and not (tmp_path / "out").exists()
+
+
+def test_every_argument_of_every_command_says_what_it_is():
+    """--help describes each argument and option, the positional ones too."""
+    from forma.cli import build_parser
+    sub = next(a for a in build_parser()._actions if a.choices and "port" in a.choices)
+    bare = [f"{name} {a.option_strings[0] if a.option_strings else a.dest}"
+            for name, p in sub.choices.items() for a in p._actions if not a.help]
+    assert bare == []
+
+
+def test_render_s_unknown_target_lists_every_target_it_renders(capsys):
+    from forma.cli import main
+    assert main(["render", "mandelbrot", "--target", "nuke", "-o", "x.png"]) == 2
+    assert capsys.readouterr().err == ("forma: error: cannot render target 'nuke' (canonical, "
+                                       "page, td, blink, wgsl)\n")
