@@ -48,8 +48,10 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
     files[out] = json.dumps(manifest, indent=2, ensure_ascii=True) + "\n"
     write_set(files)
     multipass.load(out)  # what was written loads back as a multipass plate
-    for note in passes[0][1].source_notes:
-        print(note.line(), file=sys.stderr)
+    # about the file imported: each pass's, once (an ISF file's passes share its notes)
+    for line in dict.fromkeys(note.line() for _, imported in passes
+                              for note in imported.source_notes):
+        print(line, file=sys.stderr)
     print(f"wrote {out} and {len(passes)} pass plates (PL. {number}-{number + len(passes) - 1}); "
           f"next: forma check {out}")
     return 0

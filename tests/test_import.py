@@ -791,3 +791,53 @@ def test_a_plate_number_is_free_in_the_project_s_shaders_and_beside_the_output(t
     status, out, err = run(["import", "shadertoy", str(ROOT / "tests" / "multipass" / "blur.json"),
                             "-o", "blur.passes.json", "--force"], capsys)
     assert status == 0 and "(PL. 703-704)" in out, err
+
+
+@pytest.mark.parametrize("body, note", [
+    ("    gl_FragColor = vec4(uv, 0.0, uv.x);\n", "4:5"),
+    ("    gl_FragColor = vec4(uv, 0.0, 1.0);\n    gl_FragColor.a *= 0.5;\n", "5:5"),
+    ("    gl_FragColor = vec4(uv, 0.0, 1.0);\n    gl_FragColor.rgb *= 0.5;\n", None),
+    ("    gl_FragColor = vec4(uv, 0, 1);\n", None),
+])
+def test_an_isf_alpha_the_plate_drops_is_a_note_at_its_write(tmp_path, capsys, body, note):
+    """A plate draws RGB (every port writes alpha 1): an ISF shader's gl_FragColor alpha
+    that may be other than 1 is dropped, and a note at the write says so."""
+    src = tmp_path / "a.fs"
+    src.write_text('/*{"ISFVSN": "2.0", "INPUTS": []}*/\nvoid main() {\n'
+                   "    vec2 uv = isf_FragNormCoord;\n" + body + "}\n", encoding="utf-8")
+    status, _, err = run(["import", "isf", str(src), "-o", str(tmp_path / "a.glsl"), "--licence",
+                          "MIT", "--author", "x", "--source", "y"], capsys)
+    assert status == 0, err
+    want = [f"{src}:{note}: note: gl_FragColor's alpha here may be other than 1, and it is "
+            "dropped: a plate draws RGB, every port writing alpha 1"] if note else []
+    assert err.splitlines() == want
+
+
+def test_a_texture_the_export_filters_nearest_is_read_bilinear_with_a_note_at_its_filter(
+        tmp_path, capsys):
+    """A plate's image input has no filter but bilinear: a texture the export filters
+    nearest (or mipmap) and the shader reads filtered is noted at the export's filter; one
+    read by texelFetch alone is read as Shadertoy reads it, and has none."""
+    code = ("void mainImage(out vec4 o, in vec2 p)\n{\n"
+            "    o = texture(iChannel0, p / iResolution.xy) + texelFetch(iChannel1, ivec2(p), 0);\n}\n")
+    doc = export(code=code, inputs=[
+        {"id": 1, "channel": 0, "ctype": "texture", "sampler": {"filter": "nearest", "wrap": "repeat"}},
+        {"id": 2, "channel": 1, "ctype": "texture", "sampler": {"filter": "mipmap", "wrap": "clamp"}}])
+    src = tmp_path / "filt.json"
+    src.write_text(json.dumps(doc, indent=1), encoding="utf-8")
+    out = tmp_path / "filt.glsl"
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(out), "--licence", "MIT",
+                          "--author", "x"], capsys)
+    assert status == 0, err
+    line = line_of(src.read_text(encoding="utf-8"), '"nearest"')
+    at = src.read_text(encoding="utf-8").splitlines()[line - 1].index('"filter"') + 1
+    assert err.splitlines() == [
+        f"{src}:{line}:{at}: note: iChannel0's filter nearest is not carried: a plate's image "
+        "input is read bilinear, and so is the texture() at Image line 3:9 (texelFetch() reads "
+        "a pixel unfiltered)"]
+    assert "read bilinear (not nearest: a plate's image input has no other filter)" in \
+        out.read_text(encoding="utf-8")
+
+
+def line_of(text: str, needle: str) -> int:
+    return next(i for i, l in enumerate(text.splitlines(), 1) if needle in l)

@@ -227,6 +227,19 @@ def pixel_names(unit: A.Unit, file: str, code: str, host: str = "an ISF") -> Non
     thread_pixel(unit, PIXEL_PARAMS, main)
 
 
+def alpha_note(unit: A.Unit, file: str):
+    """A note at the first write to gl_FragColor whose alpha may be other than 1 (after
+    pixel_names: isf_FragColor): a plate draws RGB, every port writing alpha 1, so an ISF
+    host's alpha (a generator's transparency, a filter's matte) is dropped; or None."""
+    from .passes_alpha import alpha_write
+    from .source import Note
+    at = alpha_write(unit.decls, lambda n: isinstance(n, A.Ident) and n.name == "isf_FragColor")
+    if at is None:
+        return None
+    return Note(file, at.pos, "gl_FragColor's alpha here may be other than 1, and it is dropped: "
+                              "a plate draws RGB, every port writing alpha 1")
+
+
 class ImageCalls(Mapper):
     """IMG_PIXEL(img, p) and its kin as texture() and textureSize() (IMAGE_CALLS): the
     template's A0, A1 stand for the call's own argument trees."""
@@ -296,6 +309,8 @@ def import_shader(path: Path, name: str, given: dict, pass_index: int | None = N
             d.comments = [c for c in d.comments if not c.text.startswith("/*{")]
         refuse_own_uniforms(unit.decls, file, text, "an ISF host")
         pixel_names(unit, file, text)
+        last = pass_index is None or pass_index == len(head.get("PASSES") or [None]) - 1
+        notes += [n for n in [alpha_note(unit, file)] if n and last]  # the output's own
         ImageCalls().map(unit.decls)
         entry_function(unit)
         prelude = parse(BUILTINS + declarations(inputs)

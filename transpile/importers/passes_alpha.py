@@ -91,20 +91,25 @@ def filtered_read(decls: list, channel: str) -> A.Call | None:
 
 def writes_alpha_one(decls: list) -> bool:
     """Whether every use of mainImage's out colour writes alpha 1 or touches RGB only."""
-    parents, param = _parents(decls), _out_param(decls)
-    if param is None:
-        return False
+    param = _out_param(decls)
+    return param is not None and alpha_write(decls, lambda n: _is_out(n, param)) is None
+
+
+def alpha_write(decls: list, is_out) -> A.Node | None:
+    """The first use of the output colour (the nodes `is_out` says are it) that neither
+    writes alpha 1 nor touches RGB only: where its alpha may be another; or None."""
+    parents = _parents(decls)
     for d in decls:
         for n in d.walk():
-            if not _is_out(n, param):
+            if not is_out(n):
                 continue
             up = _up(n, parents)
             if isinstance(up, A.Member) and set(up.name) <= RGB:
                 continue
             if isinstance(up, A.Assign) and up.op == "=" and up.target is n and _alpha_one(up.value):
                 continue
-            return False
-    return True
+            return n
+    return None
 
 
 def _alpha_one(e) -> bool:

@@ -4,9 +4,11 @@ FILE is the image pass's code (`mainImage(out vec4, in vec2)`, what Shadertoy's 
 shows) or Shadertoy's JSON export of a shader (`{"Shader": {"info": …, "renderpass":
 […]}}`, as its API and its export give it), whose info gives the title, author and
 address; every field is checked against transpile/schema/shadertoy.schema.json first.
-One image pass is carried, after its Common tab when it has one; a shader with Buffer
-A–D, a sound or cube-map pass, or a non-image iChannel input is refused in one line
-naming what it has.
+One image pass is carried, after its Common tab when it has one (an export with Buffer
+A–D is a chain: importers/shadertoy_passes.py); a sound or cube-map pass, or an iChannel
+input other than a texture, is refused in one line naming what it is, and so is a cube
+map read in code given alone. An error in an export's code is at its place in the JSON
+file, naming the tab (formats.Embedded).
 
 Shadertoy's inputs become the plate's own on the tree (INPUTS below); each declaration
 that used one carries a comment saying which, so the plate reads as a person would
@@ -255,6 +257,27 @@ def cube_read(e: FormaError, unit: A.Unit) -> FormaError:
     return e
 
 
+def filter_notes(unit: A.Unit, info: dict, file: str) -> list:
+    """A note, at the export's filter, for each texture channel the export filters nearest
+    or mipmap and the shader reads filtered: a plate's image input has no filter of its own
+    but bilinear (docs/plates-and-kit.md, "Image inputs"), so the picture is the one
+    bilinear reads give. (A chain's buffer so filtered is refused: shadertoy_passes.)"""
+    from .passes_alpha import filtered_read
+    out = []
+    for k, (f, pos) in sorted(info.get("filters", {}).items()):
+        read = filtered_read(unit.decls, f"iChannel{k}")
+        if read is None:  # read by texelFetch or textureSize alone: whole pixels, as Shadertoy's
+            continue
+        where = f" at Image line {read.pos.line}:{read.pos.col}" \
+            if read.pos and read.pos.line > 0 else ""
+        out.append(source.Note(file, pos, f"iChannel{k}'s filter {f} is not carried: a plate's "
+                               "image input is read bilinear" + (", without mipmaps" if f ==
+                                                                 "mipmap" else "")
+                               + f", and so is the {read.name}(){where} (texelFetch() reads a "
+                               "pixel unfiltered)"))
+    return out
+
+
 def in_pass(info: dict, file: str):
     """(message, pos in the pass's tree) -> the error at its place, as relocated puts it."""
     return lambda message, pos: relocated(FormaError(message, pos=pos), 0, file, info)
@@ -292,6 +315,7 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
         refuse_unmapped(unit, file, image)
     except FormaError as e:  # the tree's lines are the image pass's already
         raise relocated(cube_read(e, unit), 0, file, info).located(file, image)
+    notes = notes + filter_notes(unit, info, file)
     if not any(isinstance(d, A.FunctionDef) and d.name == "mainImage" and d.body is not None
                for d in unit.decls):
         raise FormaError("no mainImage(out vec4, in vec2): not a Shadertoy image shader", file,
@@ -354,9 +378,11 @@ def channels(unit: A.Unit, bound: dict) -> list:
         # Shadertoy's texture channels repeat unless set to clamp; the export says which
         wrap = (what.get("sampler") or {}).get("wrap", "repeat")
         wrap = "clamp" if wrap == "clamp" else "repeat"
+        f = (what.get("sampler") or {}).get("filter", "linear")
         why = (f"Shadertoy's iChannel{k}, "
                + ("a pass's output" if what.get("forma_pass") else "an image")
-               + ", read bilinear and "
+               + ", read bilinear" + ("" if f == "linear" else f" (not {f}: a plate's image "
+                                      "input has no other filter)") + " and "
                + ("clamped to the edge" if wrap == "clamp" else "repeating")
                + (" as its export says" if what.get("sampler") else ", Shadertoy's default"))
         out.append(ImportedImage(f"iChannel{k}", {"LABEL": label, "WRAP": wrap}, why))
