@@ -235,8 +235,9 @@ def cmd_render(args) -> int:
     else:
         if args.target not in TARGETS or TARGETS[args.target].render is None:
             from harness.targets import PATHS
+            known = (PATHS[0], "page", *PATHS[1:])  # the page renders too, though no bench path
             raise FormaError(f"cannot render target '{args.target}'"
-                             f"{did_you_mean(args.target, PATHS)} ({', '.join(PATHS)})")
+                             f"{did_you_mean(args.target, known)} ({', '.join(known)})")
         if args.target == "td":
             print(render.td_version()[1], file=sys.stderr)
         extra = {"double": True} if args.double and args.target == "blink" else {}
@@ -358,8 +359,9 @@ def cmd_check(args) -> int:
     if args.shard:
         todo = checkrun.shard(todo, *checkrun.parse_shard(args.shard))
     if args.input:
-        from harness.inputs import parse as parse_inputs
+        from harness.inputs import check_plates, parse as parse_inputs
         inputs = parse_inputs(args.input)
+        check_plates(paths, inputs)
     else:
         inputs = {}
     cache = not args.no_cache and not os.environ.get("FORMA_NO_CACHE")
@@ -617,22 +619,26 @@ def cmd_kit(args) -> int:
     return 0
 
 
-def next_plate_number(folder: Path, besides: Path) -> int:
-    """The first plate number from 700 that no plate in `folder` has but `besides` (the
-    one being replaced)."""
+def next_plate_number(folder: Path, besides, count: int = 1) -> int:
+    """The first plate number from 700 that starts a run of `count` numbers no plate has,
+    in `folder` or in the project's shaders/ (a plate written elsewhere may be moved there,
+    and a number is the plate's name in the header and the check's seed), but the plates
+    of `besides` (those being replaced)."""
     import json as _json
+    replaced = {Path(p).resolve() for p in besides}
     taken = set()
-    for path in folder.glob("*.glsl"):
-        if path.resolve() == besides.resolve():
-            continue
-        text = path.read_text(encoding="utf-8", errors="replace")
-        start, end = text.find("/*{"), text.find("}*/")
-        try:
-            taken.add(int(_json.loads(text[start + 2:end + 1]).get("PLATE")))
-        except (ValueError, TypeError, AttributeError):
-            continue
+    for where in dict.fromkeys([Path(folder).resolve(), project.active().shaders.resolve()]):
+        for path in where.glob("*.glsl"):
+            if path.resolve() in replaced:
+                continue
+            text = path.read_text(encoding="utf-8", errors="replace")
+            start, end = text.find("/*{"), text.find("}*/")
+            try:
+                taken.add(int(_json.loads(text[start + 2:end + 1]).get("PLATE")))
+            except (ValueError, TypeError, AttributeError):
+                continue
     n = 700
-    while n in taken:
+    while taken & set(range(n, n + count)):
         n += 1
     return n
 
@@ -703,7 +709,7 @@ def cmd_import(args) -> int:
         other = "another -o" if args.out else "--name ANOTHER"
         raise FormaError(f"{out} exists: give {other}, or --force to replace it")
     given = {"author": args.author, "licence": args.licence, "source": args.source,
-             "title": args.title, "number": args.plate or next_plate_number(out.parent, out)}
+             "title": args.title, "number": args.plate or next_plate_number(out.parent, [out])}
     importer = {"shadertoy": shadertoy, "isf": isf, "glslsandbox": glslsandbox}[args.kind]
     imported = importer.import_shader(src, name, given)
     if args.header:  # keys the user adds (THRESHOLDS with their WHY, CHECK): the schema judges
@@ -745,7 +751,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("init", help="make a project here (or in FOLDER): forma.toml, the kit, "
                        "one example plate")
-    p.add_argument("folder", nargs="?", default=".")
+    p.add_argument("folder", nargs="?", default=".",
+                   help="where to make it (default: here; made if it is not there)")
     p.set_defaults(fn=cmd_init, in_project=False)
 
     p = sub.add_parser("port", help="emit the ports of plates into ports/")
@@ -760,7 +767,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_port)
 
     p = sub.add_parser("render", help="render a plate through one path to EXR + PNG")
-    p.add_argument("plate")
+    p.add_argument("plate", help="a plate's name in shaders/ or a path to its .glsl")
     p.add_argument("--target", default="canonical",
                    help="canonical, page (the canonical source in headless chromium), td, blink or wgsl")
     p.add_argument("--angle", help="--target page: ANGLE's back end, swiftshader (default, "
@@ -776,14 +783,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_render)
 
     p = sub.add_parser("diff", help="agreement metrics between two images, and a diff image")
-    p.add_argument("a")
-    p.add_argument("b")
+    p.add_argument("a", help="an image (any file OpenImageIO reads: EXR, PNG, ...)")
+    p.add_argument("b", help="the image to hold against A, of A's size")
     p.add_argument("-o", "--output", help="write the diff image here")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="the metrics as JSON on stdout")
     p.set_defaults(fn=cmd_diff, in_project=False)
 
     p = sub.add_parser("check", help="the CI check: golden ports, validation, render agreement")
-    p.add_argument("plates", nargs="*")
+    p.add_argument("plates", nargs="*", help="plate names or paths, or NAME.passes.json "
+                   "manifests (default: all in shaders/)")
     p.add_argument("--target", default="all", help="the ports to check (comma-separated), "
                    "all, or none (with --page: the page only)")
     p.add_argument("--page", action="store_true", help="also the page: the canonical source in "
@@ -826,7 +834,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "the transpile time per plate and target, over every plate the repository holds")
     p.add_argument("--target", default="all", help="--atlas: the targets (comma-separated) or all")
     p.add_argument("--sizes", default="card,drawer", help="card (318x256), drawer (890x593)")
-    p.add_argument("--warmup", type=int, default=1)
+    p.add_argument("--warmup", type=int, default=1,
+                   help="frames drawn and not timed before a setting's (default 1)")
     p.add_argument("--repeat", type=int, default=7, help="frames timed a setting (default 7)")
     p.add_argument("--quick", action="store_true",
                    help=f"the plate's QUICK settings, the card only, {QUICK_FRAMES} frames; "
@@ -843,7 +852,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_bench)
 
     p = sub.add_parser("stress", help="numerical stability: float32 paths against float64")
-    p.add_argument("plates", nargs="*")
+    p.add_argument("plates", nargs="*", help="plate names or paths (default: all in shaders/)")
     p.add_argument("--n", type=int, default=200, help="jittered tuples (default 200)")
     p.add_argument("--seed", type=int, help="default: the plate's number")
     p.add_argument("--size", default="159x128", help="WIDTHxHEIGHT (default: half the card)")
@@ -867,16 +876,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_import)
 
     p = sub.add_parser("compose", help="compose plates into one validated unit, or list clashes")
-    p.add_argument("plates", nargs="+")
-    p.add_argument("-o", "--output")
+    p.add_argument("plates", nargs="+", help="plate names or paths")
+    p.add_argument("-o", "--output", help="write the unit here (default: stdout)")
     p.set_defaults(fn=cmd_compose)
 
     p = sub.add_parser("kit", help="restamp shaders/kit/ into every plate")
-    p.add_argument("plates", nargs="*")
+    p.add_argument("plates", nargs="*", help="plate names or paths (default: all in shaders/)")
     p.set_defaults(fn=cmd_kit)
 
     p = sub.add_parser("params", help="a plate's params: label, default, range, mode per target")
-    p.add_argument("plate")
+    p.add_argument("plate", help="a plate's name in shaders/ or a path to its .glsl")
     add_port_options(p)
     p.set_defaults(fn=cmd_params)
 

@@ -15,6 +15,7 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
     transpile/importers/shadertoy_passes.py or isf_passes.py."""
     from transpile import multipass
     from transpile.importers import plate_text
+    from transpile.importers.passes_carry import renumber
     name = args.name or src.stem
     if args.out and not multipass.is_manifest(args.out):
         raise FormaError(f"a multipass export imports as a manifest: give -o NAME"
@@ -26,10 +27,14 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
     check_file_name(folder / f"{name}_image.glsl")  # each pass plate's name is NAME_<pass>
     if out.exists() and not args.force:
         raise FormaError(f"{out} exists: give --name ANOTHER (or another -o), or --force")
-    number = args.plate or next_number(folder, out)
     given = {"author": args.author, "licence": args.licence, "source": args.source,
-             "title": args.title, "number": number}
+             "title": args.title, "number": args.plate or 700}
     manifest, passes = importer.import_passes(src, name, given)
+    # numbered once the passes are known (an alpha pass adds one): a run of free numbers,
+    # the plates this import replaces aside
+    number = args.plate or next_number(folder, [out, *(folder / p for p, _ in passes)],
+                                       len(passes))
+    renumber(passes, number)
     files = {}
     for plate, imported in passes:
         if args.header:
@@ -43,8 +48,10 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
     files[out] = json.dumps(manifest, indent=2, ensure_ascii=True) + "\n"
     write_set(files)
     multipass.load(out)  # what was written loads back as a multipass plate
-    for note in passes[0][1].source_notes:
-        print(note.line(), file=sys.stderr)
+    # about the file imported: each pass's, once (an ISF file's passes share its notes)
+    for line in dict.fromkeys(note.line() for _, imported in passes
+                              for note in imported.source_notes):
+        print(line, file=sys.stderr)
     print(f"wrote {out} and {len(passes)} pass plates (PL. {number}-{number + len(passes) - 1}); "
           f"next: forma check {out}")
     return 0
@@ -126,9 +133,12 @@ def multipass_angles(args) -> list:
 
 def check_multipass(paths: list, chosen: list, as_json: bool, angles=()) -> int:
     from harness import multipass as chain
+    from transpile.plate import read_source
     if not chosen and not angles:
         raise FormaError("--target none checks nothing here: chromium, for the page's rows, "
                          "is missing")
+    for path in paths:  # a manifest not there is the command line's mistake, not a failed
+        read_source(Path(path))  # check: said before chromium starts (a row said it after)
     if angles and not as_json:
         from forma.cli import page_line
         print(page_line(angles))

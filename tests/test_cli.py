@@ -301,3 +301,33 @@ def test_a_rendered_fail_says_where_its_images_are_and_how_a_plate_accepts_one(c
     rendered = Row(verdict="FAIL", tuple="#1/2", cached=False)
     assert cli.check_output(args, [golden, rendered]) == 1
     assert cli.RENDERED_FAIL in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("args, message", [
+    (["nosuch.passes.json"], "nosuch.passes.json: error: no such file"),
+    (["mandelbrot", "--target", "wgsl", "--input", "3=ramp"],
+     "forma: error: --input 3: mandelbrot has 0 image input(s), numbered from 0"),
+])
+def test_the_check_s_bad_input_is_one_line_and_exit_2_before_anything_starts(tmp_path, args,
+                                                                             message):
+    """A missing manifest and an --input index the plate lacks are the command line's
+    mistakes, not failed rows: nothing is drawn (no page line, no table) before them."""
+    r = forma("check", *args, "--out", str(tmp_path / "out"), cwd=ROOT)
+    assert r.returncode == 2 and r.stderr == message + "\n", r.stderr
+    assert r.stdout == "" and not (tmp_path / "out").exists()
+
+
+def test_every_argument_of_every_command_says_what_it_is():
+    """--help describes each argument and option, the positional ones too."""
+    from forma.cli import build_parser
+    sub = next(a for a in build_parser()._actions if a.choices and "port" in a.choices)
+    bare = [f"{name} {a.option_strings[0] if a.option_strings else a.dest}"
+            for name, p in sub.choices.items() for a in p._actions if not a.help]
+    assert bare == []
+
+
+def test_render_s_unknown_target_lists_every_target_it_renders(capsys):
+    from forma.cli import main
+    assert main(["render", "mandelbrot", "--target", "nuke", "-o", "x.png"]) == 2
+    assert capsys.readouterr().err == ("forma: error: cannot render target 'nuke' (canonical, "
+                                       "page, td, blink, wgsl)\n")
