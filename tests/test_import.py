@@ -813,6 +813,19 @@ def test_an_isf_alpha_the_plate_drops_is_a_note_at_its_write(tmp_path, capsys, b
     assert err.splitlines() == want
 
 
+def test_a_glsl_sandbox_alpha_the_plate_drops_is_a_note_at_its_write(tmp_path, capsys):
+    """GLSL Sandbox's gl_FragColor alpha is dropped as ISF's is, with the same note."""
+    src = tmp_path / "s.glsl"
+    src.write_text("precision mediump float;\nuniform vec2 resolution;\nvoid main() {\n"
+                   "    vec2 uv = gl_FragCoord.xy / resolution;\n"
+                   "    gl_FragColor = vec4(uv, 0.0, uv.y);\n}\n", encoding="utf-8")
+    status, _, err = run(["import", "glslsandbox", str(src), "-o", str(tmp_path / "s_plate.glsl"),
+                          "--licence", "MIT", "--author", "x", "--source", "y"], capsys)
+    assert status == 0, err
+    assert err.splitlines() == [f"{src}:5:5: note: gl_FragColor's alpha here may be other than "
+                                "1, and it is dropped: a plate draws RGB, every port writing alpha 1"]
+
+
 def test_a_texture_the_export_filters_nearest_is_read_bilinear_with_a_note_at_its_filter(
         tmp_path, capsys):
     """A plate's image input has no filter but bilinear: a texture the export filters

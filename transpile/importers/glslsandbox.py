@@ -22,7 +22,7 @@ from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
 from . import source
-from .isf import entry_function, pixel_names
+from .isf import alpha_note, entry_function, pixel_names
 from .mapping import Mapper, annotate, licence_hint, used_inputs
 from .plate_text import KIT_NAMES, Imported, ImportedParam, header, missing
 
@@ -116,6 +116,7 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
         unit = parse(text)
         declared = host_uniforms(unit, file, text) - {"backbuffer"}
         pixel_names(unit, file, text, "a GLSL Sandbox")
+        notes += [n for n in [alpha_note(unit, file)] if n]  # a plate draws RGB
         entry_function(unit, "GLSL Sandbox")
         prelude = parse("".join(f"uniform {UNIFORMS[n]} {n};\n" for n in sorted(declared))).decls
         check(A.Unit(prelude + unit.decls))
