@@ -32,6 +32,10 @@ def header(seed: int, k: int, number: int) -> str:
     return "/*" + json.dumps(h, indent=2, ensure_ascii=False) + "*/"
 
 
+# the types a precision qualifier may stand before (not bool, a struct, void)
+PRECISE = frozenset({"float", "int", "uint", "vec2", "vec3", "vec4", "ivec2", "ivec3",
+                     "ivec4", "uvec2", "uvec3", "uvec4"})
+
 class Program(Gen):
     """Statements, functions and the plate around Gen's expressions."""
 
@@ -372,7 +376,15 @@ class Program(Gen):
             params.append((q, self.pick_type(structs=bool(self.structs), mats=False),
                            self.fresh("a")))
         self.indent = 0
-        self.emit(f"{ret} {name}({', '.join(f'{q} {t} {n}' for q, t, n in params)}) {{")
+        # every function states highp on its return type and its first parameter,
+        # as GLSL ES allows (a port once copied it into C++): decided without a draw, so a
+        # seed's programs are the ones they were, a qualifier added
+        prec = "highp " if ret in PRECISE else ""
+        if prec:
+            self.uses.add("precision on a return")
+        heads = [f"{q} {prec if k == 0 and t in PRECISE else ''}{t} {n}"
+                 for k, (q, t, n) in enumerate(params)]
+        self.emit(f"{prec}{ret} {name}({', '.join(heads)}) {{")
         self.indent = 1
         self.in_fn, self.fn_writes = Fn(name, ret, params, frozenset(), frozenset()), set()
         self.scopes.append([Var(n, t, mag=self.mag_of(t)) for q, t, n in params if q != "out"])

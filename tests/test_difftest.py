@@ -40,7 +40,8 @@ def test_the_generator_covers_the_language():
               "mat*vec", "swizzle", "call in loop condition", "&&", "||", "dynamic index",
               "sin", "floor", "fract", "int(float)", "floatBitsToUint", "early return",
               "modf", "faceforward", "packHalf2x16", "isnan", "isinf", "not", "float[n] x", "dot(float)",
-              "nested swizzle lvalue", "nested swizzle out", "two outs on one variable"}
+              "nested swizzle lvalue", "nested swizzle out", "two outs on one variable",
+              "precision on a return"}
     assert wanted <= seen, sorted(wanted - seen)
 
 

@@ -170,8 +170,12 @@ class Writer:
         tail = " " + ", ".join(self.declarator(x) for x in d.declarators) if d.declarators else ""
         self.emit(self.with_trailing("}" + tail + end, d))
 
+    def ret_quals(self, fn: A.FunctionDef) -> list:
+        """The qualifiers before a function's return type (GLSL allows precision ones)."""
+        return list(fn.ret_quals)
+
     def function(self, fn: A.FunctionDef):
-        quals = " ".join(fn.ret_quals)
+        quals = " ".join(self.ret_quals(fn))
         head = (quals + " " if quals else "") + f"{self.type_spec(fn.ret)} {fn.name}("
         head += ", ".join(self.param(p) for p in fn.params) + ")"
         if fn.body is None:

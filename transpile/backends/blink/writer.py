@@ -54,6 +54,9 @@ class BlinkWriter(PortWriter):
     def precision_qual(self, precision) -> str:
         return ""  # C++ has no precision qualifiers
 
+    def ret_quals(self, fn: A.FunctionDef) -> list:
+        return []  # a return type's are precision qualifiers, which C++ has none of
+
     def expr_Paren(self, e: A.Paren) -> str:
         """A constructor in parentheses is printed bare: C++ reads `(int3(int(f(float(x)))))
         & y` as a C-style cast of `&y` to a function type (the most vexing parse; g++ says
