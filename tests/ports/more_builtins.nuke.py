@@ -103,7 +103,7 @@ local:
         float whole;
         float frac = forma_modf(p.x, whole);               // both parts keep x's sign
         float even = forma_roundEven(p.y * 2.0f) * 0.25f;  // halfway to even
-        float tr = forma_trunc(p.y) - round(p.x);
+        float tr = forma_trunc(p.y) - forma_roundEven(p.x);
         int a = forma_f2u(uv.x * 4294967295.0f);
         int b = (-2147483647 - 1) + forma_f2u(uv.y * 1000.0f);
         int lo = forma_umin(a, b);

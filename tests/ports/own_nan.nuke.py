@@ -78,6 +78,9 @@ local:
        template or a float function, never both: smoothstep, step and exp2 are
        float functions, a vector's written a component at a time. */
     template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }
+    /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
+       whole number (GLSL's roundEven; its round may pick either) */
+    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
 
     /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */
@@ -90,7 +93,8 @@ local:
         float3 c = ramp(uv.x + 0.3f * uv.y);
         // the source's own 0/0 at u_t 0: left as it is, as a pasted shader would have it
         float steps = uv.x < p_split ? forma_mod(u_t, p_period) : 1.0f;
-        return round(c * steps * 4.0f) / (steps * 4.0f);
+        float3 forma_arg1 = c * steps * 4.0f;
+        return float3(forma_roundEven(forma_arg1.x), forma_roundEven(forma_arg1.y), forma_roundEven(forma_arg1.z)) / (steps * 4.0f);
     }
 
     void process(int2 pos) {

@@ -111,6 +111,9 @@ local:
         return t * t * (3.0f - 2.0f * t);
     }
     template <class T, class U> float forma_distance(T a, U b){ return length(a - b); }
+    /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
+       whole number (GLSL's roundEven; its round may pick either) */
+    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
 
     // License: Unknown, author: Matt Taylor (https://github.com/64), found: https://64.github.io/tonemapping/
     float3 aces_approx(float3 v) {
@@ -202,7 +205,7 @@ local:
         p3 += h0;
         p3 /= z3;
         p3 = forma_vec_mat(p3, float2(cos(tau * h0), sin(tau * h0)), float2(-sin(tau * h0), cos(tau * h0)));
-        float2 n3 = round(p3);
+        float2 n3 = float2(forma_roundEven(p3.x), forma_roundEven(p3.y));
         p3 -= n3;
         float h3 = hash(n + n3 + 123.4f);
 

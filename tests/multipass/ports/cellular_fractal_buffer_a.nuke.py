@@ -76,6 +76,18 @@ local:
         return iChannel0_alpha(p.x + iChannel0_alpha.bounds.x1, p.y + iChannel0_alpha.bounds.y1);
     }
 
+    /* GLSL builtins Blink lacks, written as templates rather than overload sets.
+       Blink's operators return expression templates (Swizzle<float,N>), so a call
+       passing an expression cannot resolve against an overload set on float2
+       against float3 -- measured in Nuke 17.1: a float2 expression is ambiguous
+       between the two, while scalar-against-vector resolves. A template deduces
+       the expression's own type, so the ambiguity cannot arise. A helper is a
+       template or a float function, never both: smoothstep, step and exp2 are
+       float functions, a vector's written a component at a time. */
+    /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
+       whole number (GLSL's roundEven; its round may pick either) */
+    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
+
     // forma import: iFrame is u_t times 60, to the nearest frame; iResolution is vec3(u_res, 1.0): the canvas in pixels
     void mainImage(float4& fragColor, float2 fragCoord) {
 
@@ -108,7 +120,7 @@ local:
                     if (neighbour.x > fragColor.x) {
 
                         // Find where each neighbour wants to move next
-                        int2 target = int2(int(round(sin(neighbour.z))), int(round(cos(neighbour.z))));
+                        int2 target = int2(int(forma_roundEven(sin(neighbour.z))), int(forma_roundEven(cos(neighbour.z))));
 
                         // Neighbour wants to move to us, we have to update ourselves
                         if (abs(pos.x - target.x) == 1 && abs(pos.y - target.y) == 1) {

@@ -85,6 +85,9 @@ local:
     /* exp of -2|x| never overflows, so tanh saturates to +-1 rather than inf/inf. */
     template <class T> T forma_tanh(T x){ T e = exp(fabs(x) * -2.0f); return sign(x) * (1.0f - e) / (1.0f + e); }
     float forma_exp2(float x){ return pow(2.0f, x); }
+    /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
+       whole number (GLSL's roundEven; its round may pick either) */
+    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
 
     // The shader as imported from Shadertoy (forma import shadertoy HexWaveEquation.json); Shadertoy's inputs mapped to the plate's own, as the comment at each declaration says. Its Common tab comes first, as Shadertoy compiles it.
     // Shadertoy's Image pass of a multipass shader: hex_wave_equation.passes.json says what each channel reads.
@@ -102,7 +105,8 @@ local:
     // see https://www.shadertoy.com/view/dtySDy (NOTE: this
     // fixes sign error).
     float3 hexround(float3 uvw) {
-        return round((floor(uvw - float3(uvw.y, uvw.z, uvw.x)) - floor(float3(uvw.z, uvw.x, uvw.y) - uvw)) / 3.0f);
+        float3 forma_arg0 = (floor(uvw - float3(uvw.y, uvw.z, uvw.x)) - floor(float3(uvw.z, uvw.x, uvw.y) - uvw)) / 3.0f;
+        return float3(forma_roundEven(forma_arg0.x), forma_roundEven(forma_arg0.y), forma_roundEven(forma_arg0.z));
     }
 
     /*

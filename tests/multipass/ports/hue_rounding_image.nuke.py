@@ -94,6 +94,9 @@ local:
     template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }
     /* GLSL mix is x * (1 - a) + y * a, as the spec defines it. */
     template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }
+    /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
+       whole number (GLSL's roundEven; its round may pick either) */
+    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
 
     // From https://www.shadertoy.com/view/lsS3Wc
     float3 hsv2rgb(float3 c) {
@@ -116,7 +119,7 @@ local:
     void mainImage(float4& fragColor, float2 fragCoord) {
 
         // Hue divisions when rounding
-        float divisions = 1.0f + round(forma_mod(u_t * 0.5f, 4.0f));
+        float divisions = 1.0f + forma_roundEven(forma_mod(u_t * 0.5f, 4.0f));
         // Hue rounding (0 = original, 1 = fully rounded)
         float rounding = cos(u_t * PI) * 0.5f + 0.5f;
 

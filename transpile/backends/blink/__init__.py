@@ -15,7 +15,8 @@ from __future__ import annotations
 from ... import ast as A
 from ...encode import cpp_string, line_comment, plate_comment
 from ...errors import FormaError
-from ...passes import array_names, base, builtins, prototypes, rename, split_decls, steps, swizzle
+from ...passes import (aliases, array_names, base, builtins, prototypes, rename, split_decls,
+                       steps, swizzle)
 from ...plate import Plate
 from ..common import (Options, Prepared, baked_line, body_decls, check_interface_names,
                       fmt_float, fmt_range, interface,
@@ -80,7 +81,7 @@ def lower(prep: Prepared) -> tuple[list, set, list]:
     rename.helper_names(decls, base.Namer(decls))
     decls = constants.run(prototypes.run(array_names.run(decls)))
     reads = images.run(decls, image_members(prep))
-    decls = steps.run(decls, table.STEPLESS)
+    decls = steps.run(aliases.run(decls, table.ALIASES), table.STEPLESS)
     namer = base.Namer(decls)
     decls = split_decls.run(control.run(decls, namer), namer)
     if table.SEQUENCE:

@@ -158,9 +158,14 @@ AVOIDED = {"template-beside-function", "non-ascii"}
 MATHS = set("sin cos tan asin acos atan atan2 exp log log2 log10 pow sqrt rsqrt floor ceil "
             "round fabs abs sign rcp fmod modf min max clamp dot cross length normalize "
             "median".split())
-SAME = set("sin cos tan asin acos atan exp log log2 sqrt floor ceil round pow length "
+SAME = set("sin cos tan asin acos atan exp log log2 sqrt floor ceil pow length "
            "normalize dot cross abs sign".split())  # abs here is abs(int): a float's is fabs
 RENAMED = {"inversesqrt": "rsqrt"}
+# GLSL's round leaves a half's direction to the implementation (ES 3.00 8.3); the
+# reference rounds it to even (llvmpipe, measured), as WGSL's round does (W 17.5.32), and
+# Blink's round is C's, away from zero: mrange's Hex cogs, whose cells sit on exact
+# halves, drew the other cog in half its cells (tests/plates/round_halves.glsl)
+ALIASES = {"round": "roundEven"}
 RENAMED_BY_ARITY = {("atan", 2): "atan2"}  # GLSL's two-argument atan (F 15.1)
 RENAMED_FOR_FLOAT = {"abs": "fabs"}         # abs of a float can be ambiguous (GOTCHAS.md)
 # abs of a float is fabs: abs can be ambiguous for a float (GOTCHAS.md in targets.md)
