@@ -71,12 +71,16 @@ def nudge(value, direction: float, whole_away: bool = False):
 
 
 def nudged_uniforms(uniforms: dict, floats: set) -> list[tuple[str, dict]]:
-    """(what was nudged, the uniforms) for each perturbation of the map."""
+    """(what was nudged, the uniforms) for each perturbation of the map. The clock only
+    forward: a frame counter of it (Shadertoy's iFrame, floor(u_t * 60)) is exact at a
+    frame's own time on every path, where an ulp back is the frame before, and every
+    pixel reading it would be judged unstable (a public sweep's t = 1.5, frame 90)."""
     out = []
-    others = [n for n in uniforms if n in floats and n != "u_res"]
+    others = [n for n in uniforms if n in floats and n not in ("u_res", "u_t")]
+    clock = {"u_t": nudge(uniforms["u_t"], np.inf)} if "u_t" in floats & set(uniforms) else {}
     for label, direction in NUDGES:
         out.append((f"pixel centre and every float uniform {label}",
-                    dict(uniforms, u_res=nudge(uniforms["u_res"], -direction),
+                    dict(uniforms, u_res=nudge(uniforms["u_res"], -direction), **clock,
                          **{n: nudge(uniforms[n], direction, True) for n in others})))
     return out
 

@@ -240,3 +240,22 @@ def test_only_sums_of_three_or_four_terms_are_nudged(tmp_path):
              if isinstance(n, A.Call) and n.name in ulp_nudge.SUMS}
     assert calls == {("dot", "vec2"): None, ("dot", "vec3"): "dot",
                      ("length", "vec4"): "length", ("normalize", "vec3"): "normalize"}
+
+
+def test_a_frame_counter_at_its_frame_s_own_time_is_stable(tmp_path):
+    """Shadertoy's iFrame is floor(u_t * 60) on every path, exact at a frame's own time
+    (t = 1.5 is frame 90): the map moves the clock forward only, so an ulp back, the
+    frame before, does not make every pixel that reads it unstable; forward, it still
+    moves."""
+    text = (ROOT / "tests" / "plates" / "hoskins_hash.glsl").read_text()
+    start, end = text.index("// hash12 of"), text.index("// @kit main")
+    body = ("vec3 plate(vec2 uv){\n    int frame = int(floor(u_t * 60.0));\n"
+            "    return vec3(float(frame & 1), uv);\n}\n\n")
+    path = tmp_path / "frames.glsl"
+    path.write_text(text[:start] + body + text[end:])
+    plate = load_plate(path)
+    uniforms = render.canonical_uniforms(plate, plate.defaults(), render.CARD, 1.5)
+    nudged = sensitivity.nudged_uniforms(uniforms, sensitivity.float_uniforms(plate, uniforms))
+    assert [u["u_t"] > 1.5 for _, u in nudged] == [True, True]
+    smap = sensitivity.sensitivity(plate, plate.defaults(), render.CARD, 1.5, libm=False)
+    assert smap.share == 0.0
