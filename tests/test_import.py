@@ -9,6 +9,7 @@ import pytest
 from conftest import ROOT
 from forma.cli import main
 from harness import render
+from transpile import ast as A
 from transpile.plate import load_plate
 
 WAVES = """// colour waves, after Shadertoy's new-shader template
@@ -854,3 +855,32 @@ def test_a_texture_the_export_filters_nearest_is_read_bilinear_with_a_note_at_it
 
 def line_of(text: str, needle: str) -> int:
     return next(i for i, l in enumerate(text.splitlines(), 1) if needle in l)
+
+
+@pytest.mark.parametrize("kind, text", [
+    ("isf", '/*{"ISFVSN": "2", "INPUTS": []}*/\nfloat ratio = RENDERSIZE.x / RENDERSIZE.y;\n'
+            "void main() {\n    gl_FragColor = vec4(vec3(isf_FragNormCoord.x * ratio * 0.5), 1.0);\n}\n"),
+    ("glslsandbox", "uniform vec2 resolution;\nfloat ratio = resolution.x / resolution.y;\n"
+                    "void main() {\n    gl_FragColor = vec4(vec3(gl_FragCoord.x / resolution.x "
+                    "* ratio * 0.5), 1.0);\n}\n"),
+])
+def test_a_file_scope_initialiser_no_constant_runs_first_in_isf_and_glsl_sandbox(
+        tmp_path, capsys, kind, text):
+    """ISF's and GLSL Sandbox's WebGL compilers take `float ratio = RENDERSIZE.x / ...` at
+    file scope, GLSL ES 3.00 does not (ISF's Hexagonalize was refused): as Shadertoy's,
+    it is declared bare and set first thing in the pixel's function, and draws as the
+    host does."""
+    from harness import render
+    src = tmp_path / ("g.fs" if kind == "isf" else "g.glsl")
+    src.write_text(text, encoding="utf-8")
+    out = tmp_path / "g_plate.glsl"
+    status, _, err = run(["import", kind, str(src), "-o", str(out), "--licence", "MIT",
+                          "--author", "x", "--source", "y"], capsys)
+    assert status == 0, err
+    plate = load_plate(out)
+    ratio = next(x for d in plate.unit.decls if isinstance(d, A.VarDecl)
+                 for x in d.declarators if x.name == "ratio")
+    assert ratio.init is None
+    img, _ = render.render_canonical(plate, plate.defaults(), (64, 32))
+    x = (np.arange(64) + 0.5) / 64
+    assert np.allclose(img[5, :, 0], x * 2.0 * 0.5, atol=1e-6)

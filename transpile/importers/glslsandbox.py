@@ -22,8 +22,8 @@ from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
 from . import source
-from .isf import alpha_note, entry_function, pixel_names
-from .mapping import Mapper, annotate, licence_hint, used_inputs
+from .isf import alpha_note, entry, entry_function, pixel_names
+from .mapping import Mapper, annotate, licence_hint, run_first, used_inputs
 from .plate_text import KIT_NAMES, Imported, ImportedParam, header, missing
 
 UNIFORMS = {"time": "float", "resolution": "vec2", "mouse": "vec2"}
@@ -120,6 +120,7 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
         entry_function(unit, "GLSL Sandbox")
         prelude = parse("".join(f"uniform {UNIFORMS[n]} {n};\n" for n in sorted(declared))).decls
         check(A.Unit(prelude + unit.decls))
+        run_first(unit, entry(unit))  # a file-scope initialiser no constant: as the host runs it
     except FormaError as e:
         raise e.located(file, text)
     used = used_inputs(unit.decls, INPUTS)

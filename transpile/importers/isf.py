@@ -26,7 +26,8 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from . import desktop, formats, source
-from .mapping import Mapper, annotate, licence_hint, refuse_own_uniforms, thread_pixel
+from .mapping import (Mapper, annotate, licence_hint, refuse_own_uniforms, run_first,
+                      thread_pixel)
 from .plate_text import (KIT_NAMES, Imported, ImportedImage, ImportedParam, expression, header,
                          missing)
 
@@ -289,6 +290,11 @@ def entry_function(unit: A.Unit, host: str = "ISF") -> None:
         "returns", Pos(0, 1), True, False)]
 
 
+def entry(unit: A.Unit) -> A.FunctionDef:
+    """The function of the pixel entry_function made of main()."""
+    return next(d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "isf_main")
+
+
 def import_shader(path: Path, name: str, given: dict, pass_index: int | None = None,
                   targets: tuple = ()) -> Imported:
     """`pass_index`: pass k of the shader's PASSES (importers/isf_passes.py), PASSINDEX
@@ -316,6 +322,7 @@ def import_shader(path: Path, name: str, given: dict, pass_index: int | None = N
         prelude = parse(BUILTINS + declarations(inputs)
                         + "".join(f"uniform sampler2D {t};\n" for t in targets)).decls
         checker = desktop.DesktopChecker().unit(A.Unit(prelude + unit.decls))
+        run_first(unit, entry(unit))  # a file-scope initialiser no constant: as the host runs it
     except FormaError as e:
         raise e.located(file, text)
     table = dict(INPUTS, **table)
