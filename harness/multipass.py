@@ -152,10 +152,11 @@ def nudged_paths() -> list[RenderPath]:
     """The canonical chain with float32 itself moved, as harness/sensitivity.py moves one
     plate: in every pass, the pixel centre and every float uniform one ulp up, then down
     (the frame's time stays the frame's), and every transcendental builtin's result one
-    ulp up, then down (harness/ulp_nudge.py); each drawn on the GPU like the canonical."""
+    ulp up, then down (harness/ulp_nudge.py), and every variable precise (harness/strict.py);
+    each drawn on the GPU like the canonical."""
     from dataclasses import replace
 
-    from . import sensitivity, ulp_nudge
+    from . import sensitivity, strict, ulp_nudge
     from .gl import Shader
 
     def uniform_nudge(k):
@@ -174,14 +175,26 @@ def nudged_paths() -> list[RenderPath]:
             return Shader(base.vertex, source if called else base.fragment, base.uniforms,
                           base.samplers, base.what + " (builtins nudged)")
         return RenderPath(f"builtins nudged {step}", None, shader)
-    return [uniform_nudge(0), uniform_nudge(1), builtin_nudge(1), builtin_nudge(-1)]
+    def precise():  # harness/strict.py: the compiler's rewrites
+        def shader(plate, size, t):
+            base = render.canonical_shader(plate, plate.defaults(), size, t)
+            return Shader(strict.VERTEX, strict.source(plate), base.uniforms, base.samplers,
+                          base.what + " (every variable precise)")
+        return RenderPath("every variable precise", None, shader)
+    return [uniform_nudge(0), uniform_nudge(1), builtin_nudge(1), builtin_nudge(-1), precise()]
 
 
 def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
     """{t: {pass: sensitivity.Map}}: where the chain's own float32 cannot hold a pixel
     still, measured by the nudged chains against the canonical one (`ref`, at_times')."""
     from . import sensitivity
-    nudged = [at_times(mp, path, size, mp.times) for path in nudged_paths()]
+    nudged = []
+    for path in nudged_paths():
+        try:
+            nudged.append(at_times(mp, path, size, mp.times))
+        except FormaError:  # the precise chain, where a pass is no GLSL ES 3.20 (strict.py)
+            if path.name != "every variable precise":
+                raise
     out = {}
     for t in mp.times:
         out[t] = {}

@@ -215,13 +215,15 @@ def nonfinite(img: np.ndarray) -> int:
 
 
 def render_perturbed(plate: Plate, uniforms: dict, size=CARD, off=frozenset(),
-                     inputs: list | None = None, source: str | None = None) -> np.ndarray:
+                     inputs: list | None = None, source: str | None = None,
+                     vertex: str = ES_VERTEX) -> np.ndarray:
     """The canonical render with its uniforms as given (one-ulp nudges of what
     canonical_uniforms sets, harness/sensitivity.py): the same source text, the same
     vertex stage, so only the inputs move; or the `source` given (the map's builtins
-    nudged). Cached like every render."""
+    nudged; with its `vertex`, of its version: harness/strict.py). Cached like every
+    render."""
     if source is None:
         source = canonical_source(plate, off)  # as the map's reference is drawn
-    return context().render(ES_VERTEX, source, size, uniforms,
+    return context().render(vertex, source, size, uniforms,
                             what=f"canonical source {plate.path.name} (perturbed)",
                             textures=canonical_textures(plate, inputs))[0]

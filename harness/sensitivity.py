@@ -17,8 +17,9 @@ far past the check's cost (+30 % at most on a cold check); a chaotic pixel moves
 under almost any nudge, so the map nudges the pixel centre (u_res) and every other
 float uniform together, once up and once down (a whole number away from zero only,
 see nudge): 2 renders a tuple, and 2 more with the transcendental builtins nudged
-(harness/ulp_nudge.py) where a port fails without them, each cached like every render
-(harness/cache.py). The check measures a tuple's map only
+(harness/ulp_nudge.py) where a port fails without them, and one more there of the
+canonical with every variable precise (harness/strict.py: the compiler's rewrites), each
+cached like every render (harness/cache.py). The check measures a tuple's map only
 where some port differs from the canonical render beyond the tolerance (elsewhere it
 could not move a verdict), and for every row of --report.
 """
@@ -115,7 +116,21 @@ def sensitivity(plate, values: dict, size=render.CARD, t: float = 0.0, off=froze
                for _, nudged in nudged_uniforms(uniforms, float_uniforms(plate, uniforms))]
     renders += [render.render_perturbed(plate, uniforms, size, off, inputs, source)
                 for _, source in (nudged_builtins(plate, off) if libm else [])]
+    renders += strict_render(plate, uniforms, size, off, inputs) if libm else []
     return measured(base, renders, libm)
+
+
+def strict_render(plate, uniforms: dict, size, off=frozenset(), inputs=None) -> list:
+    """[the canonical with every variable precise (harness/strict.py)], or [] where the
+    driver does not take it as GLSL ES 3.20."""
+    from transpile.errors import FormaError
+
+    from . import strict
+    try:
+        return [render.render_perturbed(plate, uniforms, size, off, inputs,
+                                        strict.source(plate, off), strict.VERTEX)]
+    except FormaError:  # a name ES 3.20 reserves: the map as it was without it
+        return []
 
 
 def measured(base, renders: list, libm: bool) -> Map:

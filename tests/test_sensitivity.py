@@ -41,7 +41,7 @@ def test_the_perturbed_renders_are_cached(hashed, tmp_path, monkeypatch):
     before = cache.COUNT["renders"]
     first = sensitivity.sensitivity(hashed, values, render.CARD, t)
     drawn = cache.COUNT["renders"] - before
-    assert drawn == 1 + 2 + 2  # the canonical render, two nudges of uniforms, two of sin
+    assert drawn == 1 + 2 + 2 + 1  # the canonical, two nudges of uniforms, two of sin, precise
     again = sensitivity.sensitivity(hashed, values, render.CARD, t)
     assert cache.COUNT["renders"] - before == drawn
     assert np.array_equal(first.unstable, again.unstable)
@@ -259,3 +259,33 @@ def test_a_frame_counter_at_its_frame_s_own_time_is_stable(tmp_path):
     assert [u["u_t"] > 1.5 for _, u in nudged] == [True, True]
     smap = sensitivity.sensitivity(plate, plate.defaults(), render.CARD, 1.5, libm=False)
     assert smap.share == 0.0
+
+
+def test_the_compiler_s_rewrites_are_float32_s_and_a_wrong_cell_still_fails(monkeypatch):
+    """tests/plates/factored_hash.glsl: llvmpipe factors 50 x' + 50 y' as 50 (x' + y')
+    in iq's hash, a last bit apart in a fifth of the cells, where Blink computes it as
+    written. The canonical with every variable precise (harness/strict.py) draws what
+    Blink draws, bit for bit; the map with it calls every difference float32's, and one
+    without it did not. A cell drawn wrong where it is stable still fails."""
+    from harness import strict
+    from harness.gl import context
+    plate = load_plate(ROOT / "tests" / "plates" / "factored_hash.glsl")
+    values, t = tuple_of(plate)
+    uniforms = render.canonical_uniforms(plate, values, render.CARD, t)
+    canon, _ = render.render_canonical(plate, values, render.CARD, t)
+    blink = TARGETS["blink"].render(plate, values, render.CARD, t)[0]
+    precise, _ = context().render(strict.VERTEX, strict.source(plate), render.CARD, uniforms)
+    differ = images.differing(canon, blink)
+    assert differ.any() and np.array_equal(precise, blink)
+    smap = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon)
+    assert not (differ & smap.stable).any() and smap.share < 10.0
+    assert judge(plate.name, "blink", "#1", values, canon, blink, smap,
+                 images.THRESHOLDS).verdict == "ok"
+    monkeypatch.setattr(sensitivity, "strict_render", lambda *a, **k: [])
+    without = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon)
+    assert (differ & without.stable).any()
+    wrong = blink.copy()
+    ys, xs = np.nonzero(smap.stable)
+    wrong[ys[:200], xs[:200], :3] += 0.5  # 200 stable pixels, half the range off
+    assert judge(plate.name, "blink", "#1", values, canon, wrong, smap,
+                 images.THRESHOLDS).verdict == "FAIL"
