@@ -16,6 +16,9 @@ from .errors import FormaError, Pos
 
 SUFFIX = ".passes.json"
 DEFAULT_TIMES = [0.0, 0.25]
+# the targets whose port of a pass plate opens with the chain's order_header: a WGSL
+# module is all a host has of a pass (TD and Nuke have the chain's own network files)
+HEADED = ("wgsl",)
 
 
 @dataclass
@@ -135,3 +138,33 @@ def order_header(mp: Multipass, p: Pass) -> str:
                 if c.previous else f"{c.name}'s output of this frame")
         lines.append(f"image input {i} ({c.input}): {what}")
     return "".join(line_comment(line) + "\n" for line in lines)
+
+
+def headers(paths, tolerant: bool = False) -> dict:
+    """{plate path, resolved: the order_header of each pass it draws} for those of
+    `paths` that some chain beside them (a NAME.passes.json in the plate's folder) names:
+    a pass plate's port is the same text whichever command reaches it, the chain's, the
+    plate's own or every plate's. A plate drawn by several passes has each one's header,
+    the manifests in name order. A manifest that does not load is an error, or with
+    `tolerant` passed over (forma check gives its chain a failing row of its own)."""
+    from .importers import formats
+    from .plate import read_source
+    wanted = {Path(p).resolve() for p in paths}
+    out: dict = {}
+    for folder in sorted({p.parent for p in wanted}):
+        for manifest in sorted(folder.glob("*" + SUFFIX)):
+            try:
+                # the schema's read first: only a chain naming a plate here is loaded whole
+                doc, _ = formats.load(read_source(manifest), str(manifest), "passes",
+                                      "a multipass manifest")
+                if not any(folder / p["PLATE"] in wanted for p in doc["PASSES"]):
+                    continue
+                mp = load(manifest)
+            except FormaError:
+                if tolerant:
+                    continue
+                raise
+            for p in mp.passes:
+                key = str(p.plate.path.resolve())
+                out[key] = out.get(key, "") + order_header(mp, p)
+    return out

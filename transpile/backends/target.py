@@ -59,6 +59,10 @@ class Backend:
     renders: bool = True      # False: a companion file, checked as text only
     entry: Callable = lambda plate: "main"  # the name a host calls the port by
     port: Optional[Callable] = None  # (plate, options) -> Port: the text and its Interface
+    # the back end whose port this file is made from (the TD setup script from the TD
+    # shader; the .nk and the Nuke script from the kernel): it is refused with it
+    # (refusal.py); None for a port of its own
+    follows: Optional[str] = None
 
     def path(self, plate, ports: Path) -> Path:
         return Path(ports) / f"{plate.name}{self.ext}"

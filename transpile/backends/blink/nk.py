@@ -224,4 +224,5 @@ def emit_node(plate: Plate, options: Options | None = None) -> str:
 
 
 BACKEND = Backend("nk", "Nuke BlinkScript node", ".nk", "live", NK, emit_node, validate,
-                  renders=False, entry=lambda plate: f"Forma_{plate.name}", port=port)
+                  renders=False, entry=lambda plate: f"Forma_{plate.name}", port=port,
+                  follows="blink")

@@ -196,4 +196,4 @@ def validate(text: str, file: str, plate=None, tools=None) -> None:
 
 
 BACKEND = Backend("nukesetup", "Nuke setup script", ".nuke.py", "live", TABLE, emit, validate,
-                  renders=False, port=port)
+                  renders=False, port=port, follows="blink")

@@ -211,4 +211,4 @@ def validate(text: str, file: str, plate=None, tools=None) -> None:
 
 
 BACKEND = Backend("tdsetup", "TouchDesigner setup script", ".td.py", "live", TABLE, emit,
-                  validate, renders=False, port=port)
+                  validate, renders=False, port=port, follows="td")
