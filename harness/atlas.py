@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 from . import checkrun
+from .rows import PASSING
 
 ROOT = Path(__file__).resolve().parent.parent
 # each folder of plates, and the ports committed for them
@@ -76,7 +77,7 @@ def unit_times(path: Path, ports: Path, name: str, load, repeat: int) -> dict:
                 os.environ["FORMA_CACHE"] = old
     replayed = all(r.cached for _, got in warm for r in got)
     return {"cold_s": cold, "warm_ms": 1000.0 * statistics.median(t for t, _ in warm),
-            "rows": len(rows), "verdict": "ok" if all(r.verdict == "ok" for r in rows) else "FAIL",
+            "rows": len(rows), "verdict": "ok" if all(r.verdict in PASSING for r in rows) else "FAIL",
             "replayed": replayed}
 
 

@@ -12,7 +12,8 @@ from pathlib import Path
 from . import images, render, sensitivity
 from .rows import HEAD, Report, Row, fmt_row  # noqa: F401 (the check's rows, re-exported)
 from .targets import Target, ports_dir
-from transpile import glslang, undefined
+from transpile import glslang, multipass, undefined
+from transpile.backends import refusal
 from transpile.backends.common import Options
 from transpile.errors import FormaError
 from transpile.plate import Plate
@@ -36,7 +37,11 @@ def thresholds(plate: Plate, stress: bool = False, page: str | None = None) -> d
 
 
 def golden_diff(target: Target, plate: Plate, emitted: str, ports: Path) -> str | None:
-    path = target.path(plate, ports)
+    return text_diff(target.path(plate, ports), emitted)
+
+
+def text_diff(path: Path, emitted: str) -> str | None:
+    """None where the committed file is `emitted`, else their diff (40 lines at most)."""
     committed = path.read_text(encoding="utf-8") if path.exists() else ""
     if committed == emitted:
         return None
@@ -48,8 +53,11 @@ def golden_diff(target: Target, plate: Plate, emitted: str, ports: Path) -> str 
 class Checker:
     def __init__(self, out_dir: Path, ports: Path | None = None, stream=None, quiet=False,
                  options: Options | None = None, report_dir: Path | None = None,
-                 inputs: dict | None = None, progress=None):
+                 inputs: dict | None = None, progress=None, headers: dict | None = None):
         self.options = options or Options()
+        # {plate path, resolved: its chains' header} (transpile.multipass.headers): what a
+        # pass plate's committed WGSL port opens with
+        self.headers = headers or {}
         self.progress = progress  # called with "PLATE TARGET" as each target's work begins
         self.inputs = inputs or {}  # --input: index -> image, for every path alike
         self.out_dir = out_dir
@@ -71,28 +79,48 @@ class Checker:
         for target in targets:
             self.target(plate, target)
 
-    def target(self, plate: Plate, target: Target):
-        """One unit of a check: the plate on one target (the plate's source validated)."""
+    def target(self, plate: Plate, target: Target, renders: bool = True):
+        """One unit of a check: the plate on one target (the plate's source validated);
+        `renders` False: its static rows only (a pass plate its chain renders)."""
         if self.progress is not None:
             self.progress(f"{plate.name} {target.name}")
-        if self.static(plate, target) and target.render is not None:
+        if self.static(plate, target) and target.render is not None and renders:
             self.renders(plate, target, thresholds(plate))
+
+    def fix(self, plate: Plate) -> str:
+        return f"forma port {plate.path}" + (
+            "" if self.ports.resolve() == ports_dir().resolve() else f" --out {self.ports}")
+
+    def emitted(self, plate: Plate, target: Target) -> str:
+        """The port as forma port writes it: a pass plate's WGSL under its chain's header."""
+        text = target.emit(plate, self.options)
+        if target.name in multipass.HEADED:
+            text = self.headers.get(str(plate.path.resolve()), "") + text
+        return text
 
     def static(self, plate: Plate, target: Target) -> bool:
         try:
-            emitted = target.emit(plate, self.options)
+            why = refusal.refusal(target.name, plate, self.options)
+            if why is not None:
+                return self.refused(plate, target, why)
+            emitted = self.emitted(plate, target)
         except FormaError as e:
             self.add(Row(plate.name, target.name, "emit", {}, {}, "FAIL",
                          e.located(str(plate.path), plate.source).headline()))
             return False
+        record = refusal.record(plate, self.ports, target.name)
+        if not self.options.specialised and record.exists():
+            self.add(Row(plate.name, target.name, "golden", {}, {}, "FAIL",
+                         f"{record} records a refusal, but {target.name} ports {plate.name} "
+                         f"now: run '{self.fix(plate)}' and remove {record}"))
+            return False
         diff = None if self.options.specialised else golden_diff(target, plate, emitted, self.ports)
         if diff is not None:
             path = target.path(plate, self.ports)
-            fix = f"forma port {plate.path}" + (
-                "" if self.ports.resolve() == ports_dir().resolve() else f" --out {self.ports}")
             what = "is not what forma emits now" if path.exists() else "is missing"
             self.add(Row(plate.name, target.name, "golden", {}, {}, "FAIL",
-                         f"{path} {what} (run '{fix}')" + (f":\n{diff}" if path.exists() else "")))
+                         f"{path} {what} (run '{self.fix(plate)}')" +
+                         (f":\n{diff}" if path.exists() else "")))
             return False
         try:
             target.validate(emitted, str(target.path(plate, self.ports)), plate)
@@ -102,6 +130,32 @@ class Checker:
         what = "specialised, validates" if self.options.specialised else "golden text, validates"
         self.add(Row(plate.name, target.name, "static", {}, {}, "ok", what))
         return True
+
+    def refused(self, plate: Plate, target: Target, why: str) -> bool:
+        """The row of a target that refuses the plate by name (`why`, the located line):
+        `refused` where the committed record holds that line and no port of the target
+        is left; a specialised port has no record, its refusal is its row. False: no
+        render follows."""
+        fail = None if self.options.specialised else self.unrecorded(plate, target, why)
+        if fail is not None:
+            self.add(Row(plate.name, target.name, "golden", {}, {}, "FAIL", fail))
+        else:
+            self.add(Row(plate.name, target.name, "static", {}, {}, "refused", why))
+        return False
+
+    def unrecorded(self, plate: Plate, target: Target, why: str) -> str | None:
+        """What is wrong with the committed record of the refusal `why`, or None."""
+        record = refusal.record(plate, self.ports, target.name)
+        port = target.path(plate, self.ports)
+        if not record.exists():
+            return f"{record} is missing: {why} (run '{self.fix(plate)}')"
+        diff = text_diff(record, why + "\n")
+        if diff is not None:
+            return f"{record} is not the refusal forma gives now (run '{self.fix(plate)}'):\n{diff}"
+        if port.exists():
+            return (f"{port} is left from a port, but {target.name} refuses {plate.name} now "
+                    f"({record}): remove it")
+        return None
 
     def renders(self, plate: Plate, target: Target, limits: dict):
         def port(values, t):

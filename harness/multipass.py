@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from transpile.backends.refusal import of_chain
 from transpile.errors import FormaError
 from transpile.multipass import Multipass, load
 
@@ -196,17 +197,31 @@ def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=()) ->
     canonical chain, every pass's output at each of the manifest's TIMES; and the page's
     chain (harness/page.py run_multipass) on each of ANGLE's back ends in `angles`, held
     to each pass plate's PAGE thresholds for it. Path by path, each path's rows given
-    (to `stream`) as soon as its chain has run, not when every path has."""
+    (to `stream`) as soon as its chain has run, not when every path has. A target that
+    refuses a pass by name (transpile/backends/refusal.py) draws no chain: one row says
+    which pass and why, verdict `refused` (t and frame None)."""
     mp = load(path)
+    rows, ported = [], []
+    for target in (t for t in targets if t.render is not None):
+        # a pass the target refuses by name (its record beside its ports): no chain on it
+        why = of_chain(mp, target.name)
+        if why is None:
+            ported.append(target)
+            continue
+        rows.append({"plate": mp.name, "pass": why[0].name, "target": target.name, "t": None,
+                     "frame": None, "metrics": {}, "verdict": "refused", "note": why[1]})
+        if stream is not None:
+            print(fmt(rows[-1]), file=stream, flush=True)
+    if not ported and not angles:
+        return rows  # nothing to draw against the canonical chain
     ref = at_times(mp, canonical, size, mp.times)  # each path one run over the times
     paths = [(target.name, lambda target=target: at_times(mp, port(target), size, mp.times),
-              thresholds) for target in targets if target.render is not None]
+              thresholds) for target in ported]
     if angles:
         from . import page
         paths += [(f"page/{a}", lambda a=a: {t: page.run_multipass(mp, size, t, a)
                                              for t in mp.times},
                    lambda plate, a=a: thresholds(plate, page=a)) for a in angles]
-    rows = []
     maps = None  # measured once, and only where some row fails on the whole image
     for name, run_path, limits in paths:  # a path's rows as soon as it has run
         theirs = run_path()
@@ -235,6 +250,9 @@ def _row(mp: Multipass, p, target: str, t: float, ref, got, limits: dict, smap=N
 
 def fmt(r: dict) -> str:
     m = r["metrics"]
+    if r["t"] is None:  # a refused path: no frame drawn
+        return (f"{r['plate']:<14} {r['pass']:<10} {r['target']:<16} {'':<8} {'':<5} {'':<39}"
+                f"  {r['verdict']:<4} {r['note']}")
     return (f"{r['plate']:<14} {r['pass']:<10} {r['target']:<16} t={r['t']:<6g} "
             f"#{r['frame']:<4} {m['mean']:8.4f} {m['ch1']:7.4f} {m['px16']:7.4f} {m['max']:6.1f}"
             f"  {r['verdict']:<4} {r['note']}")

@@ -16,7 +16,7 @@ from pathlib import Path
 from transpile.encode import html_text as h
 
 from .images import DIFF_GAIN
-from .rows import Row
+from .rows import PASSING, Row
 
 STYLE = """
 body { font: 14px/1.4 system-ui, sans-serif; margin: 24px; color: #1c1c1c; background: #fafafa; }
@@ -28,6 +28,7 @@ th { background: #f0f0f0; position: sticky; top: 0; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .FAIL { color: #fff; background: #b3261e; font-weight: 600; }
 .ok { color: #1b5e20; }
+.refused { color: #5d4037; }
 td.images { white-space: nowrap; }
 figure { display: inline-block; margin: 0 6px 0 0; }
 figure img { width: 120px; height: auto; border: 1px solid #ccc; }
@@ -46,13 +47,13 @@ METRICS = (("mean", "mean"), ("ch1", "ch&gt;1 %"), ("px16", "px&gt;16 %"), ("max
 
 def ordered(rows: list[Row]) -> list[Row]:
     """Failures first; otherwise the order the check ran them in."""
-    return sorted(rows, key=lambda r: r.verdict == "ok")
+    return sorted(rows, key=lambda r: r.verdict in PASSING)
 
 
 def write_index(folder: Path, rows: list[Row], lines: list[str], bench: Path | None) -> Path:
     """DIR/index.html for the rows whose images the check left in `folder`; a plate's
     bench plot (bench/PLATE.png) is copied in beside them."""
-    bad = sum(r.verdict != "ok" for r in rows)
+    bad = sum(r.verdict not in PASSING for r in rows)
     out = ["<!doctype html>", '<html lang="en"><head><meta charset="utf-8">',
            "<title>forma check</title>", f"<style>{STYLE}</style></head><body>",
            "<h1>forma check</h1>"]

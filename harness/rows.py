@@ -4,6 +4,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+# the verdicts a check passes with: a port that holds, or a target that refuses the plate
+# by name exactly as its committed record says (transpile/backends/refusal.py)
+PASSING = ("ok", "refused")
+
 
 @dataclass
 class Row:
@@ -12,7 +16,7 @@ class Row:
     tuple: str           # "#3" or "golden", "validate"
     values: dict
     metrics: dict
-    verdict: str         # ok / FAIL
+    verdict: str         # ok / refused / FAIL
     note: str = ""
     images: dict = field(default_factory=dict)  # canonical/port/diff/map PNGs, for --report
     thumbs: dict = field(default_factory=dict)  # the same, small, shared where alike
@@ -37,7 +41,7 @@ class Report:
 
     @property
     def ok(self) -> bool:
-        return all(r.verdict == "ok" for r in self.rows)
+        return all(r.verdict in PASSING for r in self.rows)
 
 
 def fmt_row(r: Row) -> str:
