@@ -151,13 +151,27 @@ def targets(names: str):
 
 # ---- subcommands ---------------------------------------------------------------------
 
-def port_one(t, plate, options, ports: Path, explain) -> str:
-    """One target's port of one plate, validated; with --explain, what it leaves out
-    printed to `explain` (stdout, under the progress line)."""
+def sources(names: list[str]) -> tuple[list[Path], list[Path]]:
+    """(plates, chains) a command takes: those named, a NAME.passes.json being a chain;
+    none named, every plate and every chain in the project's shaders/."""
+    from transpile.multipass import SUFFIX, is_manifest
+    if not names:
+        return plate_paths([]), sorted(project.active().shaders.glob("*" + SUFFIX))
+    plates = [n for n in names if not is_manifest(n)]
+    return (plate_paths(plates) if plates else []), [Path(n) for n in names if is_manifest(n)]
+
+
+def port_one(t, plate, options, ports: Path, explain, header: str = "") -> str:
+    """One target's port of one plate, validated; `header`: its chains' order header,
+    which a pass plate's WGSL module opens with (transpile.multipass.headers); with
+    --explain, what it leaves out printed to `explain` (stdout, under the progress line)."""
+    from transpile.multipass import HEADED
     try:
         text = t.emit(plate, options)
     except FormaError as e:  # a refusal points into the plate it lowers
         raise e.located(str(plate.path), plate.source)
+    if t.name in HEADED:
+        text = header + text
     t.validate(text, str(t.path(plate, ports)), plate)
     if explain is not None:
         from transpile.explain import explain as say
@@ -165,40 +179,97 @@ def port_one(t, plate, options, ports: Path, explain) -> str:
     return text
 
 
+def port_plate(plate, chosen: list, options, ports: Path, explain, header: str,
+               step) -> tuple[dict, int, list]:
+    """({path: text}, families refused, notes): the plate's port on each target in
+    `chosen`; in place of the files of a family its port refuses by name (transpile/
+    backends/refusal.py), the refusal's record, and a note saying so. A stale file is
+    named in a note, not removed: forma port removes nothing, and forma check fails
+    while it stays."""
+    from harness.targets import TARGETS
+    from transpile.backends import refusal
+    out, why, refusing, notes = {}, {}, {}, []
+    for t in chosen:
+        step(f"{plate.name} {t.name}")
+        head = refusal.root(t.name).name
+        if head not in why:
+            try:
+                why[head] = refusal.refusal(t.name, plate, options)
+            except FormaError as e:  # not a refusal (an option naming no param): an error
+                raise e.located(str(plate.path), plate.source)
+        if why[head] is None:
+            out[t.path(plate, ports)] = port_one(t, plate, options, ports, explain, header)
+        else:
+            refusing.setdefault(head, []).append(t.name)
+    for head, line in why.items():
+        record = refusal.record(plate, ports, head)
+        if line is None:
+            if record.exists():
+                notes.append(f"note: {record} is left from a refusal, but {head} ports "
+                             f"{plate.name} now: remove it")
+            continue
+        out[record] = line + "\n"
+        notes.append(f"note: {', '.join(refusing[head])} refused (recorded in {record}): {line}")
+        left = [str(p) for n in refusal.family(head) if (p := TARGETS[n].path(plate, ports)).exists()]
+        if left:
+            notes.append(f"note: {', '.join(left)} left from a port, but {head} refuses "
+                         f"{plate.name} now: remove {'them' if len(left) > 1 else 'it'}")
+    return out, sum(line is not None for line in why.values()), notes
+
+
 def cmd_port(args) -> int:
-    """Emit every port of every plate; write them only when all of them validate."""
+    """Emit every port of every plate (and chain); write them only when all of them
+    validate, a target that refuses a plate by name leaving its record instead."""
     options = port_options(args)
-    from transpile.multipass import is_manifest
+    from transpile import multipass
     here = project.active()
     if args.ports is None and here.bundled and not (here.root / project.CONFIG).is_file():
         raise FormaError("--bundled ports are the installed package's own: give --out DIR")
     ports = here.ports if args.ports is None else args.ports
-    if args.plates and all(is_manifest(p) for p in args.plates):  # multipass plates
-        from forma.multipass_cli import port_multipass
-        if options.specialised:
+    paths, chains = sources(args.plates)
+    if chains and options.specialised:
+        if args.plates:
             raise FormaError("a multipass plate's ports are not specialised: drop --live, "
                              "--bake and --off")
-        return port_multipass(args.plates, targets(args.target), ports)
+        chains = []  # every plate specialised; a chain's own files are its plain ports'
     if options.specialised and same_folder(ports, here.ports):
         raise FormaError(f"{ports} is the committed ports' folder, and a specialised port "
                          "is not the committed one: give --out ANOTHER_DIR")
-    paths, chosen = plate_paths(args.plates), targets(args.target)
+    chosen = targets(args.target)
+    mps = [multipass.load(c) for c in chains]
+    # each plate once, however many ways it is reached (named, every plate's, a chain's)
+    paths = list({Path(p).resolve(): Path(p) for p in
+                  [*paths, *(q.plate.path for mp in mps for q in mp.passes)]}.values())
+    headers = multipass.headers(paths)
     progress = Progress(len(paths) * len(chosen), "port")
     explain = progress.above(sys.stdout) if args.explain else None
-    out = {}
+    out, refused, notes = {}, 0, []
     try:
         for path in paths:
             plate = load(path)
             check_ranges(plate, options.bake, "--bake")
-            for t in chosen:
-                progress.step(f"{plate.name} {t.name}")
-                out[t.path(plate, ports)] = port_one(t, plate, options, ports, explain)
+            got, n, said = port_plate(plate, chosen, options, ports, explain,
+                                      headers.get(str(path.resolve()), ""), progress.step)
+            out.update(got)
+            refused, notes = refused + n, notes + said
     finally:
         progress.close()
+    if mps:
+        from forma.multipass_cli import chain_files
+        for mp in mps:
+            got, said = chain_files(mp, chosen, ports)
+            out.update(got)
+            notes += said
     written = write_set(out)  # all or nothing: every port to a temporary, then renamed
+    for note in notes:  # once written: a run that fails half-way records nothing
+        print(note, file=sys.stderr)
     for path in written:
         print(f"wrote {path}")
-    print(f"{len(out)} ports: {len(written)} written, {len(out) - len(written)} already as emitted")
+    from transpile.backends.refusal import SUFFIX
+    n = len(out) - refused
+    done = sum(not p.name.endswith(SUFFIX) for p in written)
+    print(f"{n} ports: {done} written, {n - done} already as emitted" +
+          (f"; {refused} refused by name, each in its record" if refused else ""))
     return 0
 
 
@@ -310,7 +381,9 @@ def check_mutants(checker, plate, chosen: list, args) -> None:
         raise FormaError("--mutants mutates the plain ports: leave out --live, --bake and --off")
     out = sys.stderr if args.json else sys.stdout
     seed = args.seed if args.seed is not None else plate.number
-    rendered = [t for t in chosen if t.render is not None]
+    from transpile.backends.refusal import refusal
+    # a target refusing the plate refuses its mutants too: nothing there to catch
+    rendered = [t for t in chosen if t.render is not None and refusal(t.name, plate) is None]
     tallies = mutants.run(checker, plate, rendered, args.mutants, seed, thresholds(plate))
     print(f"mutants of {plate.name} ({args.mutants} asked, seed {seed}):", file=out)
     for name, tally in tallies.items():
@@ -346,15 +419,28 @@ def cmd_check(args) -> int:
         from forma.multipass_cli import check_multipass, multipass_angles
         return check_multipass(args.plates, [] if args.target == "none" else targets(args.target),
                                args.json, multipass_angles(args))
+    if any(is_manifest(p) for p in args.plates):
+        raise FormaError("forma check takes plates or NAME.passes.json manifests, not both "
+                         "(none named: every plate and every chain)")
     options = port_choices(args)
-    names = [] if args.target == "none" else target_names(args.target, checkrun.target_table())
+    table = checkrun.target_table()
+    names = [] if args.target == "none" else target_names(args.target, table)
     if not names and not args.page:
         raise FormaError("--target none checks nothing without --page")
     if args.mutants and args.shard:
         raise FormaError("--mutants runs whole plates: leave out --shard")
     angles = page_angles(args.angle) if args.page else []
-    paths = plate_paths(args.plates)
-    todo = checkrun.units(paths, names, angles)
+    paths, chains = sources(args.plates)
+    from transpile.multipass import headers as chain_headers
+    headers = chain_headers(paths, tolerant=True)  # a chain that does not load fails its row
+    # with none named, every chain too, on the targets that render (not specialised: a
+    # chain's ports are its plain ones); its passes then have their static rows alone
+    rendering = [n for n in names if table[n][1]]
+    if options["live"] is not None or options["bake"] or options["off"] or \
+            not (rendering or angles):
+        chains = []
+    todo = checkrun.units(paths, names, angles, chains,
+                          frozenset(map(Path, headers)) if chains else frozenset(), rendering)
     if args.shard:
         todo = checkrun.shard(todo, *checkrun.parse_shard(args.shard))
     if args.input:
@@ -378,7 +464,7 @@ def cmd_check(args) -> int:
     def run(folder: Path | None) -> None:
         from harness.rows import HEAD, fmt_row
         config = checkrun.Config(check_out(args.out), ports, options, inputs, folder,
-                                 load_checked)
+                                 load_checked, headers=headers)
         show = None if args.json else (lambda row: shown(row, fmt_row))
         checker = checkrun.Run(config, args.jobs or os.cpu_count() or 1, cache, show)
         lines = check_lines(angles, checker)
@@ -409,16 +495,19 @@ def cmd_check(args) -> int:
 
 
 def check_output(args, rows: list) -> int:
+    from harness.rows import PASSING
     if args.json:
         print(json.dumps([r.as_dict() for r in rows], indent=2, sort_keys=True))
     else:
-        bad = sum(r.verdict != "ok" for r in rows)
+        bad = sum(r.verdict not in PASSING for r in rows)
+        refused = sum(r.verdict == "refused" for r in rows)
         cached = sum(r.cached for r in rows)
-        print(f"{len(rows) - bad} passed, {bad} failed" +
+        print(f"{len(rows) - bad - refused} passed, " +
+              (f"{refused} refused by name as recorded, " if refused else "") + f"{bad} failed" +
               (f" ({cached} of {len(rows)} replayed from the verdict cache)" if cached else ""))
         if args.report:
             print(f"wrote {Path(args.report) / 'index.html'}")
-    return 0 if all(r.verdict == "ok" for r in rows) else 1
+    return 0 if all(r.verdict in PASSING for r in rows) else 1
 
 
 def check_merge(args) -> int:

@@ -50,52 +50,48 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
     return 0
 
 
-def port_multipass(paths: list, chosen: list, ports: Path) -> int:
-    """Each pass plate's ports, as `forma port` writes a plate's, and the manifest's own:
+def chain_files(mp, chosen: list, ports: Path) -> tuple[dict, list]:
+    """({path: text}, validated; notes): a chain's own files beside its passes' ports,
     the TouchDesigner network (NAME.passes.td.py) and, without feedback, the Nuke chain
-    (NAME.passes.nuke.py, NAME.passes.nk); all validated before any is written."""
+    (NAME.passes.nuke.py, NAME.passes.nk); where a pass's port is refused by name, a
+    note saying so instead of the files made of it."""
     from harness.setup_run import run as run_setup
     from transpile import multipass
+    from transpile.backends.blink import chain
     from transpile.backends.td import network
-    out = {}
-    for path in paths:
-        mp = multipass.load(path)
-        for p in mp.passes:
-            for t in chosen:
-                try:
-                    text = t.emit(p.plate)
-                except FormaError as e:
-                    raise e.located(str(p.plate.path), p.plate.source)
-                if t.name == "wgsl":  # one module a pass, the pass order in its header
-                    text = multipass.order_header(mp, p) + text
-                t.validate(text, str(t.path(p.plate, ports)), p.plate)
-                out[t.path(p.plate, ports)] = text
-        if any(t.name == "tdsetup" for t in chosen):
+    out, notes = {}, []
+    if any(t.name == "tdsetup" for t in chosen):
+        why = refused(mp, "td")
+        if why is not None:
+            notes.append(f"{mp.path}:1:1: note: no TouchDesigner network: {why}")
+        else:
             target = ports / f"{mp.name}{multipass.SUFFIX[:-5]}.td.py"
             text = network.emit(mp)
             network.validate(text, str(target), run_setup)
             out[target] = text
-        nuke = {t.name for t in chosen} & {"nukesetup", "nk"}
-        if nuke:
+    nuke = {t.name for t in chosen} & {"nukesetup", "nk"}
+    if nuke:
+        why = refused(mp, "blink") or chain.refusal(mp)
+        if why is not None:
+            notes.append(f"{mp.path}:1:1: note: no Nuke chain: {why}")
+        else:
             out.update(_nuke_chain(mp, ports, nuke))
-    written = write_set(out)
-    for path in written:
-        print(f"wrote {path}")
-    print(f"{len(out)} ports: {len(written)} written, {len(out) - len(written)} already as emitted")
-    return 0
+    return out, notes
+
+
+def refused(mp, name: str) -> str | None:
+    from transpile.backends.refusal import of_chain
+    found = of_chain(mp, name)
+    return None if found is None else f"pass {found[0].name}'s port is refused: {found[1]}"
 
 
 def _nuke_chain(mp, ports: Path, which: set) -> dict:
-    """{path: text} for the Nuke chain: NAME.passes.nuke.py (`nukesetup`), run in the
-    fake nuke, and NAME.passes.nk (`nk`), read back by Tcl and pasted into it; or a note
-    saying why there is none."""
+    """{path: text} for the Nuke chain (one chain_files found no refusal of):
+    NAME.passes.nuke.py (`nukesetup`), run in the fake nuke, and NAME.passes.nk (`nk`),
+    read back by Tcl and pasted into it."""
     from harness.nuke_paste import run as paste_nk
     from harness.nuke_run import run as run_nuke
     from transpile.backends.blink import chain, chain_nk
-    why = chain.refusal(mp)
-    if why is not None:
-        print(f"{mp.path}:1:1: note: no Nuke chain: {why}", file=sys.stderr)
-        return {}
     out = {}
     if "nukesetup" in which:
         target = ports / f"{mp.name}.passes.nuke.py"
@@ -141,7 +137,8 @@ def check_multipass(paths: list, chosen: list, as_json: bool, angles=()) -> int:
             rows.append({"plate": Path(path).name, "verdict": "FAIL", "note": e.headline()})
             if not as_json:
                 print(f"{Path(path).name}: FAIL {e.headline()}")
-    bad = sum(r["verdict"] != "ok" for r in rows)
+    from harness.rows import PASSING
+    bad = sum(r["verdict"] not in PASSING for r in rows)
     if as_json:
         print(json.dumps(rows, indent=2, sort_keys=True))
     else:

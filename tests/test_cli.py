@@ -50,11 +50,8 @@ CASES = {
     "builtin-redefined": (edit("vec3 plate(vec2 uv){", "float sign(float x) { return x; }\n"
                                "vec3 plate(vec2 uv){"), "float sign(float x)",
                           "'sign' is a builtin function"),
-    # a param's name is its knob's and uniform's: refused, not renamed, when a port keeps it
-    "param-named-like-a-helper": (BULB.replace("p_iter", "forma_iter"), "uniform float forma_iter;",
-                                  "param 'forma_iter' is a name Blink keeps"),
-    "param-named-like-a-td-word": (BULB.replace("p_iter", "precise"), "uniform float precise;",
-                                   "param 'precise' is a name TouchDesigner keeps"),
+    # (a param named as a port keeps a name, e.g. forma_iter in Blink, is that target's
+    # refusal, recorded while the others port: tests/test_refusals.py)
     "builtin-overloaded": (edit("vec3 plate(vec2 uv){", "vec2 fract(vec2 x, float k) { return x; }"
                                 "\nvec3 plate(vec2 uv){"), "vec2 fract(", "'fract' is a builtin"),
 }
