@@ -33,6 +33,8 @@ def plate_paths(names: list[str]) -> list[Path]:
                 known = [q.stem for q in shaders.glob("*.glsl")]
                 raise FormaError(f"no plate '{n}' in {shaders}{did_you_mean(n, known)} "
                                  "(a plate is a name there or a path to a .glsl file)")
+        elif not p.exists():  # the command line's mistake: said before a check starts
+            raise FormaError("no such file", file=str(p))
         out.append(p)
     return out
 
@@ -418,6 +420,9 @@ def cmd_check(args) -> int:
     from transpile.multipass import is_manifest
     if args.plates and all(is_manifest(p) for p in args.plates):  # multipass plates
         from forma.multipass_cli import check_multipass, multipass_angles
+        if args.input:  # a chain's channels name their images: one flag could not say which
+            raise FormaError("--input is for a plate's image inputs; a chain's channels read "
+                             "the images its manifest names (docs/importers.md)")
         return check_multipass(args.plates, [] if args.target == "none" else targets(args.target),
                                args.json, multipass_angles(args))
     if any(is_manifest(p) for p in args.plates):

@@ -302,6 +302,10 @@ def test_a_rendered_fail_says_where_its_images_are_and_how_a_plate_accepts_one(c
 
 @pytest.mark.parametrize("args, message", [
     (["nosuch.passes.json"], "nosuch.passes.json: error: no such file"),
+    (["nosuch.glsl"], "nosuch.glsl: error: no such file"),
+    ([str(ROOT / "tests" / "multipass" / "plates" / "blur.passes.json"), "--input", "0=ramp"],
+     "forma: error: --input is for a plate's image inputs; a chain's channels read the "
+     "images its manifest names (docs/importers.md)"),
     (["mandelbrot", "--target", "wgsl", "--input", "3=ramp"],
      "forma: error: --input 3: mandelbrot has 0 image input(s), numbered from 0"),
 ])
