@@ -84,12 +84,6 @@ def our_type(t) -> str:
     return base if t.array is None else f"{base}[{t.array}]"
 
 
-def _identity_ctor(e: A.Call) -> bool:
-    """float(x) of a float is no node in glslang's tree."""
-    return (e.fn == "ctor" and e.array_ctor is None and len(e.args) == 1
-            and e.args[0].ty == e.ty)
-
-
 def our_nodes(unit: A.Unit) -> Counter:
     out: Counter = Counter()
 
@@ -108,8 +102,6 @@ def our_nodes(unit: A.Unit) -> Counter:
         if not isinstance(node, A.Expr) or node.const:
             continue
         if isinstance(node, (A.Paren, A.Literal)):
-            continue
-        if isinstance(node, A.Call) and _identity_ctor(node):
             continue
         if isinstance(node, A.Unary) and node.op == "+":
             continue
