@@ -1025,3 +1025,22 @@ def test_the_chains_sensitivity_map_judges_a_hashed_buffer_on_its_stable_pixels(
     row = chain._row(mp, mp.passes[-1], "blink", t, ref[t]["image"], wrong,
                      thresholds(mp.passes[-1].plate), maps[t]["image"])
     assert row["verdict"] == "FAIL" and "on the stable pixels" in row["note"], row["note"]
+
+
+def test_an_older_export_s_buf_a_is_buffer_a_by_its_output_id(tmp_path, capsys):
+    """Older Shadertoy exports name a buffer pass "Buf A": its output's id, which
+    Shadertoy fixes a buffer, says which it is, and it imports as Buffer A does."""
+    doc = json.loads((EXPORTS / "blur.json").read_text(encoding="utf-8"))
+    renamed = 0
+    for p in doc["Shader"]["renderpass"]:
+        if p.get("name", "").startswith("Buffer "):
+            p["name"] = "Buf " + p["name"][len("Buffer "):]
+            p["outputs"] = [{"id": "4dXGR8", "channel": 0}]
+            renamed += 1
+    assert renamed == 1
+    src = tmp_path / "old.json"
+    src.write_text(json.dumps(doc), encoding="utf-8")
+    out = tmp_path / "old.passes.json"
+    assert main(["import", "shadertoy", str(src), "-o", str(out), "--licence", "CC0",
+                 "--author", "x", "--source", "y"]) == 0, capsys.readouterr().err
+    assert [p["NAME"] for p in load(out).doc["PASSES"]] == ["buffer_a", "image"]

@@ -107,7 +107,7 @@ def pass_hosts(rp: list, file: str, where, top) -> dict:
         raise FormaError("the export's renderpass list is empty: it has no Image pass to import",
                          file, where(*top, "renderpass"))
     for i, p in enumerate(rp):
-        host = {"image": "Image", "common": "Common"}.get(p["type"], p.get("name", ""))
+        host = {"image": "Image", "common": "Common"}.get(p["type"]) or buffer_host(p)
         if p["type"] not in ("image", "buffer", "common") or host not in (*ORDER, "Common"):
             what = p.get("name") or p["type"]
             kind = PASS_KINDS.get(p["type"], f"a pass of type {p['type']}")
@@ -122,6 +122,15 @@ def pass_hosts(rp: list, file: str, where, top) -> dict:
     if "Image" not in seen:
         raise FormaError("the export has no Image pass", file, where(*top, "renderpass"))
     return hosts
+
+
+def buffer_host(p: dict) -> str:
+    """A buffer pass's Buffer A..D: the id of its output, which Shadertoy fixes a buffer
+    (older exports name the pass "Buf A"), else its name."""
+    for o in p.get("outputs") or []:
+        if isinstance(o, dict) and str(o.get("id")) in BUFFER_IDS:
+            return BUFFER_IDS[str(o["id"])]
+    return p.get("name", "")
 
 
 def output_ids(rp: list, hosts: dict) -> dict:
