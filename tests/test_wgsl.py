@@ -950,3 +950,21 @@ def test_a_variable_named_like_its_struct_hides_the_type_to_its_blocks_end(tmp_p
     plate = load_plate(tmp_path / "w.glsl")
     for target in ("td", "blink"):
         TARGETS[target].validate(TARGETS[target].emit(plate), f"w.{target}", plate)
+
+
+def test_a_parameter_named_like_its_struct_hides_the_type_in_its_body(tmp_path):
+    """`void bump(inout rng rng)` (PCG Random's): the parameter hides the type in the
+    function's body, as a variable does in its block; past the function it is the type
+    again, and the parser took the name for the type and refused it."""
+    text = plate_with(tmp_path, """
+    struct rng { uint s; };
+    void bump(inout rng rng) { rng.s = rng.s * 747796405u + 2891336453u; }
+    float first(rng rng);
+    float first(rng rng) { return float(rng.s >> 8u) / 16777216.0; }""", """
+    rng r = rng(uint(uv.x * 318.0));  // the type's name again, past the functions
+    bump(r);
+    return vec3(first(r));""")
+    assert "fn bump(rng: ptr<function, rng>)" in text
+    plate = load_plate(tmp_path / "w.glsl")
+    for target in ("td", "blink"):
+        TARGETS[target].validate(TARGETS[target].emit(plate), f"w.{target}", plate)

@@ -258,16 +258,20 @@ class Parser:
         params = []
         if self.at("void") and self.at(")", 1):
             self.next()
-        while not self.at(")"):
-            params.append(self._param())
-            if not self.accept(","):
-                break
-        self.expect(")", "to close the parameter list")
-        fn = A.FunctionDef(ret, name.text, params, ret_quals=quals, pos=name.pos)
-        if self.accept(";"):
+        self.hidden.append(set())  # a parameter named like a struct hides it in the body
+        try:
+            while not self.at(")"):
+                params.append(self._param())
+                if not self.accept(","):
+                    break
+            self.expect(")", "to close the parameter list")
+            fn = A.FunctionDef(ret, name.text, params, ret_quals=quals, pos=name.pos)
+            if self.accept(";"):
+                return fn
+            fn.body = self._block()
             return fn
-        fn.body = self._block()
-        return fn
+        finally:
+            self.hidden.pop()
 
     def _param(self) -> A.Param:
         """param : qualifier* type IDENT? ('[' expr ']')?"""
@@ -276,6 +280,9 @@ class Parser:
         t = self._type_spec()
         p = A.Param(quals, t, pos=tok.pos)
         if self.peek().kind == "ident" and not self.at(","):
+            n = self.peek().text
+            if n in self.structs and self.is_type_name(n):  # `inout rng rng`: the name
+                self.hidden[-1].add(n)
             p.name = self.ident("a parameter name").text
             if self.accept("["):
                 p.array = self._conditional()
