@@ -884,3 +884,26 @@ def test_a_file_scope_initialiser_no_constant_runs_first_in_isf_and_glsl_sandbox
     img, _ = render.render_canonical(plate, plate.defaults(), (64, 32))
     x = (np.arange(64) + 0.5) / 64
     assert np.allclose(img[5, :, 0], x * 2.0 * 0.5, atol=1e-6)
+
+
+@pytest.mark.parametrize("kind, text, host, line", [
+    ("isf", '/*{"ISFVSN": "2", "INPUTS": []}*/\nin vec2 left_coord;\n'
+            "void main() { gl_FragColor = vec4(left_coord, 0.0, 1.0); }\n", "an ISF host", 2),
+    ("shadertoy", "in vec2 left_coord;\nvoid mainImage(out vec4 o, in vec2 p) "
+                  "{ o = vec4(left_coord, 0.0, 1.0); }\n", "Shadertoy", 1),
+    ("glslsandbox", "in vec2 left_coord;\nvoid main() { gl_FragColor = vec4(left_coord, 0.0, "
+                    "1.0); }\n", "GLSL Sandbox", 1),
+])
+def test_a_file_scope_in_is_refused_by_name_at_its_line(tmp_path, capsys, kind, text, host,
+                                                         line):
+    """A value a vertex shader hands on (ISF's Edges.vs writes left_coord): a plate has no
+    vertex shader of its own, so it is refused where it is declared, not imported into a
+    plate no port of which compiles."""
+    src = tmp_path / ("e.fs" if kind == "isf" else "e.glsl")
+    src.write_text(text, encoding="utf-8")
+    out = tmp_path / "e_plate.glsl"
+    status, _, err = run(["import", kind, str(src), "-o", str(out)], capsys)
+    assert status == 2 and not out.exists()
+    assert err.splitlines()[0] == (f"{src}:{line}:9: error: 'left_coord' is a file-scope in, a "
+                                   f"value {host}'s vertex shader hands on: not carried (a plate "
+                                   "has no vertex shader of its own)"), err

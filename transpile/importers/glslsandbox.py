@@ -23,7 +23,7 @@ from ..passes.base import Namer
 from ..typecheck import check
 from . import source
 from .isf import alpha_note, entry, entry_function, pixel_names
-from .mapping import Mapper, annotate, licence_hint, run_first, used_inputs
+from .mapping import Mapper, annotate, licence_hint, refuse_varyings, run_first, used_inputs
 from .plate_text import KIT_NAMES, Imported, ImportedParam, header, missing
 
 UNIFORMS = {"time": "float", "resolution": "vec2", "mouse": "vec2"}
@@ -115,6 +115,7 @@ def import_shader(path: Path, name: str, given: dict) -> Imported:
         text = unvarying(text, file)
         unit = parse(text)
         declared = host_uniforms(unit, file, text) - {"backbuffer"}
+        refuse_varyings(unit.decls, file, text, "GLSL Sandbox")
         pixel_names(unit, file, text, "a GLSL Sandbox")
         notes += [n for n in [alpha_note(unit, file)] if n]  # a plate draws RGB
         entry_function(unit, "GLSL Sandbox")

@@ -26,8 +26,8 @@ from ..parser import parse
 from ..passes import rename
 from ..passes.base import Namer
 from . import desktop, formats, source
-from .mapping import (Mapper, annotate, licence_hint, refuse_own_uniforms, run_first,
-                      thread_pixel)
+from .mapping import (Mapper, annotate, licence_hint, refuse_own_uniforms, refuse_varyings,
+                      run_first, thread_pixel)
 from .plate_text import (KIT_NAMES, Imported, ImportedImage, ImportedParam, expression, header,
                          missing)
 
@@ -314,6 +314,7 @@ def import_shader(path: Path, name: str, given: dict, pass_index: int | None = N
         for d in unit.decls:  # the ISF header is the plate's now
             d.comments = [c for c in d.comments if not c.text.startswith("/*{")]
         refuse_own_uniforms(unit.decls, file, text, "an ISF host")
+        refuse_varyings(unit.decls, file, text, "an ISF host")
         pixel_names(unit, file, text)
         last = pass_index is None or pass_index == len(head.get("PASSES") or [None]) - 1
         notes += [n for n in [alpha_note(unit, file)] if n and last]  # the output's own

@@ -111,6 +111,18 @@ def refuse_own_uniforms(decls: list, file: str, code: str, host: str) -> None:
                              x.pos, code)
 
 
+def refuse_varyings(decls: list, file: str, code: str, host: str) -> None:
+    """A file-scope `in`: a value a vertex shader hands the pixel (ISF's companion .vs),
+    which the page's vertex stage, and every port's host, has none of."""
+    from ..errors import FormaError
+    for d in decls:
+        if isinstance(d, A.VarDecl) and {"in", "varying"} & set(d.quals):
+            x = d.declarators[0] if d.declarators else d
+            raise FormaError(f"'{getattr(x, 'name', '?')}' is a file-scope in, a value {host}'s "
+                             "vertex shader hands on: not carried (a plate has no vertex shader "
+                             "of its own)", file, x.pos, code)
+
+
 def thread_pixel(unit: A.Unit, params: tuple, main: A.FunctionDef | None = None) -> set:
     """A function that reads the pixel (the names of `params`, (name, type) pairs), or
     calls one that does, takes it as parameters, and every call passes it on: a plate

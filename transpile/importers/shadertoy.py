@@ -25,8 +25,8 @@ from ..passes import rename
 from ..passes.base import Namer
 from ..typecheck import check
 from . import formats, source
-from .mapping import (Mapper, annotate, licence_hint, refuse_own_uniforms, run_first,
-                      thread_pixel, used_inputs)
+from .mapping import (Mapper, annotate, licence_hint, refuse_own_uniforms, refuse_varyings,
+                      run_first, thread_pixel, used_inputs)
 from .plate_text import KIT_NAMES, Imported, ImportedImage, ImportedParam, header, missing
 
 # Shadertoy's uniforms (shadertoy.com/howto, "Shader Inputs"), declared so the shader
@@ -311,6 +311,7 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
         for d in prelude:
             d.pos = Pos(0, 0)
         refuse_own_uniforms(unit.decls, file, image, "Shadertoy")
+        refuse_varyings(unit.decls, file, image, "Shadertoy")
         check(A.Unit(prelude + unit.decls))
         refuse_unmapped(unit, file, image)
     except FormaError as e:  # the tree's lines are the image pass's already
