@@ -114,6 +114,8 @@ def test_an_array_declared_without_a_size_takes_its_initialisers():
     ("void main() { float a[] = vec2[](vec2(1.0)); }", "cannot initialise the array 'a' of float"),
     ("void main() { float[] a = 1.0; }", "cannot initialise the array 'a' of float"),
     ("struct S { float a[]; }; void main() {}", "the field 'a' is an array without a size"),
+    ("uniform sampler2D s; void main() { vec4 c = textureGrad(s, vec2(0.5), vec2(0.0), "
+     "vec2(0.0)); }", "textureGrad() is a GLSL ES 3.00 texture lookup forma does not carry"),
 ])
 def test_type_errors_are_located(src, message):
     with pytest.raises(FormaError) as e:

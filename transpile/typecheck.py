@@ -12,7 +12,7 @@ from typing import Optional
 from . import ast as A
 from .errors import FormaError
 from .types import (BASIC_TYPES, BOOL, BUILTIN_VARIABLES, FLOAT, INT, SWIZZLE_SETS, UINT,
-                    VOID, Type, is_builtin, mat, resolve_builtin, vec)
+                    UNCARRIED_TEXTURE, VOID, Type, is_builtin, mat, resolve_builtin, vec)
 
 
 @dataclass(eq=False)
@@ -418,6 +418,10 @@ class Checker:
             e.fn = "builtin"
             e.const = all(a.const for a in e.args) and e.name not in ("dFdx", "dFdy", "fwidth")
             return t
+        if e.name in UNCARRIED_TEXTURE:
+            raise _err(e, f"{e.name}() is a GLSL ES 3.00 texture lookup forma does not carry: "
+                          "a plate's image input has texture, textureLod, texelFetch and "
+                          "textureSize")
         raise _err(e, f"no function named '{e.name}' is declared")
 
     def user_call(self, e: A.Call, args: list[Type]) -> Type:

@@ -135,6 +135,11 @@ OUT_PARAMS: dict[str, tuple] = {"modf": (1,), "frexp": (1,), "uaddCarry": (2,),
                                 "imulExtended": (2, 3)}
 SAMPLER = "sampler2D"
 TEXTURE_FUNCTIONS = {"texture", "textureLod", "texelFetch", "textureSize"}
+# ES 3.00's other texture lookups (8.8): not carried, said by name (a pasted shader's
+# textureGrad was "no function named 'textureGrad' is declared")
+UNCARRIED_TEXTURE = {"textureGrad", "textureOffset", "textureLodOffset", "textureGradOffset",
+                     "textureProj", "textureProjLod", "textureProjGrad", "textureProjOffset",
+                     "textureProjLodOffset", "textureProjGradOffset", "texelFetchOffset"}
 VECTOR_ONLY = {"lessThan", "lessThanEqual", "greaterThan", "greaterThanEqual", "equal",
                "notEqual", "any", "all", "not"}
 _FAMILY = {"T": "float", "I": "int", "U": "uint", "B": "bool"}
