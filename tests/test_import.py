@@ -907,3 +907,20 @@ def test_a_file_scope_in_is_refused_by_name_at_its_line(tmp_path, capsys, kind, 
     assert err.splitlines()[0] == (f"{src}:{line}:9: error: 'left_coord' is a file-scope in, a "
                                    f"value {host}'s vertex shader hands on: not carried (a plate "
                                    "has no vertex shader of its own)"), err
+
+
+def test_a_licence_named_in_the_common_tab_is_noted_at_its_line_of_the_export(tmp_path, capsys):
+    """The note that a shader's comments name a licence points at that comment's line of
+    the JSON file, the Common tab's too (it gave the line as the image pass counts, -4)."""
+    doc = export()
+    doc["Shader"]["renderpass"].insert(0, {"type": "common", "name": "Common", "inputs": [],
+                                           "outputs": [], "code": "// The MIT License\n"
+                                           "float k() { return 0.5; }\n"})
+    text = json.dumps(doc, indent=1)
+    src = tmp_path / "lic.json"
+    src.write_text(text, encoding="utf-8")
+    line = next(i + 1 for i, l in enumerate(text.splitlines()) if "The MIT License" in l)
+    status, _, err = run(["import", "shadertoy", str(src), "-o", str(tmp_path / "lic.glsl"),
+                          "--author", "x", "--source", "y"], capsys)
+    assert status == 0, err
+    assert f"its own comments name one at {src}:{line} ('// The MIT License')" in err, err

@@ -63,15 +63,17 @@ class Mapper(Rewriter):
 LICENCE_WORDS = ("license", "licence", "public domain", "cc0", "creative commons", "unlicense")
 
 
-def licence_hint(unit: A.Unit, file: str) -> str | None:
+def licence_hint(unit: A.Unit, file: str, place=None) -> str | None:
     """Where the shader's own comments name a licence, for the note when none was
-    given: it is read, never taken as given (it may cover a borrowed snippet only)."""
+    given: it is read, never taken as given (it may cover a borrowed snippet only).
+    `place(line)`: where the tree's line is in the file given (a Shadertoy export's tab)."""
     comments = [c for d in unit.decls for n in d.walk() for c in getattr(n, "comments", [])]
     for c in comments + list(unit.end_comments):
         for i, line in enumerate(c.text.split("\n")):
             if any(w in line.lower() for w in LICENCE_WORDS):
                 from ..encode import comment_text
-                return (f"its own comments name one at {file}:{c.pos.line + i} "
+                at = place(c.pos.line + i) if place else f"{file}:{c.pos.line + i}"
+                return (f"its own comments name one at {at} "
                         f"({comment_text(line.strip()[:60])!r}): if it covers the shader, give it")
     return None
 

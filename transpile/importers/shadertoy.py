@@ -226,6 +226,14 @@ def relocated(e: FormaError, n: int, file: str, info: dict) -> FormaError:
     return FormaError(e.message, file, pos, e.source)
 
 
+def placed(file: str, info: dict):
+    """line -> "FILE:LINE" where a line of the tree is in the file (relocated's place)."""
+    def place(line: int) -> str:
+        e = relocated(FormaError("", file, Pos(line, 1)), 0, file, info)
+        return f"{e.file}:{e.pos.line}"
+    return place
+
+
 CUBE = ("and cube maps are not carried: a plate's image inputs are 2D images (a JSON export's "
         "cubemap channel is refused alike)")
 CUBE_READS = {"texture", "textureLod", "textureGrad"}
@@ -345,7 +353,8 @@ def import_shader(path: Path, name: str, given: dict, pre: tuple | None = None,
                            "comment at each declaration says."
                            + (" Its Common tab comes first, as Shadertoy compiles it."
                               if info.get("common") else "")],
-                    entry=entry, notes=missing(given, said, licence_hint(unit, file)),
+                    entry=entry, notes=missing(given, said, licence_hint(unit, file,
+                                                                        placed(file, info))),
                     source_notes=notes,
                     # Shadertoy's own prefix to every shader declares highp ints
                     precisions=["precision highp int;"])
