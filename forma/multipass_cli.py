@@ -127,7 +127,7 @@ def multipass_angles(args) -> list:
     return []
 
 
-def check_multipass(paths: list, chosen: list, as_json: bool, angles=()) -> int:
+def check_multipass(paths: list, chosen: list, as_json: bool, angles=(), out=None) -> int:
     from harness import multipass as chain
     from transpile.plate import read_source
     if not chosen and not angles:
@@ -142,7 +142,7 @@ def check_multipass(paths: list, chosen: list, as_json: bool, angles=()) -> int:
     for path in paths:
         try:
             rows += chain.check(path, chosen, stream=None if as_json else sys.stdout,
-                                angles=angles)
+                                angles=angles, out_dir=out)
         except FormaError as e:
             rows.append({"plate": Path(path).name, "verdict": "FAIL", "note": e.headline()})
             if not as_json:

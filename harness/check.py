@@ -248,7 +248,7 @@ class Checker:
         `thumbs/`, named by their pixels' hash: a port that draws the canonical picture,
         an empty diff and a tuple's map (alike for every target) are one file each, which
         keeps the page and its thumbnails small. Paths relative to the folder."""
-        rel = Path(plate.name) / _folder_name(name) / f"tuple-{i + 1}"
+        rel = Path(plate.name) / folder_name(name) / f"tuple-{i + 1}"
         full, small = {}, {}
         for what, img in (("canonical", canon), ("port", port),
                           ("diff", images.diff_image(canon, port)),
@@ -264,15 +264,20 @@ class Checker:
 
     def keep(self, plate, name: str, i, canon, port, smap=None) -> Path:
         """A failing render leaves canonical, port and diff images for a person to look at."""
-        d = self.out_dir / plate.name / _folder_name(name) / f"tuple-{i + 1}"
-        images.write_image(canon, d / "canonical.exr")
-        images.write_image(canon, d / "canonical.png")
-        images.write_image(port, d / "port.exr")
-        images.write_image(port, d / "port.png")
-        images.write_image(images.diff_image(canon, port), d / "diff.png")
-        if smap is not None:
-            images.write_image(sensitivity.map_image(canon, smap), d / "map.png")
-        return d
+        return keep_images(self.out_dir / plate.name / folder_name(name) / f"tuple-{i + 1}",
+                           canon, port, smap)
+
+
+def keep_images(d: Path, canon, port, smap=None) -> Path:
+    """The canonical, port and diff images (and the map) of a failing render, in `d`."""
+    images.write_image(canon, d / "canonical.exr")
+    images.write_image(canon, d / "canonical.png")
+    images.write_image(port, d / "port.exr")
+    images.write_image(port, d / "port.png")
+    images.write_image(images.diff_image(canon, port), d / "diff.png")
+    if smap is not None:
+        images.write_image(sensitivity.map_image(canon, smap), d / "map.png")
+    return d
 
 
 def undefined_note(plate: Plate) -> str:
@@ -355,6 +360,6 @@ def _where_differences(differ, unstable) -> str:
     return f", {100.0 * there / (there + elsewhere):.0f} % of the differing pixels there"
 
 
-def _folder_name(target: str) -> str:
+def folder_name(target: str) -> str:
     """A row's target as one folder name: page/gl is page-gl."""
     return "-".join(target.split("/"))

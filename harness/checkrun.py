@@ -299,7 +299,7 @@ def _chain(checker, unit: Unit) -> None:
     from .targets import TARGETS
     targets = [TARGETS[n] for n in unit.paths if not n.startswith("page/")]
     angles = [n.split("/", 1)[1] for n in unit.paths if n.startswith("page/")]
-    for d in multipass.check(unit.path, targets, angles=angles):
+    for d in multipass.check(unit.path, targets, angles=angles, out_dir=checker.out_dir):
         where = d["pass"] if d["t"] is None else f"{d['pass']} t={d['t']:g}"
         checker.add(Row(Path(unit.path).name, d["target"], where, {}, d["metrics"],
                         d["verdict"], d["note"]))

@@ -205,14 +205,16 @@ def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
     return out
 
 
-def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=()) -> list:
+def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=(),
+          out_dir: Path | None = None) -> list:
     """Rows {plate, pass, target, t, metrics, verdict, note}: each port's chain against the
     canonical chain, every pass's output at each of the manifest's TIMES; and the page's
     chain (harness/page.py run_multipass) on each of ANGLE's back ends in `angles`, held
     to each pass plate's PAGE thresholds for it. Path by path, each path's rows given
     (to `stream`) as soon as its chain has run, not when every path has. A target that
     refuses a pass by name (transpile/backends/refusal.py) draws no chain: one row says
-    which pass and why, verdict `refused` (t and frame None)."""
+    which pass and why, verdict `refused` (t and frame None). A failing row leaves its
+    pass's canonical, port and diff images under `out_dir`, as a plate's row does."""
     mp = load(path)
     rows, ported = [], []
     for target in (t for t in targets if t.render is not None):
@@ -245,6 +247,12 @@ def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=()) ->
                     maps = maps or chain_map(mp, ref, size)
                     row = _row(mp, p, name, t, ref[t][p.name], theirs[t][p.name],
                                limits(p.plate), maps[t][p.name])
+                if row["verdict"] == "FAIL" and out_dir is not None:
+                    from .check import folder_name, keep_images
+                    kept = keep_images(Path(out_dir) / mp.name / p.name / folder_name(name)
+                                       / f"t-{t:g}", ref[t][p.name], theirs[t][p.name],
+                                       maps[t][p.name])
+                    row["note"] += f" — images in {kept}"
                 rows.append(row)
                 if stream is not None:
                     print(fmt(rows[-1]), file=stream, flush=True)

@@ -1044,3 +1044,20 @@ def test_an_older_export_s_buf_a_is_buffer_a_by_its_output_id(tmp_path, capsys):
     assert main(["import", "shadertoy", str(src), "-o", str(out), "--licence", "CC0",
                  "--author", "x", "--source", "y"]) == 0, capsys.readouterr().err
     assert [p["NAME"] for p in load(out).doc["PASSES"]] == ["buffer_a", "image"]
+
+
+def test_a_failing_chain_row_leaves_its_pass_s_images(tmp_path, monkeypatch):
+    """As a plate's failing row does: the pass's canonical, port and diff images (and its
+    map) under the check's out folder, the row saying where."""
+    mp = load(EXPORTS / "plates" / "blur.passes.json")
+    wrong = chain.RenderPath("td", lambda plate, size, t, inputs: np.clip(
+        chain.canonical(plate, size, t, inputs) + 0.25, 0.0, 1.0))
+    monkeypatch.setattr(chain, "port", lambda target: wrong)
+    rows = chain.check(mp.path, [TARGETS["td"]], size=SMALL, out_dir=tmp_path)
+    failed = [r for r in rows if r["verdict"] == "FAIL"]
+    assert failed and len(failed) == len(rows)
+    for r in failed:
+        d = tmp_path / mp.name / r["pass"] / "td" / f"t-{r['t']:g}"
+        assert r["note"].endswith(f" — images in {d}"), r["note"]
+        assert {p.name for p in d.iterdir()} == {"canonical.exr", "canonical.png", "port.exr",
+                                                 "port.png", "diff.png", "map.png"}
