@@ -167,13 +167,11 @@ def port_one(t, plate, options, ports: Path, explain, header: str = "") -> str:
     """One target's port of one plate, validated; `header`: its chains' order header,
     which a pass plate's WGSL module opens with (transpile.multipass.headers); with
     --explain, what it leaves out printed to `explain` (stdout, under the progress line)."""
-    from transpile.multipass import HEADED
+    from transpile.multipass import headed
     try:
-        text = t.emit(plate, options)
+        text = headed(t.name, t.emit(plate, options), header)
     except FormaError as e:  # a refusal points into the plate it lowers
         raise e.located(str(plate.path), plate.source)
-    if t.name in HEADED:
-        text = header + text
     t.validate(text, str(t.path(plate, ports)), plate)
     if explain is not None:
         from transpile.explain import explain as say
@@ -442,6 +440,7 @@ def cmd_check(args) -> int:
     # with none named, every chain too, on the targets that render (not specialised: a
     # chain's ports are its plain ones); its passes then have their static rows alone
     rendering = [n for n in names if table[n][1]]
+    # specialised (Options.specialised, read off the dict: no back end imported here)
     if options["live"] is not None or options["bake"] or options["off"] or \
             not (rendering or angles):
         chains = []

@@ -93,10 +93,8 @@ class Checker:
 
     def emitted(self, plate: Plate, target: Target) -> str:
         """The port as forma port writes it: a pass plate's WGSL under its chain's header."""
-        text = target.emit(plate, self.options)
-        if target.name in multipass.HEADED:
-            text = self.headers.get(str(plate.path.resolve()), "") + text
-        return text
+        return multipass.headed(target.name, target.emit(plate, self.options),
+                                self.headers.get(str(plate.path.resolve()), ""))
 
     def static(self, plate: Plate, target: Target) -> bool:
         try:

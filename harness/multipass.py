@@ -37,9 +37,10 @@ from transpile.errors import FormaError
 from transpile.multipass import Multipass, load
 
 from . import render
-from .check import thresholds
+from .check import folder_name, keep_images, thresholds
 from .inputs import GENERATED, as_input
 
+PRECISE = "every variable precise"  # the nudged path a pass may not compile for (strict.py)
 SIZE = (160, 128)   # a chain renders every pass at every frame: half the card
 # frames a chain may step to reach t (FORMA_MULTIPASS_FRAMES): 10 s at 60 fps
 MAX_FRAMES = 600
@@ -181,7 +182,7 @@ def nudged_paths() -> list[RenderPath]:
             base = render.canonical_shader(plate, plate.defaults(), size, t)
             return Shader(strict.VERTEX, strict.source(plate), base.uniforms, base.samplers,
                           base.what + " (every variable precise)")
-        return RenderPath("every variable precise", None, shader)
+        return RenderPath(PRECISE, None, shader)
     return [uniform_nudge(0), uniform_nudge(1), builtin_nudge(1), builtin_nudge(-1), precise()]
 
 
@@ -194,7 +195,7 @@ def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
         try:
             nudged.append(at_times(mp, path, size, mp.times))
         except FormaError:  # the precise chain, where a pass is no GLSL ES 3.20 (strict.py)
-            if path.name != "every variable precise":
+            if path.name != PRECISE:
                 raise
     out = {}
     for t in mp.times:
@@ -248,7 +249,6 @@ def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=(),
                     row = _row(mp, p, name, t, ref[t][p.name], theirs[t][p.name],
                                limits(p.plate), maps[t][p.name])
                 if row["verdict"] == "FAIL" and out_dir is not None:
-                    from .check import folder_name, keep_images
                     kept = keep_images(Path(out_dir) / mp.name / p.name / folder_name(name)
                                        / f"t-{t:g}", ref[t][p.name], theirs[t][p.name],
                                        maps[t][p.name])

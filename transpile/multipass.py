@@ -21,6 +21,12 @@ DEFAULT_TIMES = [0.0, 0.25]
 HEADED = ("wgsl",)
 
 
+def headed(target: str, text: str, header: str) -> str:
+    """A target's port of a plate as written: a pass plate's WGSL under its chains'
+    header (headers below), every other port as emitted."""
+    return header + text if target in HEADED else text
+
+
 @dataclass
 class Channel:
     input: str                 # the pass plate's sampler

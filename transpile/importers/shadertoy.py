@@ -227,9 +227,11 @@ def relocated(e: FormaError, n: int, file: str, info: dict) -> FormaError:
 
 
 def placed(file: str, info: dict):
-    """line -> "FILE:LINE" where a line of the tree is in the file (relocated's place)."""
+    """line -> "FILE:LINE" where a line of the tree is in the file (in_pass's place)."""
+    at = in_pass(info, file)
+
     def place(line: int) -> str:
-        e = relocated(FormaError("", file, Pos(line, 1)), 0, file, info)
+        e = at("", Pos(line, 1))
         return f"{e.file}:{e.pos.line}"
     return place
 
