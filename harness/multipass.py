@@ -154,11 +154,13 @@ def nudged_paths() -> list[RenderPath]:
     """The canonical chain with float32 itself moved, as harness/sensitivity.py moves one
     plate: in every pass, the pixel centre and every float uniform one ulp up, then down
     (the frame's time stays the frame's), and every transcendental builtin's result one
-    ulp up, then down (harness/ulp_nudge.py), and every variable precise (harness/strict.py);
+    ulp up, then down (harness/ulp_nudge.py), our own asin, acos and atan in place of the
+    driver's (harness/own_libm.py), and every variable precise (harness/strict.py);
     each drawn on the GPU like the canonical."""
     from dataclasses import replace
 
     from . import sensitivity, strict, ulp_nudge
+    from .own_libm import source as own_libm_source
     from .gl import Shader
 
     def uniform_nudge(k):
@@ -177,13 +179,22 @@ def nudged_paths() -> list[RenderPath]:
             return Shader(base.vertex, source if called else base.fragment, base.uniforms,
                           base.samplers, base.what + " (builtins nudged)")
         return RenderPath(f"builtins nudged {step}", None, shader)
+    def own_libm():  # harness/own_libm.py: the reference's asin, acos and atan
+        def shader(plate, size, t):
+            base = render.canonical_shader(plate, plate.defaults(), size, t)
+            called, source = own_libm_source(plate)
+            return Shader(base.vertex, source if called else base.fragment, base.uniforms,
+                          base.samplers, base.what + " (our own asin, acos, atan)")
+        return RenderPath("own libm", None, shader)
+
     def precise():  # harness/strict.py: the compiler's rewrites
         def shader(plate, size, t):
             base = render.canonical_shader(plate, plate.defaults(), size, t)
             return Shader(strict.VERTEX, strict.source(plate), base.uniforms, base.samplers,
                           base.what + " (every variable precise)")
         return RenderPath(PRECISE, None, shader)
-    return [uniform_nudge(0), uniform_nudge(1), builtin_nudge(1), builtin_nudge(-1), precise()]
+    return [uniform_nudge(0), uniform_nudge(1), builtin_nudge(1), builtin_nudge(-1), own_libm(),
+            precise()]
 
 
 def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
@@ -207,7 +218,7 @@ def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
 
 
 def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=(),
-          out_dir: Path | None = None) -> list:
+          out_dir: Path | None = None, ports: Path | None = None) -> list:
     """Rows {plate, pass, target, t, metrics, verdict, note}: each port's chain against the
     canonical chain, every pass's output at each of the manifest's TIMES; and the page's
     chain (harness/page.py run_multipass) on each of ANGLE's back ends in `angles`, held
@@ -215,9 +226,17 @@ def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=(),
     (to `stream`) as soon as its chain has run, not when every path has. A target that
     refuses a pass by name (transpile/backends/refusal.py) draws no chain: one row says
     which pass and why, verdict `refused` (t and frame None). A failing row leaves its
-    pass's canonical, port and diff images under `out_dir`, as a plate's row does."""
+    pass's canonical, port and diff images under `out_dir`, as a plate's row does. The
+    chain's own files among `targets` (harness/chain_files.py) have a row each first,
+    held to what forma port writes into `ports` (the project's, where None)."""
     mp = load(path)
-    rows, ported = [], []
+    from .chain_files import static_rows
+    from .targets import ports_dir
+    rows, ported = static_rows(mp, [t for t in targets if t.render is None],
+                               ports_dir() if ports is None else ports), []
+    if stream is not None:
+        for r in rows:
+            print(fmt(r), file=stream, flush=True)
     for target in (t for t in targets if t.render is not None):
         # a pass the target refuses by name (its record beside its ports): no chain on it
         why = of_chain(mp, target.name)

@@ -17,8 +17,10 @@ far past the check's cost (+30 % at most on a cold check); a chaotic pixel moves
 under almost any nudge, so the map nudges the pixel centre (u_res) and every other
 float uniform together, once up and once down (a whole number away from zero only,
 see nudge): 2 renders a tuple, and 2 more with the transcendental builtins nudged
-(harness/ulp_nudge.py) where a port fails without them, and one more there of the
-canonical with every variable precise (harness/strict.py: the compiler's rewrites), each
+(harness/ulp_nudge.py) where a port fails without them, one more there with our own
+asin, acos and atan (harness/own_libm.py: the reference's are thousands of ulps off) and
+one of the canonical with every variable precise (harness/strict.py: the compiler's
+rewrites), each
 cached like every render (harness/cache.py). The check measures a tuple's map only
 where some port differs from the canonical render beyond the tolerance (elsewhere it
 could not move a verdict), and for every row of --report.
@@ -148,11 +150,15 @@ def measured(base, renders: list, libm: bool) -> Map:
 
 def nudged_builtins(plate, off=frozenset()) -> list[tuple[str, str]]:
     """(what was nudged, the source) for each builtin perturbation: none where the
-    plate calls none of ULP_BUILTINS."""
-    from . import ulp_nudge
-    return [(f"every {', '.join(sorted(called))} result {label} by {ulp_nudge.ULPS} ulp", src)
-            for label, step in (("up", 1), ("down", -1))
-            for called, src in [ulp_nudge.source(plate, off, step)] if called]
+    plate calls none of ULP_BUILTINS; and the canonical with our own asin, acos and atan
+    where it calls them (harness/own_libm.py: llvmpipe's are thousands of ulps off)."""
+    from . import own_libm, ulp_nudge
+    nudged = [(f"every {', '.join(sorted(called))} result {label} by {ulp_nudge.ULPS} ulp", src)
+              for label, step in (("up", 1), ("down", -1))
+              for called, src in [ulp_nudge.source(plate, off, step)] if called]
+    called, src = own_libm.source(plate, off)
+    return nudged + ([(f"{', '.join(sorted(called))} our own (harness/own_libm.py)", src)]
+                     if called else [])
 
 
 def map_image(canon: np.ndarray, m: Map) -> np.ndarray:

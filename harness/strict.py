@@ -8,7 +8,10 @@ as written in a fifth of the cells of iq's `hash(p)` (`p = 50.0 * fract(p * 0.31
 ...)`, then `fract(p.x * p.y * (p.x + p.y))`), where the Blink emulation (C++ without
 -ffast-math) computes each operation as written: a hash then draws another value. The
 map renders the canonical tree once more as GLSL ES 3.20 with every variable and
-parameter `precise` (llvmpipe then keeps the order as written, measured): a pixel that
+parameter `precise` (llvmpipe then keeps the order as written, measured), and with our
+own asin, acos and atan (harness/own_libm.py) where it calls them: a C compiler's and a
+libm near correctly rounded's evaluation, as the Blink kernel's is (iq's Bandlimited fbm
+needs both at once: either alone leaves a mean difference its port has). A pixel that
 moves is the compilers' freedom, not a port's. The tree is the canonical one
 (render.canonical_decls), a copy, printed by the same writer; a text the driver does not
 take as ES 3.20 (a name 3.20 reserves, `sample` or `buffer`) has no such render.
@@ -18,7 +21,7 @@ from __future__ import annotations
 from transpile import ast as A
 from transpile.writer import Writer
 
-from . import render
+from . import own_libm
 from .gl import ES_VERTEX
 
 VERSION = "#version 320 es"
@@ -27,8 +30,11 @@ OPAQUE = ("sampler", "isampler", "usampler")
 
 
 def source(plate, off=frozenset()) -> str:
-    """The canonical source, off's features switched off, every variable precise."""
-    decls = render.canonical_decls(plate, off)
+    """The canonical source, off's features switched off, every variable precise, and
+    our own asin, acos and atan for the driver's (own_libm.py): computed as a C compiler
+    without -ffast-math computes it, with a libm within ulps of correctly rounded, as
+    the Blink kernel's is."""
+    _, decls = own_libm.decls(plate, off)
     for d in decls:
         if isinstance(d, A.Preproc) and d.text.lstrip("# \t").split()[:1] == ["version"]:
             d.text = VERSION

@@ -72,21 +72,51 @@ def inexact(e) -> str | None:
 
 def source(plate, off, step: int) -> tuple[set, str]:
     """(what was nudged, the canonical source with those results nudged `step` ulps)."""
-    decls = render.canonical_decls(plate, off)
-    seen: set = set()
-    for fn in decls:
-        if isinstance(fn, A.FunctionDef) and fn.body:
-            _nudge(fn.body, step, seen)
+    def nudged(e):
+        what = inexact(e)
+        if what is None:
+            return None
+        call = A.Call(HELPER[step], [e], ty=e.ty, pos=e.pos)
+        call.fn = "helper"
+        return what, call
+    return rewritten(plate, off, nudged, helpers(step))
+
+
+def rewritten(plate, off, replace, helper_text: str) -> tuple[set, str]:
+    """(what was rewritten, the canonical source with each expression in a function
+    rewritten where `replace(e)` gives (what it is, its replacement), `helper_text`'s
+    functions before the first of the plate's); (set(), "") where none is."""
+    seen, decls = rewritten_decls(plate, off, replace, helper_text)
     if not seen:
         return set(), ""
-    first = next(i for i, d in enumerate(decls) if isinstance(d, A.FunctionDef))
-    decls[first:first] = parse(helpers(step)).decls
     return seen, Writer().unit(A.Unit(decls, end_comments=plate.unit.end_comments))
 
 
-def _nudge(node, step: int, seen: set) -> None:
-    """Wrap each inexact child of `node` (below it first) in the nudge, in place; a
-    const declaration's initialiser stays a constant expression, untouched."""
+def rewritten_decls(plate, off, replace, helper_text: str) -> tuple[set, list]:
+    """rewritten()'s (what was rewritten, its declarations); where nothing was, the
+    canonical declarations as they are."""
+    decls = render.canonical_decls(plate, off)
+    seen: set = set()
+
+    def one(e):
+        got = replace(e)
+        if got is None:
+            return None
+        seen.add(got[0])
+        return got[1]
+    for fn in decls:
+        if isinstance(fn, A.FunctionDef) and fn.body:
+            rewrite(fn.body, one)
+    if seen:
+        first = next(i for i, d in enumerate(decls) if isinstance(d, A.FunctionDef))
+        decls[first:first] = parse(helper_text).decls
+    return seen, decls
+
+
+def rewrite(node, replace) -> None:
+    """Replace each child of `node` (below it first) by `replace(child)` where that is
+    not None, in place; a const declaration's initialiser stays a constant expression,
+    untouched. The map's rewrites of the canonical tree (this nudge, harness/own_libm.py)."""
     if isinstance(node, A.VarDecl) and "const" in node.quals:
         return
     for f in fields(node):
@@ -97,14 +127,11 @@ def _nudge(node, step: int, seen: set) -> None:
         for i, child in enumerate(items):
             if not isinstance(child, A.Node):
                 continue
-            _nudge(child, step, seen)
-            what = inexact(child)
-            if what is None:
+            rewrite(child, replace)
+            new = replace(child)
+            if new is None:
                 continue
-            seen.add(what)
-            call = A.Call(HELPER[step], [child], ty=child.ty, pos=child.pos)
-            call.fn = "helper"
             if isinstance(v, list):
-                v[i] = call
+                v[i] = new
             else:
-                setattr(node, f.name, call)
+                setattr(node, f.name, new)

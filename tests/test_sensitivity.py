@@ -139,6 +139,11 @@ def test_a_measured_float32_floor_raises_the_mean_and_nothing_else():
     assert judge("p", "td", "#1", {}, canon, port, sensitivity.Map(nowhere), images.THRESHOLDS).verdict == "FAIL"
     row = judge("p", "td", "#1", {}, canon, port, sensitivity.Map(nowhere, 0.3), images.THRESHOLDS)
     assert row.verdict == "ok" and "float32's own mean 0.3" in row.note
+    # the plate's mean on top of float32's own, not in its place: 0.33 passes, 0.4 not
+    for by, verdict in ((0.33, "ok"), (0.4, "FAIL")):
+        shifted = canon + by / 255.0
+        assert judge("p", "td", "#1", {}, canon, shifted, sensitivity.Map(nowhere, 0.3),
+                     images.THRESHOLDS).verdict == verdict
     port[1, 1, 0] = 0.1                     # 25 levels on one stable pixel
     row = judge("p", "td", "#1", {}, canon, port, sensitivity.Map(nowhere, 30.0), images.THRESHOLDS)
     assert row.verdict == "FAIL" and "px>16" in row.note

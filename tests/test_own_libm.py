@@ -1,0 +1,130 @@
+"""Our own asin, acos and atan (harness/own_libm.py), the map's model of a libm that is
+not the reference's: within 3 ulps of correctly rounded on the reference's own driver,
+where its builtins are hundreds to thousands off; and the map with them judges a Blink
+port of an atan/acos lattice hash on its other pixels, and a wrong port still fails.
+Every value here was really rendered."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import ROOT
+
+from harness import images, own_libm, render, sensitivity
+from harness.check import judge
+from harness.gl import ES_VERTEX, context
+from harness.own_libm import helpers, source
+from harness.targets import TARGETS
+from transpile.plate import load_plate
+
+SIDE = 128
+PLATE = ROOT / "tests" / "plates" / "invtrig_hash.glsl"
+# (the call, its domain, numpy's in float64)
+CALLS = [("forma_asin(v.x)", "asin(v.x)", (-1.0, 1.0), lambda x, y: np.arcsin(x)),
+         ("forma_acos(v.x)", "acos(v.x)", (-1.0, 1.0), lambda x, y: np.arccos(x)),
+         ("forma_atan(v.x)", "atan(v.x)", (-40.0, 40.0), lambda x, y: np.arctan(x)),
+         ("forma_atan(v.y, v.x)", "atan(v.y, v.x)", (-8.0, 8.0), lambda x, y: np.arctan2(y, x))]
+
+
+def drawn(expr: str, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """expr of each (x, y), rendered on the reference's driver, float32."""
+    gl = context()
+    gl.current()
+    ctx = gl.ctx
+    fragment = ("#version 300 es\nprecision highp float;\nprecision highp int;\n" + helpers() +
+                "uniform highp sampler2D s;\nout vec4 o;\nvoid main() {\n"
+                "    vec4 v = texelFetch(s, ivec2(gl_FragCoord.xy), 0);\n"
+                f"    o = vec4({expr}, 0.0, 0.0, 1.0);\n}}\n")
+    prog = ctx.program(vertex_shader=ES_VERTEX, fragment_shader=fragment)
+    data = np.stack([x, y, np.zeros_like(x), np.zeros_like(x)], -1).reshape(SIDE, SIDE, 4).astype(np.float32)
+    tex = ctx.texture((SIDE, SIDE), 4, data=data.tobytes(), dtype="f4")
+    out = ctx.texture((SIDE, SIDE), 4, dtype="f4")
+    fbo = ctx.framebuffer([out])
+    vao = ctx.vertex_array(prog, [(gl.vbo, "2f", "a_pos")])
+    try:
+        fbo.use()
+        tex.use(0)
+        vao.render()
+        got = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32)
+        return got.reshape(SIDE * SIDE, 4)[:, 0].copy()
+    finally:
+        for obj in (vao, fbo, out, tex, prog):
+            obj.release()
+
+
+def ulps(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """How many float32 values apart a and b are."""
+    def ordered(v):
+        i = v.astype(np.float32).view(np.int32).astype(np.int64)
+        return np.where(i < 0, -(i & 0x7FFFFFFF), i)
+    return np.abs(ordered(a) - ordered(b))
+
+
+@pytest.mark.parametrize("ours,builtin,domain,truth", CALLS, ids=[c[1] for c in CALLS])
+def test_ours_within_3_ulps_where_the_drivers_are_not(ours, builtin, domain, truth):
+    rng = np.random.default_rng(7)
+    x, y = (rng.uniform(*domain, SIDE * SIDE).astype(np.float32) for _ in range(2))
+    exact = truth(x.astype(np.float64), y.astype(np.float64)).astype(np.float32)
+    sized = np.abs(exact) >= 1e-3  # a fixed absolute error is many ulps of a tiny result
+    assert ulps(drawn(ours, x, y), exact)[sized].max() <= 3
+    # what ours is for: the reference's own is further off than that (measured, so a
+    # driver that is correctly rounded says so here, and the map then needs none)
+    assert ulps(drawn(builtin, x, y), exact)[sized].max() > 3
+
+
+def test_outside_the_domain_the_builtins_own_value_stays():
+    x = np.array([1.5, -2.0, np.inf, np.nan] * (SIDE * SIDE // 4), np.float32)
+    for ours, builtin in (("forma_asin(v.x)", "asin(v.x)"), ("forma_acos(v.x)", "acos(v.x)")):
+        a, b = drawn(ours, x, x), drawn(builtin, x, x)
+        assert np.array_equal(a, b, equal_nan=True)
+    zero = np.zeros(SIDE * SIDE, np.float32)
+    assert np.array_equal(drawn("forma_atan(v.y, v.x)", zero, zero),
+                          drawn("atan(v.y, v.x)", zero, zero), equal_nan=True)
+
+
+def test_the_source_replaces_each_call():
+    plate = load_plate(PLATE)
+    called, text = source(plate)
+    assert called == {"acos", "atan"}
+    assert "forma_acos(q.y)" in text and "forma_atan(q.x, q.z)" in text
+
+
+@pytest.fixture(scope="module")
+def row():
+    """The plate's first tuple: its canonical render, its Blink port's."""
+    plate = load_plate(PLATE)
+    values = plate.tuples()[0]
+    t = values.pop("u_t", 0.0)
+    canon, _ = render.render_canonical(plate, values, render.CARD, t)
+    blink = TARGETS["blink"].render(plate, values, render.CARD, t)[0]
+    return plate, values, t, canon, blink
+
+
+def verdict(plate, values, canon, port, smap) -> str:
+    return judge(plate.name, "blink", "#1", values, canon, port, smap, images.THRESHOLDS).verdict
+
+
+def test_the_blink_port_passes_on_the_cells_the_two_libms_agree_on(row, monkeypatch):
+    """Without ours the map (every other nudge, the precise render) sees too little of
+    it, and the right port fails on llvmpipe's atan and acos; with ours it passes."""
+    plate, values, t, canon, blink = row
+    differ = images.differing(canon, blink)
+    smap = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon)
+    assert differ.any() and not (differ & smap.stable).any()
+    assert 0 < smap.share < 10.0
+    assert verdict(plate, values, canon, blink, smap) == "ok"
+    monkeypatch.setattr(own_libm, "ours", lambda e: None)  # the map as it was
+    without = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon)
+    assert verdict(plate, values, canon, blink, without) == "FAIL"
+
+
+def test_a_wrong_port_still_fails_on_them(row, tmp_path):
+    """The lattice scaled by 1.00025 (40.01 for 40): cells' edges move onto pixels
+    both libms hold still, and the port fails."""
+    plate, values, t, canon, _ = row
+    smap = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon)
+    text = PLATE.read_text()
+    assert text.count("40.0 * vec2(") == 1
+    path = tmp_path / "invtrig_hash.glsl"
+    path.write_text(text.replace("40.0 * vec2(", "40.01 * vec2("))
+    wrong = TARGETS["blink"].render(load_plate(path), values, render.CARD, t)[0]
+    assert verdict(plate, values, canon, wrong, smap) == "FAIL"
