@@ -12,9 +12,10 @@ driver): a pixel that moves is the two libms', not a port's. Iq's Bandlimited fb
 hashes an atan/acos sphere uv into a lattice, and a cell's edge is where the two
 disagree (tests/plates/invtrig_hash.glsl).
 
-The code is Cephes' single-precision asinf, acosf and atanf (S. L. Moshier, in the
-public domain as published in Netlib's cephes), float operations only, so every driver
-computes it alike; outside [-1, 1] and at atan(0, 0) the builtin's own value is kept:
+The code is written here after Cephes' single-precision asinf, acosf and atanf (Stephen
+L. Moshier's Cephes Math Library, netlib.org/cephes: "may be used freely"), their
+polynomials' coefficients and ranges, float operations only, so every driver computes it
+alike; outside [-1, 1] and at atan(0, 0) the builtin's own value is kept:
 GLSL leaves those undefined and the reference's value is what its render says. The tree
 is the canonical one (render.canonical_decls), a copy, never a port's pass, and the
 replacement is our own fixed GLSL, printed by the same writer.
