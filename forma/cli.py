@@ -255,11 +255,11 @@ def cmd_port(args) -> int:
     finally:
         progress.close()
     if mps:
-        from forma.multipass_cli import chain_files
+        from harness.chain_files import emitted
         for mp in mps:
-            got, said = chain_files(mp, chosen, ports)
+            got, said = emitted(mp, chosen, ports)
             out.update(got)
-            notes += said
+            notes += [f"{mp.path}:1:1: note: {note}" for _, note in said]
     written = write_set(out)  # all or nothing: every port to a temporary, then renamed
     for note in notes:  # once written: a run that fails half-way records nothing
         print(note, file=sys.stderr)
@@ -440,9 +440,10 @@ def cmd_check(args) -> int:
     # with none named, every chain too, on the targets that render (not specialised: a
     # chain's ports are its plain ones); its passes then have their static rows alone
     rendering = [n for n in names if table[n][1]]
+    from transpile.multipass import CHAIN_FILES  # and its own files, where asked for
     # specialised (Options.specialised, read off the dict: no back end imported here)
     if options["live"] is not None or options["bake"] or options["off"] or \
-            not (rendering or angles):
+            not (rendering or angles or set(names) & set(CHAIN_FILES.values())):
         chains = []
     todo = checkrun.units(paths, names, angles, chains,
                           frozenset(map(Path, headers)) if chains else frozenset(), rendering)

@@ -57,60 +57,6 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
     return 0
 
 
-def chain_files(mp, chosen: list, ports: Path) -> tuple[dict, list]:
-    """({path: text}, validated; notes): a chain's own files beside its passes' ports,
-    the TouchDesigner network (NAME.passes.td.py) and, without feedback, the Nuke chain
-    (NAME.passes.nuke.py, NAME.passes.nk); where a pass's port is refused by name, a
-    note saying so instead of the files made of it."""
-    from harness.setup_run import run as run_setup
-    from transpile import multipass
-    from transpile.backends.blink import chain
-    from transpile.backends.td import network
-    out, notes = {}, []
-    if any(t.name == "tdsetup" for t in chosen):
-        why = refused(mp, "td")
-        if why is not None:
-            notes.append(f"{mp.path}:1:1: note: no TouchDesigner network: {why}")
-        else:
-            target = ports / f"{mp.name}{multipass.SUFFIX[:-5]}.td.py"
-            text = network.emit(mp)
-            network.validate(text, str(target), run_setup)
-            out[target] = text
-    nuke = {t.name for t in chosen} & {"nukesetup", "nk"}
-    if nuke:
-        why = refused(mp, "blink") or chain.refusal(mp)
-        if why is not None:
-            notes.append(f"{mp.path}:1:1: note: no Nuke chain: {why}")
-        else:
-            out.update(_nuke_chain(mp, ports, nuke))
-    return out, notes
-
-
-def refused(mp, name: str) -> str | None:
-    from transpile.backends.refusal import of_chain
-    found = of_chain(mp, name)
-    return None if found is None else f"pass {found[0].name}'s port is refused: {found[1]}"
-
-
-def _nuke_chain(mp, ports: Path, which: set) -> dict:
-    """{path: text} for the Nuke chain (one chain_files found no refusal of):
-    NAME.passes.nuke.py (`nukesetup`), run in the fake nuke, and NAME.passes.nk (`nk`),
-    read back by Tcl and pasted into it."""
-    from harness.nuke_paste import run as paste_nk
-    from harness.nuke_run import run as run_nuke
-    from transpile.backends.blink import chain, chain_nk
-    out = {}
-    if "nukesetup" in which:
-        target = ports / f"{mp.name}.passes.nuke.py"
-        out[target] = chain.emit(mp)
-        run_nuke(out[target], str(target))
-    if "nk" in which:
-        target = ports / f"{mp.name}.passes.nk"
-        out[target] = chain_nk.emit(mp)
-        chain_nk.validate(out[target], str(target), mp, paste_nk)
-    return out
-
-
 def multipass_angles(args) -> list:
     """The page's back ends a multipass check draws the chain on: every one --angle
     names wherever chromium is, so a chain is checked against the page by default;

@@ -55,8 +55,9 @@ class Config:
 def units(paths: list[Path], targets: list[str], angles: list[str],
           chains: tuple = (), chained: frozenset = frozenset(), rendering: tuple = ()) -> list[Unit]:
     """A unit per plate and target (and page angle), then one per chain in `chains` on
-    the `rendering` targets and the angles; a plate in `chained` (resolved), a pass of
-    one of those chains, has its static units only, its renders being its chain's."""
+    the `rendering` targets, the angles and the targets of the chain's own files among
+    `targets` (transpile.multipass.CHAIN_FILES); a plate in `chained` (resolved), a pass
+    of one of those chains, has its static units only, its renders being its chain's."""
     names = list(targets) + [f"page/{a}" for a in angles]
     out: list[Unit] = []
     for p in paths:
@@ -64,7 +65,9 @@ def units(paths: list[Path], targets: list[str], angles: list[str],
         for n in names:
             if not (passing and n.startswith("page/")):
                 out.append(Unit(len(out), p, n, passing))
-    paths_ = tuple(rendering) + tuple(f"page/{a}" for a in angles)
+    from transpile.multipass import CHAIN_FILES
+    own = tuple(n for n in targets if n in CHAIN_FILES.values())
+    paths_ = tuple(rendering) + own + tuple(f"page/{a}" for a in angles)
     out += [Unit(len(out), c, CHAIN, paths=paths_) for c in chains if paths_]
     return out
 
@@ -161,8 +164,11 @@ class Run:
                       for n in sorted({p["PLATE"] for p in doc["PASSES"]})]
         except (OSError, ValueError, TypeError, KeyError):
             return None
+        from transpile.multipass import CHAIN_FILES, SUFFIX
+        stem = Path(unit.path).name[:-len(SUFFIX)]
+        own = [_digest(Path(self.config.ports) / f"{stem}{end}") for end in sorted(CHAIN_FILES)]
         return verdicts.key(self.identity(), str(unit.path), CHAIN, list(unit.paths),
-                            _digest(unit.path), plates)
+                            _digest(unit.path), plates, str(self.config.ports), own)
 
     def run(self, todo: list[Unit]) -> list:
         from .rows import Row
@@ -299,7 +305,8 @@ def _chain(checker, unit: Unit) -> None:
     from .targets import TARGETS
     targets = [TARGETS[n] for n in unit.paths if not n.startswith("page/")]
     angles = [n.split("/", 1)[1] for n in unit.paths if n.startswith("page/")]
-    for d in multipass.check(unit.path, targets, angles=angles, out_dir=checker.out_dir):
+    for d in multipass.check(unit.path, targets, angles=angles, out_dir=checker.out_dir,
+                             ports=Path(checker.ports)):
         where = d["pass"] if d["t"] is None else f"{d['pass']} t={d['t']:g}"
         checker.add(Row(Path(unit.path).name, d["target"], where, {}, d["metrics"],
                         d["verdict"], d["note"]))

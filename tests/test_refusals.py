@@ -204,7 +204,8 @@ def test_a_chain_s_passes_port_one_way_whichever_command_reaches_them(folder, ca
     assert status == 0, err
     assert [(r["plate"], r["target"], r["tuple"]) for r in got] == [
         ("feedback_buffer_a", "tdsetup", "static"), ("feedback_buffer_a", "wgsl", "static"),
-        ("feedback_image", "tdsetup", "static"), ("feedback_image", "wgsl", "static")] + [
+        ("feedback_image", "tdsetup", "static"), ("feedback_image", "wgsl", "static"),
+        ("feedback.passes.json", "tdsetup", "static")] + [  # the chain's own network
         ("feedback.passes.json", "wgsl", f"{p} t={t}") for t in ("0", "0.25")
         for p in ("buffer_a", "image")]
     assert all(r["verdict"] == "ok" for r in got)
@@ -239,8 +240,43 @@ def test_a_pass_a_target_refuses_leaves_no_chain_of_it_and_checks_as_refused(fol
     assert [(r["plate"], r["target"], r["verdict"]) for r in got] == [
         ("blur_buffer_a", "blink", "ok"), ("blur_buffer_a", "nk", "ok"),
         ("blur_image", "blink", "refused"), ("blur_image", "nk", "refused"),
-        ("blur.passes.json", "blink", "refused")]
+        ("blur.passes.json", "nk", "refused"), ("blur.passes.json", "blink", "refused")]
+    assert got[-2]["note"].startswith("no Nuke chain: pass image's port is refused")
     assert FWIDTH in got[-1]["note"] and got[-1]["tuple"] == "image"
+
+
+def own_row(r: dict) -> bool:
+    """A row of the chain's own files: a named chain's check (multipass.check's rows) or
+    one in a check of everything (a Row of the manifest)."""
+    return r["plate"] in ("blur", "blur.passes.json") and "static" in (r.get("pass"),
+                                                                        r.get("tuple"))
+
+
+def test_a_chain_s_own_files_are_held_to_what_forma_port_writes(folder, capsys):
+    """The TD network and the Nuke chain beside a chain's passes' ports fail a check,
+    named or not, where they are stale or missing, as a plate's port does (a stale .nk
+    passed every check before)."""
+    (folder / "shaders" / "worley.glsl").unlink()
+    imported(folder, capsys, "blur", "blur")
+    assert run(capsys, "port")[0] == 0
+    nk, network = folder / "ports" / "blur.passes.nk", folder / "ports" / "blur.passes.td.py"
+    own = "tdsetup,nk,nukesetup"
+    for argv in ([], ["shaders/blur.passes.json"]):
+        status, got, err = rows(capsys, *argv, "--target", own)
+        mine = [(r["target"], r["verdict"]) for r in got if own_row(r)]
+        assert status == 0 and mine == [("nk", "ok"), ("nukesetup", "ok"), ("tdsetup", "ok")], \
+            (argv, got, err)
+    nk.write_text(nk.read_text(encoding="utf-8") + "# edited by hand\n", encoding="utf-8")
+    network.unlink()
+    for argv in ([], ["shaders/blur.passes.json"]):
+        status, got, _ = rows(capsys, *argv, "--target", own)
+        bad = {r["target"]: r["note"] for r in got if r["verdict"] != "ok"}
+        assert status == 1 and sorted(bad) == ["nk", "tdsetup"], (argv, got)
+        assert all(own_row(r) for r in got if r["verdict"] != "ok")
+        assert "is not what forma emits now" in bad["nk"] and "+# edited by hand" not in \
+            bad["nk"] and "-# edited by hand" in bad["nk"]
+        assert "blur.passes.td.py is missing (run 'forma port " in bad["tdsetup"] and \
+            bad["tdsetup"].endswith("shaders/blur.passes.json')")
 
 
 def test_a_manifest_that_does_not_load_is_one_located_error_for_port_and_a_row_for_check(

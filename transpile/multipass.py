@@ -15,6 +15,9 @@ from pathlib import Path
 from .errors import FormaError, Pos
 
 SUFFIX = ".passes.json"
+# a chain's own files beside its passes' ports, by their ending, and the target (as
+# --target names it) each is: harness/chain_files.py writes and checks them
+CHAIN_FILES = {".passes.td.py": "tdsetup", ".passes.nuke.py": "nukesetup", ".passes.nk": "nk"}
 DEFAULT_TIMES = [0.0, 0.25]
 # the targets whose port of a pass plate opens with the chain's order_header: a WGSL
 # module is all a host has of a pass (TD and Nuke have the chain's own network files)

@@ -1,0 +1,101 @@
+"""A multipass chain's own files beside its passes' ports: the TouchDesigner network
+(NAME.passes.td.py) and the Nuke chain (NAME.passes.nuke.py, NAME.passes.nk). forma port
+writes them (emitted); forma check holds the committed ones to what it would write now
+and to their validation (static_rows), as a plate's ports are held (harness/check.py):
+a stale .nk once passed every check."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from transpile.errors import FormaError
+from transpile.multipass import CHAIN_FILES
+
+from .check import text_diff
+
+
+def emitted(mp, chosen: list, ports: Path) -> tuple[dict, list]:
+    """({path: text}, validated; notes): a chain's own files beside its passes' ports,
+    the TouchDesigner network (NAME.passes.td.py) and, without feedback, the Nuke chain
+    (NAME.passes.nuke.py, NAME.passes.nk); where a pass's port is refused by name, a
+    note saying so instead of the files made of it, each note (the targets whose files
+    it stands for, what it says)."""
+    from transpile import multipass
+    from transpile.backends.blink import chain
+    from transpile.backends.td import network
+
+    from .setup_run import run as run_setup
+    out, notes = {}, []
+    if any(t.name == "tdsetup" for t in chosen):
+        why = refused(mp, "td")
+        if why is not None:
+            notes.append((("tdsetup",), f"no TouchDesigner network: {why}"))
+        else:
+            target = ports / f"{mp.name}{multipass.SUFFIX[:-5]}.td.py"
+            text = network.emit(mp)
+            network.validate(text, str(target), run_setup)
+            out[target] = text
+    nuke = {t.name for t in chosen} & {"nukesetup", "nk"}
+    if nuke:
+        why = refused(mp, "blink") or chain.refusal(mp)
+        if why is not None:
+            notes.append((tuple(sorted(nuke)), f"no Nuke chain: {why}"))
+        else:
+            out.update(_nuke_chain(mp, ports, nuke))
+    return out, notes
+
+
+def refused(mp, name: str) -> str | None:
+    from transpile.backends.refusal import of_chain
+    found = of_chain(mp, name)
+    return None if found is None else f"pass {found[0].name}'s port is refused: {found[1]}"
+
+
+def _nuke_chain(mp, ports: Path, which: set) -> dict:
+    """{path: text} for the Nuke chain (one emitted() found no refusal of):
+    NAME.passes.nuke.py (`nukesetup`), run in the fake nuke, and NAME.passes.nk (`nk`),
+    read back by Tcl and pasted into it."""
+    from transpile.backends.blink import chain, chain_nk
+
+    from .nuke_paste import run as paste_nk
+    from .nuke_run import run as run_nuke
+    out = {}
+    if "nukesetup" in which:
+        target = ports / f"{mp.name}.passes.nuke.py"
+        out[target] = chain.emit(mp)
+        run_nuke(out[target], str(target))
+    if "nk" in which:
+        target = ports / f"{mp.name}.passes.nk"
+        out[target] = chain_nk.emit(mp)
+        chain_nk.validate(out[target], str(target), mp, paste_nk)
+    return out
+
+
+def static_rows(mp, chosen: list, ports: Path) -> list[dict]:
+    """Rows {plate, pass, target, t, frame, metrics, verdict, note} for the chain's own
+    files among `chosen`'s: ok where the committed file is what forma port writes now and
+    validates, FAIL where it differs, is missing, or does not validate; a file not made
+    (a pass's port refused by name, a Nuke chain with feedback) has a `refused` row."""
+    def row(target, verdict, note):
+        return {"plate": mp.name, "pass": "static", "target": target, "t": None, "frame": None,
+                "metrics": {}, "verdict": verdict, "note": note}
+    from .targets import ports_dir
+    fix = f"run 'forma port {mp.path}" + (
+        "'" if ports.resolve() == ports_dir().resolve() else f" --out {ports}'")
+    try:
+        files, notes = emitted(mp, chosen, ports)
+    except FormaError as e:
+        names = sorted({t.name for t in chosen} & set(CHAIN_FILES.values()))
+        return [row(",".join(names), "FAIL", e.headline())]
+    rows = []
+    for path, text in sorted(files.items()):
+        kind = next(k for s, k in CHAIN_FILES.items() if path.name.endswith(s))
+        diff = text_diff(path, text)
+        if diff is None:
+            rows.append(row(kind, "ok", "golden text, validates"))
+        elif path.exists():
+            rows.append(row(kind, "FAIL", f"{path} is not what forma emits now ({fix}):\n{diff}"))
+        else:
+            rows.append(row(kind, "FAIL", f"{path} is missing ({fix})"))
+    for kinds, note in notes:
+        rows += [row(kind, "refused", note) for kind in kinds]
+    return rows
