@@ -20,6 +20,8 @@ output) bit for bit.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 from transpile.errors import FormaError
 from transpile.lexer import tokenize
 
@@ -60,8 +62,11 @@ void main()
 QUALIFIERS = {"highp", "mediump", "lowp", "smooth", "flat", "centroid", "invariant"}
 
 
+@lru_cache(maxsize=256)
 def in_draw(fragment: str) -> str | None:
-    """`fragment` drawing its output rounded to float16, or None (module docstring)."""
+    """`fragment` drawing its output rounded to float16, or None (module docstring).
+    Kept a text: tokenizing a pass is 4 ms, and a check builds its chain a run a path
+    (the canonical, each port's, each of the map's)."""
     version, sep, rest = fragment.partition("\n")
     try:
         tokens = tokenize(fragment)

@@ -32,10 +32,12 @@ def figure(frames: int) -> dict:
                       f"{tmp}/chain4_single.glsl", "--plate", "1067"]):
             assert main(argv) == 0
         mp, single = load(f"{tmp}/chain4.passes.json"), load_plate(f"{tmp}/chain4_single.glsl")
-        same = chain.run(mp, chain.canonical, chain.SIZE, 0.5)["image"]
-        one = chain.canonical(single, chain.SIZE, 0.5, [])
         out = chain.bench(mp, single, [TARGETS[t] for t in ("td", "blink", "wgsl")],
                           frames=frames)
+        # after the figure: drawn before it, these built the canonical's programs, and
+        # its cold run was warm (until 2026-12-18)
+        same = chain.run(mp, chain.canonical, chain.SIZE, 0.5)["image"]
+        one = chain.canonical(single, chain.SIZE, 0.5, [])
         out["same_image_max_diff"] = float(np.abs(same - one)[..., :3].max())
         return out
 
