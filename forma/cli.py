@@ -422,7 +422,8 @@ def cmd_check(args) -> int:
             raise FormaError("--input is for a plate's image inputs; a chain's channels read "
                              "the images its manifest names (docs/importers.md)")
         return check_multipass(args.plates, [] if args.target == "none" else targets(args.target),
-                               args.json, multipass_angles(args), check_out(args.out))
+                               args.json, multipass_angles(args), check_out(args.out),
+                               args.ports)
     if any(is_manifest(p) for p in args.plates):
         raise FormaError("forma check takes plates or NAME.passes.json manifests, not both "
                          "(none named: every plate and every chain)")

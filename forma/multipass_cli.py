@@ -53,7 +53,7 @@ def import_multipass(args, src: Path, shaders: Path, next_number, importer) -> i
                               for note in imported.source_notes):
         print(line, file=sys.stderr)
     print(f"wrote {out} and {len(passes)} pass plates (PL. {number}-{number + len(passes) - 1}); "
-          f"next: forma check {out}")
+          f"next: forma port {out} && forma check {out}")
     return 0
 
 
@@ -73,7 +73,8 @@ def multipass_angles(args) -> list:
     return []
 
 
-def check_multipass(paths: list, chosen: list, as_json: bool, angles=(), out=None) -> int:
+def check_multipass(paths: list, chosen: list, as_json: bool, angles=(), out=None,
+                    ports: Path | None = None) -> int:
     from harness import multipass as chain
     from transpile.plate import read_source
     if not chosen and not angles:
@@ -88,7 +89,7 @@ def check_multipass(paths: list, chosen: list, as_json: bool, angles=(), out=Non
     for path in paths:
         try:
             rows += chain.check(path, chosen, stream=None if as_json else sys.stdout,
-                                angles=angles, out_dir=out)
+                                angles=angles, out_dir=out, ports=ports, passes=True)
         except FormaError as e:
             rows.append({"plate": Path(path).name, "verdict": "FAIL", "note": e.headline()})
             if not as_json:

@@ -99,3 +99,27 @@ def static_rows(mp, chosen: list, ports: Path) -> list[dict]:
     for kinds, note in notes:
         rows += [row(kind, "refused", note) for kind in kinds]
     return rows
+
+
+def pass_rows(mp, targets: list, ports: Path) -> list[dict]:
+    """The static rows of each pass plate on each of `targets` (golden text under its
+    chain's header, validation, a refusal's record), as a check of every plate gives
+    them (harness/check.py): for a check that names the manifest alone, which otherwise
+    rendered fresh ports and never read the committed ones."""
+    import io
+
+    from transpile.multipass import headers
+
+    from .check import Checker
+    plates = list({str(p.plate.path.resolve()): p for p in mp.passes}.values())
+    checker = Checker(Path("check-out"), ports, stream=io.StringIO(), quiet=True,
+                      headers=headers([p.plate.path for p in plates]))
+    rows = []
+    for p in plates:
+        for target in targets:
+            checker.report.rows.clear()
+            checker.target(p.plate, target, renders=False)
+            rows += [{"plate": mp.name, "pass": p.name, "target": r.target, "t": None,
+                      "frame": None, "metrics": {}, "verdict": r.verdict, "note": r.note}
+                     for r in checker.report.rows]
+    return rows

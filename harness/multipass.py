@@ -218,7 +218,7 @@ def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
 
 
 def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=(),
-          out_dir: Path | None = None, ports: Path | None = None) -> list:
+          out_dir: Path | None = None, ports: Path | None = None, passes: bool = False) -> list:
     """Rows {plate, pass, target, t, metrics, verdict, note}: each port's chain against the
     canonical chain, every pass's output at each of the manifest's TIMES; and the page's
     chain (harness/page.py run_multipass) on each of ANGLE's back ends in `angles`, held
@@ -228,12 +228,16 @@ def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=(),
     which pass and why, verdict `refused` (t and frame None). A failing row leaves its
     pass's canonical, port and diff images under `out_dir`, as a plate's row does. The
     chain's own files among `targets` (harness/chain_files.py) have a row each first,
-    held to what forma port writes into `ports` (the project's, where None)."""
+    held to what forma port writes into `ports` (the project's, where None), then, with
+    `passes`, each pass plate's static rows (forma check NAME.passes.json; a check of
+    every plate has them as the plates' own units)."""
     mp = load(path)
-    from .chain_files import static_rows
+    from .chain_files import pass_rows, static_rows
     from .targets import ports_dir
-    rows, ported = static_rows(mp, [t for t in targets if t.render is None],
-                               ports_dir() if ports is None else ports), []
+    ports = ports_dir() if ports is None else ports
+    rows, ported = static_rows(mp, [t for t in targets if t.render is None], ports), []
+    if passes:
+        rows += pass_rows(mp, targets, ports)
     if stream is not None:
         for r in rows:
             print(fmt(r), file=stream, flush=True)

@@ -249,9 +249,20 @@ def test_a_manifest_is_checked_where_it_is_wrong(tmp_path, capsys, edit, message
 
 def test_forma_check_of_a_manifest_compares_every_pass_at_its_times(tmp_path, capsys):
     mp = imported(tmp_path, capsys, "trail")
-    status, out, err = run(["check", str(mp.path), "--target", "wgsl", "--json"], capsys)
+    ports = tmp_path / "ports"
+    argv = ["check", str(mp.path), "--target", "wgsl", "--json", "--ports", str(ports)]
+    # before forma port, each pass plate's port is missing: the chain's check says so
+    status, out, _ = run(argv, capsys)
+    missing = [(r["pass"], r["verdict"]) for r in json.loads(out) if r["t"] is None]
+    assert status == 1 and missing == [("buffer_a", "FAIL"), ("image", "FAIL")]
+    assert run(["port", str(mp.path), "--out", str(ports)], capsys)[0] == 0
+    status, out, err = run(argv, capsys)
     rows = json.loads(out)
     assert status == 0, err
+    statics = [r for r in rows if r["t"] is None]
+    assert [(r["pass"], r["note"]) for r in statics] == [
+        ("buffer_a", "golden text, validates"), ("image", "golden text, validates")]
+    rows = [r for r in rows if r["t"] is not None]
     assert {(r["pass"], r["t"], r["frame"]) for r in rows} == {
         ("buffer_a", 0.0, 0), ("image", 0.0, 0), ("buffer_a", 0.25, 15), ("image", 0.25, 15)}
     # and the page's chain on each of ANGLE's back ends, wherever chromium is

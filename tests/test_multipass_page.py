@@ -164,7 +164,8 @@ def test_without_a_browser_a_manifest_check_notes_it_and_has_no_page_rows(tmp_pa
                                                                           monkeypatch):
     monkeypatch.setenv("FORMA_CHROMIUM", str(tmp_path / "no-chromium"))
     path = str(EXPORTS / "plates" / "blur.passes.json")
-    status, out, err = run(["check", path, "--target", "wgsl", "--json"], capsys)
+    status, out, err = run(["check", path, "--target", "wgsl", "--json",
+                            "--ports", str(EXPORTS / "ports")], capsys)
     assert status == 0, err
     assert {r["target"] for r in json.loads(out)} == {"wgsl"}
     assert err.startswith("note: no page rows: ") and "apt-get install" in err
