@@ -1,5 +1,5 @@
-"""The canonical source with asin, acos and atan computed by our own float32 code: the
-map's model of a libm that is not the reference's.
+"""The canonical source with asin, acos and atan computed by our own float32 code, and
+its remainder C's: the map's model of a host that is not the reference's.
 
 GLSL ES 3.00 sets no precision for them (section 4.5.1), and llvmpipe's are far from
 correctly rounded: asin up to 6,798 ulps, acos 3,532, atan 347, where g++'s, in the
@@ -12,6 +12,13 @@ driver): a pixel that moves is the two libms', not a port's. Iq's Bandlimited fb
 hashes an atan/acos sphere uv into a lattice, and a cell's edge is where the two
 disagree (tests/plates/invtrig_hash.glsl).
 
+And a remainder: GLSL ES leaves `%` undefined where an operand is negative (5.9), and
+llvmpipe takes the unsigned remainder of the operands' bits (-9 % 2 is 1, -8 % 3 is 2)
+where C, the Blink kernel and WGSL truncate (-1, -2), while its own `/` truncates
+(measured, tests/test_own_libm.py). A hash's parity `int(1e3 * sin(x)) % 2` then draws
+other tiles (a public sweep's DdjSRw). So the same render takes every signed `%` (and a
+name's `%=`) as C's, `a - b * (a / b)`: a pixel that moves is the language's freedom.
+
 The code is written here after Cephes' single-precision asinf, acosf and atanf (Stephen
 L. Moshier's Cephes Math Library, netlib.org/cephes: "may be used freely"), their
 polynomials' coefficients and ranges, float operations only, so every driver computes it
@@ -21,6 +28,8 @@ is the canonical one (render.canonical_decls), a copy, never a port's pass, and 
 replacement is our own fixed GLSL, printed by the same writer.
 """
 from __future__ import annotations
+
+import copy
 
 from transpile import ast as A
 
@@ -71,9 +80,17 @@ float forma_atan(float y, float x) {
 """
 
 
+INTS = ("int", "ivec2", "ivec3", "ivec4")
+
+
 def helpers() -> str:
-    """Ours for float and, a component at a time, for each vector type."""
+    """Ours for float and, a component at a time, for each vector type; C's remainder for
+    each signed type, a vector's with a scalar either side too."""
     out = [SCALAR]
+    pairs = [(t, t) for t in INTS] + [(a, b) for t in INTS[1:] for a, b in ((t, "int"), ("int", t))]
+    for a, b in pairs:
+        result = b if a == "int" else a
+        out.append(f"{result} forma_rem({a} a, {b} b) {{ return a - b * (a / b); }}\n")
     for n, t in enumerate(VECS[1:], start=2):
         for name in OURS.values():
             one = ", ".join(f"{name}(x.{c})" for c in "xyzw"[:n])
@@ -84,14 +101,29 @@ def helpers() -> str:
 
 
 def ours(e):
-    """(the builtin, our call in its place) for a call ours replaces (a float or vector
-    result), else None."""
+    """(what it is, ours in its place) for a call ours replaces (a float or vector
+    result) or a signed remainder, else None."""
+    if isinstance(e, A.Binary) and e.op == "%" or \
+            isinstance(e, A.Assign) and e.op == "%=" and isinstance(e.target, A.Ident):
+        return remainder(e)
     if not (isinstance(e, A.Call) and e.fn == "builtin" and e.name in OURS and
             e.ty is not None and e.ty.name in VECS and e.ty.array is None):
         return None
     call = A.Call(OURS[e.name], e.args, ty=e.ty, pos=e.pos)
     call.fn = "helper"
     return e.name, call
+
+
+def remainder(e):
+    """("%", C's remainder in its place) for a signed one; a name's `%=` as `x = rem`."""
+    left, right = (e.left, e.right) if isinstance(e, A.Binary) else (e.target, e.value)
+    if e.ty is None or e.ty.name not in INTS or e.ty.array is not None:
+        return None
+    call = A.Call("forma_rem", [left, right], ty=e.ty, pos=e.pos)
+    call.fn = "helper"
+    if isinstance(e, A.Binary):
+        return "%", call
+    return "%", A.Assign("=", copy.copy(e.target), call, ty=e.ty, pos=e.pos)
 
 
 def source(plate, off=frozenset()) -> tuple[set, str]:

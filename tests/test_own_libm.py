@@ -128,3 +128,42 @@ def test_a_wrong_port_still_fails_on_them(row, tmp_path):
     path.write_text(text.replace("40.0 * vec2(", "40.01 * vec2("))
     wrong = TARGETS["blink"].render(load_plate(path), values, render.CARD, t)[0]
     assert verdict(plate, values, canon, wrong, smap) == "FAIL"
+
+
+REM = ROOT / "tests" / "plates" / "signed_remainder.glsl"
+
+
+def test_a_signed_remainder_is_cs_in_ours_where_llvmpipe_floors_it():
+    """GLSL ES leaves % of a negative operand undefined; llvmpipe takes the unsigned
+    remainder of its bits (-8 % 3 is 2: 2^32 - 8 = 3 k + 2), neither C's -2 nor a floored
+    1; C (and the Blink kernel) truncates: ours is C's."""
+    x = np.arange(-8, 8, dtype=np.float32).repeat(SIDE * SIDE // 16)
+    rem = drawn("float(int(v.x) % 3)", x, x)
+    assert rem[x == -8][0] == 2.0 and rem[x == -1][0] == 0.0
+    ours = drawn("float(forma_rem(int(v.x), 3))", x, x)
+    assert np.array_equal(ours, np.fmod(x, 3.0))
+    plate = load_plate(REM)
+    called, text = source(plate)
+    assert called == {"%"} and "forma_rem(h, 2) < 1" in text
+
+
+def test_the_blink_port_passes_where_the_remainders_agree_and_a_wrong_one_fails(monkeypatch,
+                                                                                 tmp_path):
+    plate = load_plate(REM)
+    values = plate.tuples()[0]
+    t = values.pop("u_t", 0.0)
+    canon, _ = render.render_canonical(plate, values, render.CARD, t)
+    blink = TARGETS["blink"].render(plate, values, render.CARD, t)[0]
+    differ = images.differing(canon, blink)
+    smap = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon)
+    assert differ.mean() > 0.1 and not (differ & smap.stable).any()
+    assert smap.share < sensitivity.MOST_UNSTABLE
+    assert verdict(plate, values, canon, blink, smap) == "ok"
+    text = REM.read_text()
+    path = tmp_path / "signed_remainder.glsl"
+    path.write_text(text.replace("h % 2 < 1", "h % 3 < 1"))
+    wrong = TARGETS["blink"].render(load_plate(path), values, render.CARD, t)[0]
+    assert verdict(plate, values, canon, wrong, smap) == "FAIL"
+    monkeypatch.setattr(own_libm, "ours", lambda e: None)  # the map as it was
+    without = sensitivity.sensitivity(plate, values, render.CARD, t, base=canon)
+    assert verdict(plate, values, canon, blink, without) == "FAIL"

@@ -26,6 +26,12 @@ def found(src: str) -> list[str]:
      "the out parameter 'o' may be returned unwritten (1:8)"),
     ("void f(out vec4 o) { o += vec4(1.0); }", "'o' may be read"),
     ("void f(out float o, bool c) { if (c) { return; } o = 1.0; }", "may be returned unwritten (1:40)"),
+    # a global without an initialiser enters main undefined (ES 3.00 4.3), through calls
+    ("float g; void h() { g += 1.0; } void main() { h(); }", "'g' may be read before it is written (1:21)"),
+    ("float g; float k() { return g; } void main() { float x = k(); g = 1.0; }",
+     "'g' may be read before it is written (1:29)"),
+    ("float g; void w(bool c) { if (c) { g = 1.0; } } void main() { w(true); float x = g; }",
+     "'g' may be read"),
 ])
 def test_a_value_glsl_leaves_undefined_is_found(src, says):
     assert any(says in f for f in found(src)), found(src)
@@ -41,6 +47,11 @@ def test_a_value_glsl_leaves_undefined_is_found(src, says):
     "float f(int k) { float t; switch (k) { case 0: t = 1.0; break; default: t = 2.0; } return 0.0; }",
     "float f(bool c) { float t; if (c) { discard; } else { t = 1.0; } return t; }",
     "float f(bool c) { float t; float u = c ? (t = 1.0) : 2.0; return u; }",
+    # written by a call before it is read, or given a value where it is declared
+    "float g; void w() { g = 1.0; } float k() { return g; } void main() { w(); float x = k(); }",
+    "float g = 2.0; void main() { g += 1.0; }",
+    "uniform float u; void main() { float x = u; }",
+    "float g; float k() { return g; }",  # never called from main: no path reads it
 ])
 def test_a_value_written_first_on_every_path_is_not(src):
     assert found(src) == []

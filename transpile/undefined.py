@@ -1,7 +1,9 @@
 """Values GLSL ES leaves undefined, found on the tree: a local variable read before anything
 is written to it (ES 3.00 4.3: a variable without an initialiser has an undefined value),
-and an `out` parameter a function may return without writing (6.1.1: an out parameter
-starts undefined, and that is what is copied back).
+a global without an initialiser read before any function run from main writes it (4.3:
+it enters main undefined; a public sweep's `float g; ... g += ...`), and an `out`
+parameter a function may return without writing (6.1.1: an out parameter starts
+undefined, and that is what is copied back).
 
 A port cannot be right or wrong there: each host gives what it gives. llvmpipe's LLVM may
 fold an undefined value into the other side of a branch (so a colour written under a
@@ -11,7 +13,7 @@ references that keep the caller's value. So the check cannot judge such a plate,
 its failing rows say why (harness/check.py); nothing is refused, since most such reads
 never happen on the paths a picture takes.
 
-The analysis is per function and path-insensitive: a variable counts as written after
+The analysis is per function (globals: from main, through each call) and path-insensitive: a variable counts as written after
 a statement that writes it on every path (both sides of an if/else; a loop's body may
 run no times), any write to a part (`v.x = 1.0`) counts as the whole's, and a path
 that returns, breaks or discards reaches nothing after it. So it says "may".
@@ -43,12 +45,29 @@ class Undefined:
 
 
 def find(unit: A.Unit) -> list[Undefined]:
-    """Every such read and return in the plate's functions, in source order."""
+    """Every such read and return in the plate's functions, and every read of a global
+    without an initialiser before anything writes it, from main on (ES 3.00 4.3: such a
+    global enters main undefined), in source order."""
     out: list = []
     for d in unit.decls:
         if isinstance(d, A.FunctionDef) and d.body is not None:
             out += Flow(d).found
+    entry = next((d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main"
+                  and d.body is not None), None)
+    tracked = uninitialised_globals(unit)
+    if entry is not None and tracked:
+        out += Descent(entry, tracked, frozenset(), {}).found
     return sorted(set(out), key=lambda u: (u.pos.line, u.pos.col, u.name))
+
+
+def uninitialised_globals(unit: A.Unit) -> frozenset:
+    """id(Symbol) of each file-scope variable without an initialiser that the shader
+    itself keeps (not a uniform, an input or an output, not a constant)."""
+    out = set()
+    for d in unit.decls:
+        if isinstance(d, A.VarDecl) and not {"const", "uniform", "in", "out"} & set(d.quals):
+            out |= {id(x.sym) for x in d.declarators if x.init is None and x.sym is not None}
+    return frozenset(out)
 
 
 def join(a, b):
@@ -216,3 +235,38 @@ class Flow:
         if (id(sym), what) not in self.reported:
             self.reported.add((id(sym), what))
             self.found.append(Undefined(name, pos or Pos(0, 0), what))
+
+
+class Descent(Flow):
+    """A function run from main with the globals' state at its call: a call of one of the
+    shader's functions runs its body in turn (GLSL has no recursion), so a global that
+    main's first call reads before any function writes it is found where it is read.
+    `memo`: {(function, globals written at its call): globals written at its end}."""
+
+    def __init__(self, fn: A.FunctionDef, globals_: frozenset, s, memo: dict):
+        self.found, self.reported, self.read_early = [], set(), set()
+        self.outs = []  # each function's own Flow says what its out parameters return
+        self.globals_, self.memo = globals_, memo
+        self.tracked = set(globals_)
+        self.exits: list = []
+        end = self.stmts(fn.body.stmts, s)
+        for x in self.exits:
+            end = join(end, x)
+        self.end = end
+
+    def returned(self, s, pos) -> None:
+        self.exits.append(s)
+
+    def call(self, e: A.Call, s):
+        s = super().call(e, s)
+        body = next((d for d in e.fn.defs if isinstance(d, A.FunctionDef) and d.body is not None),
+                    None) if isinstance(e.fn, FunctionInfo) else None
+        if body is None or s is GONE:
+            return s
+        key = (id(body), s & self.globals_)
+        if key not in self.memo:
+            self.memo[key] = frozenset()  # a call of itself, were GLSL to allow one
+            inner = Descent(body, self.globals_, key[1], self.memo)
+            self.found += inner.found
+            self.memo[key] = key[1] if inner.end is GONE else inner.end & self.globals_
+        return s | self.memo[key]
