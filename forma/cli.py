@@ -255,11 +255,15 @@ def cmd_port(args) -> int:
     finally:
         progress.close()
     if mps:
-        from harness.chain_files import emitted
+        from harness.chain_files import emitted, leftover
         for mp in mps:
             got, said = emitted(mp, chosen, ports)
             out.update(got)
-            notes += [f"{mp.path}:1:1: note: {note}" for _, note in said]
+            for kinds, note in said:
+                left = [str(p) for p in (leftover(mp, k, ports) for k in kinds) if p]
+                notes.append(f"{mp.path}:1:1: note: {note}" + (
+                    f" ({', '.join(left)} left from an earlier port: remove "
+                    f"{'it' if len(left) == 1 else 'them'})" if left else ""))
     written = write_set(out)  # all or nothing: every port to a temporary, then renamed
     for note in notes:  # once written: a run that fails half-way records nothing
         print(note, file=sys.stderr)

@@ -72,36 +72,50 @@ def _nuke_chain(mp, ports: Path, which: set) -> dict:
 
 def static_rows(mp, chosen: list, ports: Path) -> list[dict]:
     """Rows {plate, pass, target, t, frame, metrics, verdict, note} for the chain's own
-    files among `chosen`'s: ok where the committed file is what forma port writes now and
-    validates, FAIL where it differs, is missing, or does not validate; a file not made
-    (a pass's port refused by name, a Nuke chain with feedback) has a `refused` row."""
+    files among `chosen`'s, a row a target: ok where the committed file is what forma port
+    writes now and validates, FAIL where it differs, is missing, or does not validate; a
+    file not made (a pass's port refused by name, a Nuke chain with feedback) has a
+    `refused` row, or FAIL where one is left from an earlier port."""
     def row(target, verdict, note):
         return {"plate": mp.name, "pass": "static", "target": target, "t": None, "frame": None,
                 "metrics": {}, "verdict": verdict, "note": note}
     from .targets import ports_dir
     fix = f"run 'forma port {mp.path}" + (
         "'" if ports.resolve() == ports_dir().resolve() else f" --out {ports}'")
-    try:
-        files, notes = emitted(mp, chosen, ports)
-    except FormaError as e:
-        names = sorted({t.name for t in chosen} & set(CHAIN_FILES.values()))
-        return [row(",".join(names), "FAIL", e.headline())]
     rows = []
-    for path, text in sorted(files.items()):
-        kind = next(k for s, k in CHAIN_FILES.items() if path.name.endswith(s))
-        diff = text_diff(path, text)
-        if diff is None:
-            rows.append(row(kind, "ok", "golden text, validates"))
-        elif path.exists():
-            rows.append(row(kind, "FAIL", f"{path} is not what forma emits now ({fix}):\n{diff}"))
-        else:
-            rows.append(row(kind, "FAIL", f"{path} is missing ({fix})"))
-    for kinds, note in notes:
-        rows += [row(kind, "refused", note) for kind in kinds]
+    for target in sorted((t for t in chosen if t.name in CHAIN_FILES.values()),
+                         key=lambda t: t.name):
+        try:  # a target at a time: one file that does not validate hides no other
+            files, notes = emitted(mp, [target], ports)
+        except FormaError as e:
+            rows.append(row(target.name, "FAIL", e.headline()))
+            continue
+        for path, text in sorted(files.items()):
+            diff = text_diff(path, text)
+            if diff is None:
+                rows.append(row(target.name, "ok", "golden text, validates"))
+            elif path.exists():
+                rows.append(row(target.name, "FAIL",
+                                f"{path} is not what forma emits now ({fix}):\n{diff}"))
+            else:
+                rows.append(row(target.name, "FAIL", f"{path} is missing ({fix})"))
+        for _, note in notes:
+            left = leftover(mp, target.name, ports)
+            rows.append(row(target.name, "refused", note) if left is None else
+                        row(target.name, "FAIL", f"{left} is left from an earlier port: "
+                                                 f"remove it ({note})"))
     return rows
 
 
-def pass_rows(mp, targets: list, ports: Path) -> list[dict]:
+def leftover(mp, kind: str, ports: Path) -> Path | None:
+    """The committed file of `kind` (tdsetup, nukesetup, nk) where the chain now has
+    none of it, or None."""
+    end = next(e for e, k in CHAIN_FILES.items() if k == kind)
+    path = ports / f"{mp.name}{end}"
+    return path if path.exists() else None
+
+
+def pass_rows(mp, targets: list, ports: Path, out_dir: Path) -> list[dict]:
     """The static rows of each pass plate on each of `targets` (golden text under its
     chain's header, validation, a refusal's record), as a check of every plate gives
     them (harness/check.py): for a check that names the manifest alone, which otherwise
@@ -111,9 +125,12 @@ def pass_rows(mp, targets: list, ports: Path) -> list[dict]:
     from transpile.multipass import headers
 
     from .check import Checker
-    plates = list({str(p.plate.path.resolve()): p for p in mp.passes}.values())
-    checker = Checker(Path("check-out"), ports, stream=io.StringIO(), quiet=True,
-                      headers=headers([p.plate.path for p in plates]))
+    plates: dict = {}
+    for p in mp.passes:  # a plate two passes draw: its rows once, under the first's name
+        plates.setdefault(str(p.plate.path.resolve()), p)
+    plates = list(plates.values())
+    checker = Checker(out_dir, ports, stream=io.StringIO(), quiet=True,
+                      headers=headers([p.plate.path for p in plates], tolerant=True))
     rows = []
     for p in plates:
         for target in targets:

@@ -305,13 +305,9 @@ def judge(plate: str, name: str, where: str, values: dict, canon, other,
         return Row(plate, name, where, values, dict(agreement.as_dict(), unstable=None),
                    "FAIL" if fails else "ok", _joined("; ".join(fails), _own(agreement)))
     agreement = pair.agreement(where=smap.stable)
-    # a right port is one more float32 evaluation: it may be as far from the canonical
-    # as float32's own mean there (the floor, a nudged render's) and the plate's mean
-    # between two engines beyond that (the triangle inequality); iq's Bandlimited fbm's
-    # Blink port is 0.090 from the canonical where the nearest render is 0.089
-    stable = agreement.failures(dict(limits, mean=limits["mean"] + smap.floor),
+    raised = smap.floor > limits["mean"]
+    stable = agreement.failures(dict(limits, mean=smap.floor) if raised else limits,
                                 own_nonfinite=True)
-    raised = smap.floor >= limits["mean"] / 10  # said where it moves the threshold
     whole_fails = None
     if smap.share > sensitivity.MOST_UNSTABLE:
         # too few stable pixels to judge by: the whole image must then agree at the

@@ -205,8 +205,8 @@ def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
     for path in nudged_paths():
         try:
             nudged.append(at_times(mp, path, size, mp.times))
-        except FormaError:  # the precise chain, where a pass is no GLSL ES 3.20 (strict.py)
-            if path.name != PRECISE:
+        except FormaError:  # a rewrite the driver does not take (strict.py, own_libm.py):
+            if path.name.startswith("uniforms nudged"):  # the map is then stricter
                 raise
     out = {}
     for t in mp.times:
@@ -237,7 +237,7 @@ def check(path: Path | str, targets: list, size=SIZE, stream=None, angles=(),
     ports = ports_dir() if ports is None else ports
     rows, ported = static_rows(mp, [t for t in targets if t.render is None], ports), []
     if passes:
-        rows += pass_rows(mp, targets, ports)
+        rows += pass_rows(mp, targets, ports, out_dir or Path("check-out"))
     if stream is not None:
         for r in rows:
             print(fmt(r), file=stream, flush=True)

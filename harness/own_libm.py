@@ -21,9 +21,10 @@ name's `%=`) as C's, `a - b * (a / b)`: a pixel that moves is the language's fre
 
 The code is written here after Cephes' single-precision asinf, acosf and atanf (Stephen
 L. Moshier's Cephes Math Library, netlib.org/cephes: "may be used freely"), their
-polynomials' coefficients and ranges, float operations only, so every driver computes it
-alike; outside [-1, 1] and at atan(0, 0) the builtin's own value is kept:
-GLSL leaves those undefined and the reference's value is what its render says. The tree
+polynomials' coefficients and ranges, in float operations only; outside [-1, 1], for a
+NaN or an infinity, and for atan on an axis the builtin's own value is kept: GLSL leaves
+most of those undefined, and the reference's value is what its render says. A plate
+that declares one of the helpers' names itself has no such render (ulp_nudge.rewritten_decls). The tree
 is the canonical one (render.canonical_decls), a copy, never a port's pass, and the
 replacement is our own fixed GLSL, printed by the same writer.
 """
@@ -57,6 +58,7 @@ float forma_acos(float x) {
     return 1.5707963267948966 - forma_asin(x);
 }
 float forma_atan(float x) {
+    if (isnan(x) || isinf(x)) return atan(x);
     float a = abs(x);
     float y = 0.0;
     float t = a;
@@ -73,7 +75,8 @@ float forma_atan(float x) {
     return x < 0.0 ? -y : y;
 }
 float forma_atan(float y, float x) {
-    if (x == 0.0) return y > 0.0 ? 1.5707963267948966 : y < 0.0 ? -1.5707963267948966 : atan(y, x);
+    // on an axis (a zero's sign picks the side) and off the finite plane, the builtin's
+    if (x == 0.0 || y == 0.0 || isnan(x) || isnan(y) || isinf(x) || isinf(y)) return atan(y, x);
     float w = x < 0.0 ? (y < 0.0 ? -3.141592653589793 : 3.141592653589793) : 0.0;
     return w + forma_atan(y / x);
 }

@@ -116,10 +116,21 @@ def sensitivity(plate, values: dict, size=render.CARD, t: float = 0.0, off=froze
         base = render.render_perturbed(plate, uniforms, size, off, inputs)
     renders = [render.render_perturbed(plate, nudged, size, off, inputs)
                for _, nudged in nudged_uniforms(uniforms, float_uniforms(plate, uniforms))]
-    renders += [render.render_perturbed(plate, uniforms, size, off, inputs, source)
-                for _, source in (nudged_builtins(plate, off) if libm else [])]
+    renders += [r for _, source in (nudged_builtins(plate, off) if libm else [])
+                for r in rendered(plate, uniforms, size, off, inputs, source)]
     renders += strict_render(plate, uniforms, size, off, inputs) if libm else []
     return measured(base, renders, libm)
+
+
+def rendered(plate, uniforms: dict, size, off, inputs, source: str) -> list:
+    """[the canonical drawn from `source`, a rewrite of it], or [] where the driver does
+    not take the rewrite (a helper's call where GLSL wants a constant, a case label): the
+    map is then stricter, never looser."""
+    from transpile.errors import FormaError
+    try:
+        return [render.render_perturbed(plate, uniforms, size, off, inputs, source)]
+    except FormaError:
+        return []
 
 
 def strict_render(plate, uniforms: dict, size, off=frozenset(), inputs=None) -> list:
@@ -137,14 +148,21 @@ def strict_render(plate, uniforms: dict, size, off=frozenset(), inputs=None) -> 
 
 def measured(base, renders: list, libm: bool) -> Map:
     """The map of a render (an array, or a Side shared with the check's row) and its
-    nudged renders: unstable wherever any moved it, the floor the worst nudge's mean
-    difference on the rest."""
+    nudged renders: unstable wherever any moved it; the floor, the mean on the rest of
+    each pixel's largest move under any of them (a right port differs by all of float32's
+    freedoms at once, where each nudge moves one: iq's Bandlimited fbm's Blink port is
+    0.0906 from the canonical, the nearest single render 0.0897, their envelope 0.098)."""
     base = side(base)
     pairs = [Pair(base, other) for other in renders]
     mask = np.zeros(base.img.shape[:2], dtype=bool)
     for pair in pairs:
         mask |= moved(pair)
-    floor = max((pair.mean(~mask) for pair in pairs), default=0.0)
+    floor = 0.0
+    if pairs and not mask.all():
+        envelope = pairs[0].d.copy()
+        for pair in pairs[1:]:
+            np.maximum(envelope, pair.d, out=envelope)
+        floor = float(envelope[~mask].mean())
     return Map(mask, floor, libm)
 
 

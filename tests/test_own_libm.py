@@ -66,9 +66,10 @@ def test_ours_within_3_ulps_where_the_drivers_are_not(ours, builtin, domain, tru
     exact = truth(x.astype(np.float64), y.astype(np.float64)).astype(np.float32)
     sized = np.abs(exact) >= 1e-3  # a fixed absolute error is many ulps of a tiny result
     assert ulps(drawn(ours, x, y), exact)[sized].max() <= 3
-    # what ours is for: the reference's own is further off than that (measured, so a
-    # driver that is correctly rounded says so here, and the map then needs none)
-    assert ulps(drawn(builtin, x, y), exact)[sized].max() > 3
+    # what ours is for: llvmpipe's own is further off than that (measured; another
+    # driver's may not be, and the render is then only another evaluation)
+    if "llvmpipe" in context().device.renderer:
+        assert ulps(drawn(builtin, x, y), exact)[sized].max() > 3
 
 
 def test_outside_the_domain_the_builtins_own_value_stays():
@@ -76,9 +77,40 @@ def test_outside_the_domain_the_builtins_own_value_stays():
     for ours, builtin in (("forma_asin(v.x)", "asin(v.x)"), ("forma_acos(v.x)", "acos(v.x)")):
         a, b = drawn(ours, x, x), drawn(builtin, x, x)
         assert np.array_equal(a, b, equal_nan=True)
-    zero = np.zeros(SIDE * SIDE, np.float32)
-    assert np.array_equal(drawn("forma_atan(v.y, v.x)", zero, zero),
-                          drawn("atan(v.y, v.x)", zero, zero), equal_nan=True)
+    # atan on an axis (a zero's sign picks the side), of a NaN or an infinity
+    edge = np.array([0.0, -0.0, 1.0, -1.0, np.inf, -np.inf, np.nan, 2.0], np.float32)
+    y, x = (a.ravel() for a in np.meshgrid(edge, edge))
+    y, x = np.resize(y, SIDE * SIDE), np.resize(x, SIDE * SIDE)
+    odd = ~np.isfinite(x) | ~np.isfinite(y) | (x == 0) | (y == 0)
+    assert odd.any() and not odd.all()
+    assert np.array_equal(drawn("forma_atan(v.y, v.x)", x, y)[odd],
+                          drawn("atan(v.y, v.x)", x, y)[odd], equal_nan=True)
+    odd = ~np.isfinite(x)
+    assert np.array_equal(drawn("forma_atan(v.x)", x, y)[odd], drawn("atan(v.x)", x, y)[odd],
+                          equal_nan=True)
+
+
+def test_a_vector_is_ours_a_component_at_a_time():
+    rng = np.random.default_rng(3)
+    x, y = (rng.uniform(-1.0, 1.0, SIDE * SIDE).astype(np.float32) for _ in range(2))
+    for vector, scalar in (("forma_acos(v.xy).y", "forma_acos(v.y)"),
+                           ("forma_atan(v.xyx, v.yxy).y", "forma_atan(v.y, v.x)"),
+                           ("forma_asin(v.xyxy).w", "forma_asin(v.y)")):
+        assert np.array_equal(drawn(vector, x, y), drawn(scalar, x, y)), vector
+
+
+def test_a_plate_with_a_helper_s_name_of_its_own_has_no_such_render(tmp_path):
+    """Its own forma_atan would clash with ours: the map goes without the render."""
+    text = PLATE.read_text()
+    mine = "float forma_atan(float y, float x){ return atan(y, x); }\n\nvec3 plate(vec2 uv){"
+    path = tmp_path / "mine.glsl"
+    path.write_text(text.replace("vec3 plate(vec2 uv){", mine).replace(
+        "vec2(atan(q.x, q.z)", "vec2(forma_atan(q.x, q.z)"))
+    plate = load_plate(path)
+    assert source(plate) == (set(), "")
+    values = plate.tuples()[0]
+    t = values.pop("u_t", 0.0)
+    assert sensitivity.sensitivity(plate, values, render.CARD, t).share >= 0.0
 
 
 def test_the_source_replaces_each_call():

@@ -277,6 +277,26 @@ def test_a_chain_s_own_files_are_held_to_what_forma_port_writes(folder, capsys):
             bad["nk"] and "-# edited by hand" in bad["nk"]
         assert "blur.passes.td.py is missing (run 'forma port " in bad["tdsetup"] and \
             bad["tdsetup"].endswith("shaders/blur.passes.json')")
+    # a pass Blink refuses now: the Nuke chain of the earlier port is left, not refused
+    assert run(capsys, "port")[0] == 0
+    image = folder / "shaders" / "blur_image.glsl"
+    old = "fragColor = vec4(sum / 25.0, 1.0);"
+    image.write_text(image.read_text(encoding="utf-8").replace(
+        old, "fragColor = vec4(sum / 25.0 + fwidth(px.x), 1.0);"), encoding="utf-8")
+    status, _, err = run(capsys, "port")
+    assert status == 0 and "ports/blur.passes.nk, " in err and "blur.passes.nuke.py left " \
+        "from an earlier port: remove them" in err, err
+    for argv in ([], ["shaders/blur.passes.json"]):
+        status, got, _ = rows(capsys, *argv, "--target", own)
+        bad = {r["target"]: r["note"] for r in got if own_row(r) and r["verdict"] != "ok"}
+        assert status == 1 and sorted(bad) == ["nk", "nukesetup"], (argv, got)
+        assert "blur.passes.nk is left from an earlier port: remove it (no Nuke chain: pass " \
+            "image's port is refused" in bad["nk"]
+    nk.unlink()
+    (folder / "ports" / "blur.passes.nuke.py").unlink()
+    status, got, _ = rows(capsys, "shaders/blur.passes.json", "--target", own)
+    assert [(r["target"], r["verdict"]) for r in got if own_row(r)] == [
+        ("nk", "refused"), ("nukesetup", "refused"), ("tdsetup", "ok")], got
 
 
 def test_a_manifest_that_does_not_load_is_one_located_error_for_port_and_a_row_for_check(

@@ -139,14 +139,26 @@ def test_a_measured_float32_floor_raises_the_mean_and_nothing_else():
     assert judge("p", "td", "#1", {}, canon, port, sensitivity.Map(nowhere), images.THRESHOLDS).verdict == "FAIL"
     row = judge("p", "td", "#1", {}, canon, port, sensitivity.Map(nowhere, 0.3), images.THRESHOLDS)
     assert row.verdict == "ok" and "float32's own mean 0.3" in row.note
-    # the plate's mean on top of float32's own, not in its place: 0.33 passes, 0.4 not
-    for by, verdict in ((0.33, "ok"), (0.4, "FAIL")):
-        shifted = canon + by / 255.0
-        assert judge("p", "td", "#1", {}, canon, shifted, sensitivity.Map(nowhere, 0.3),
-                     images.THRESHOLDS).verdict == verdict
+    # float32's own mean in place of the plate's, not on top of it: 0.33 fails
+    shifted = canon + 0.33 / 255.0
+    assert judge("p", "td", "#1", {}, canon, shifted, sensitivity.Map(nowhere, 0.3),
+                 images.THRESHOLDS).verdict == "FAIL"
     port[1, 1, 0] = 0.1                     # 25 levels on one stable pixel
     row = judge("p", "td", "#1", {}, canon, port, sensitivity.Map(nowhere, 30.0), images.THRESHOLDS)
     assert row.verdict == "FAIL" and "px>16" in row.note
+
+
+def test_the_floor_is_each_pixel_s_largest_move_of_any_nudge():
+    """Two nudges moving the two halves of a field by 0.3 levels each: each alone moves
+    the whole by 0.15 on average, float32 moves every pixel by 0.3, and the floor is that
+    (a right port is all of them at once: iq's Bandlimited fbm's Blink port differs by
+    the libm and the compiler's rewrites together)."""
+    base = np.zeros((4, 4, 4), np.float32)
+    left, right = base.copy(), base.copy()
+    left[:, :2, :3] = right[:, 2:, :3] = 0.3 / 255.0
+    m = sensitivity.measured(base, [left, right], True)
+    assert not m.unstable.any() and m.floor == pytest.approx(0.3, abs=1e-3)
+    assert images.Pair(base, left).mean() == pytest.approx(0.15, abs=1e-3)
 
 
 def test_a_knife_edge_floor_in_a_const_port_passes_on_the_stable_pixels():
