@@ -820,8 +820,9 @@ def cmd_import(args) -> int:
     for key, message in imported.notes:
         pos = plate_text.header_line(text, key)
         print(f"{out}:{pos.line}:{pos.col}: note: {message}", file=sys.stderr)
+    # a plate is named by its file: -o's, where given (the export's own name is its stem)
     print(f"wrote {out} (PL. {given['number']}); next: forma port "
-          f"{name if same_folder(out.parent, shaders) else out}")
+          f"{out.stem if same_folder(out.parent, shaders) else out}")
     return 0
 
 

@@ -162,3 +162,15 @@ def test_on_a_terminal_port_shows_a_status_line_and_clears_it(tmp_path):
     os.close(leader)
     assert r.returncode == 0 and "1 ports: 1 written" in r.stdout
     assert seen == b"\r\x1b[Kforma port [1/1] worley td\r\x1b[K", seen
+
+
+def test_an_import_s_next_step_names_the_plate_by_its_file(tmp_path):
+    """-o names the plate (its file), not the export: the next command must find it."""
+    assert forma("init", cwd=tmp_path).returncode == 0
+    src = tmp_path / "Xy3abc.glsl"
+    src.write_text("void mainImage(out vec4 o, in vec2 p) { o = vec4(p.x / iResolution.x); }\n",
+                   encoding="utf-8")
+    r = forma("import", "shadertoy", str(src), "-o", "shaders/st_xy3abc.glsl", "--licence", "MIT",
+              cwd=tmp_path)
+    assert r.returncode == 0 and r.stdout.rstrip().endswith("next: forma port st_xy3abc"), r.stdout
+    assert forma("port", "st_xy3abc", cwd=tmp_path).returncode == 0

@@ -214,9 +214,9 @@ class Parser:
             start = self.begin()
             precision = next((q for q in ("highp", "mediump", "lowp") if self.accept(q)), None)
             ftype = self._type_spec()
-            names = [self._declarator(allow_init=False)]
+            names = [self._declarator(allow_init=False, field=True)]
             while self.accept(","):
-                names.append(self._declarator(allow_init=False))
+                names.append(self._declarator(allow_init=False, field=True))
             self.expect(";", "after a struct field")
             f = A.Field(ftype, names, precision=precision)
             self.finish(f, start)
@@ -225,12 +225,16 @@ class Parser:
         self.structs.add(name)
         return A.StructSpec(name, fields)
 
-    def _declarator(self, allow_init: bool = True) -> A.Declarator:
-        """declarator : IDENT ('[' expr? ']')? ('=' initializer)?"""
+    def _declarator(self, allow_init: bool = True, field: bool = False) -> A.Declarator:
+        """declarator : IDENT ('[' expr? ']')? ('=' initializer)?; a struct's field may be
+        named like a struct (`material material;`): its names are the struct's own."""
         t = self.peek()
         if self.hidden and t.kind == "ident" and t.text in self.structs and self.is_type_name(t.text):
             self.hidden[-1].add(t.text)  # hides the struct's name from here to the block's end
-        tok = self.ident("a variable name")
+        if field and t.kind == "ident" and t.text in self.structs:
+            tok = self.next()
+        else:
+            tok = self.ident("a variable name")
         d = A.Declarator(tok.text, pos=tok.pos)
         if self.accept("["):
             if self.accept("]"):

@@ -16,7 +16,7 @@ GROUP_NAME = 'pasted_constructs'
 TITLE = 'PL. 1099 · What pasted Shadertoy shaders wrote, each once ported wrong or invalid'
 KERNEL_NAME = 'Forma_pasted_constructs'
 KERNEL = """// FORMA -- PL. 1099 . WHAT PASTED SHADERTOY SHADERS WROTE, EACH ONCE PORTED WRONG OR INVALID -- FORMA test plate
-// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); an image input read only where plate() never goes (the Blink run was given an input its kernel lacks); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid)
+// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); an image input read only where plate() never goes (the Blink run was given an input its kernel lacks); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid); a struct's field named like a struct (the front end refused it: a sweep's material material;)
 // Nuke port -- a BlinkScript kernel. Paste into a BlinkScript node's Kernel
 // Source and press Recompile (or paste the .nk beside this file into the node
 // graph). Every param arrives as a knob at its published value (the comment
@@ -168,8 +168,11 @@ local:
         //*/
         float3 col = a * 0.3f + b * 0.2f + forma_glow_0 * 0.2f + tints[int(uv.y * 2.99f)] * _ * 0.5f;
         col += steps[int(uv.x * 2.99f)] * 0.1f + forma_distance(uv, corners[1]) * 0.05f + img * 0.1f;
+        float2 lamp_Light_pos = light_pos;
+        float lamp_Light_power = light_power;
+        float lamp_gain = 0.5f;
         float3 forma_result0 = col + marks[1] * 0.1f + light_power * forma_distance(uv, light_pos) * 0.1f
-            + forma_u2f(forma_shr(cell.x, 28)) * 0.01f;
+            + forma_u2f(forma_shr(cell.x, 28)) * 0.01f + lamp_Light_power * lamp_gain * 0.1f;
         marks_0 = marks[0];
         marks_1 = marks[1];
         return forma_result0;

@@ -1,5 +1,5 @@
 // FORMA — PL. 1099 · WHAT PASTED SHADERTOY SHADERS WROTE, EACH ONCE PORTED WRONG OR INVALID — FORMA test plate
-// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); an image input read only where plate() never goes (the Blink run was given an input its kernel lacks); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid)
+// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); an image input read only where plate() never goes (the Blink run was given an input its kernel lacks); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid); a struct's field named like a struct (the front end refused it: a sweep's material material;)
 // TouchDesigner port — paste into a GLSL TOP's pixel shader. Set the
 // resolution on the TOP's Common page. As pasted it renders the published
 // constants; this plate does not read time, so it is a still frame.
@@ -30,6 +30,11 @@ struct Light {
     float power;
 } light; // a struct and its variable in one statement (WGSL declares them apart)
 
+struct Lamp {
+    Light Light; // a field named like a struct: its names are the struct's own
+    float gain;
+};
+
 vec3 glow(vec2 p) {
     return vec3(p, 1.0 - p.x);
 }
@@ -56,8 +61,9 @@ vec3 plate(vec2 uv) {
     //*/
     vec3 col = a * 0.3 + b * 0.2 + glow * 0.2 + tints[int(uv.y * 2.99)] * _ * 0.5;
     col += steps[int(uv.x * 2.99)] * 0.1 + distance(uv, corners[1]) * 0.05 + img * 0.1;
+    Lamp lamp = Lamp(light, 0.5);
     return col + marks[1] * 0.1 + light.power * distance(uv, light.pos) * 0.1
-        + float(cell.x >> 28u) * 0.01;
+        + float(cell.x >> 28u) * 0.01 + lamp.Light.power * lamp.gain * 0.1;
 }
 
 out vec4 fragColor;

@@ -1,5 +1,5 @@
 // FORMA — PL. 1099 · WHAT PASTED SHADERTOY SHADERS WROTE, EACH ONCE PORTED WRONG OR INVALID — FORMA test plate
-// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); an image input read only where plate() never goes (the Blink run was given an input its kernel lacks); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid)
+// A sweep of 120 public Shadertoy shaders (docs/importers.md) found each of these emitted invalid by a back end, or refused by the front end though GLSL ES 3.00 has it: vec3(v4) and vec3(v2, v2), which drop components (WGSL's constructors take exactly theirs); a local named like the function that initialises it (C++'s name begins before its initialiser); a builtin's value dropped (WGSL's are @must_use); a function whose end is reachable (WGSL refuses one); a local const as an array's size (a WGSL let cannot be one); a const local array (Blink sets its elements one by one); arrays declared without a size, on the name and on the type; the name _ (WGSL reserves it); texture() with a bias; a file-scope array without a value (Blink refused it); an image input read only where plate() never goes (the Blink run was given an input its kernel lacks); a struct and its variable in one statement, the negation of a uint and a block comment closed on a line comment marker (WGSL's were invalid); a struct's field named like a struct (the front end refused it: a sweep's material material;)
 // WebGPU port — a WGSL shader module. Create a render pipeline with vs_main and
 // fs_main (no vertex buffers: draw 3 vertices) and bind a uniform buffer holding
 // Params at group 0, binding 0: u_res (two f32) at byte 0, then each member below
@@ -44,6 +44,11 @@ struct Light {
 } // a struct and its variable in one statement (WGSL declares them apart)
 var<private> light: Light;
 
+struct Lamp {
+    Light: Light, // a field named like a struct: its names are the struct's own
+    gain: f32,
+}
+
 fn glow(p: vec2<f32>) -> vec3<f32> {
     return vec3<f32>(p, 1.0 - p.x);
 }
@@ -70,8 +75,9 @@ fn plate(uv: vec2<f32>) -> vec3<f32> {
     // */
     var col: vec3<f32> = a * 0.3 + b * 0.2 + glow * 0.2 + tints[i32(uv.y * 2.99)] * _1 * 0.5;
     col += steps[i32(uv.x * 2.99)] * 0.1 + distance(uv, corners[1]) * 0.05 + img * 0.1;
+    let lamp: Lamp = Lamp(light, 0.5);
     return col + marks[1] * 0.1 + light.power * distance(uv, light.pos) * 0.1
-        + f32(cell.x >> 28u) * 0.01;
+        + f32(cell.x >> 28u) * 0.01 + lamp.Light.power * lamp.gain * 0.1;
 }
 
 // The pixel's colour, as the page's main() computes it. WebGPU's position has its
