@@ -425,6 +425,9 @@ def cmd_check(args) -> int:
         if args.input:  # a chain's channels name their images: one flag could not say which
             raise FormaError("--input is for a plate's image inputs; a chain's channels read "
                              "the images its manifest names (docs/importers.md)")
+        if args.live is not None or args.bake or args.off:  # it was ignored, and said nothing
+            raise FormaError("--live, --bake and --off specialise a plate's ports; a chain's "
+                             "are its plain ones: name a pass plate to check it specialised")
         return check_multipass(args.plates, [] if args.target == "none" else targets(args.target),
                                args.json, multipass_angles(args), check_out(args.out),
                                args.ports)

@@ -306,6 +306,9 @@ def test_a_rendered_fail_says_where_its_images_are_and_how_a_plate_accepts_one(c
     ([str(ROOT / "tests" / "multipass" / "plates" / "blur.passes.json"), "--input", "0=ramp"],
      "forma: error: --input is for a plate's image inputs; a chain's channels read the "
      "images its manifest names (docs/importers.md)"),
+    ([str(ROOT / "tests" / "multipass" / "plates" / "blur.passes.json"), "--bake", "p_x=1"],
+     "forma: error: --live, --bake and --off specialise a plate's ports; a chain's are its "
+     "plain ones: name a pass plate to check it specialised"),
     (["mandelbrot", "--target", "wgsl", "--input", "3=ramp"],
      "forma: error: --input 3: mandelbrot has 0 image input(s), numbered from 0"),
 ])
