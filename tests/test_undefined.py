@@ -32,6 +32,10 @@ def found(src: str) -> list[str]:
      "'g' may be read before it is written (1:29)"),
     ("float g; void w(bool c) { if (c) { g = 1.0; } } void main() { w(true); float x = g; }",
      "'g' may be read"),
+    # smoothstep's edges the same number (ES 3.00 8.3, 0 / 0): a sweep's smoothstep(0.2, 0.2, d)
+    ("float f(float d) { return smoothstep(0.2, 0.2, d); }",
+     "smoothstep() with equal edges (1:27: 0 / 0, which 8.3 leaves undefined)"),
+    ("float f(float d) { return smoothstep(-0.5, -(.5), d); }", "smoothstep() with equal edges"),
 ])
 def test_a_value_glsl_leaves_undefined_is_found(src, says):
     assert any(says in f for f in found(src)), found(src)
@@ -52,6 +56,8 @@ def test_a_value_glsl_leaves_undefined_is_found(src, says):
     "float g = 2.0; void main() { g += 1.0; }",
     "uniform float u; void main() { float x = u; }",
     "float g; float k() { return g; }",  # never called from main: no path reads it
+    "float f(float d, float e) { return smoothstep(0.0, 0.5, d) + smoothstep(e, e, d); }",
+    "float f(float d) { return smoothstep(0.49, 0.47, d); }",  # reversed: an inverted step
 ])
 def test_a_value_written_first_on_every_path_is_not(src):
     assert found(src) == []

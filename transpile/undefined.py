@@ -3,7 +3,8 @@ is written to it (ES 3.00 4.3: a variable without an initialiser has an undefine
 a global without an initialiser read before any function run from main writes it (4.3:
 it enters main undefined; a public sweep's `float g; ... g += ...`), and an `out`
 parameter a function may return without writing (6.1.1: an out parameter starts
-undefined, and that is what is copied back).
+undefined, and that is what is copied back); and a smoothstep whose edges are the same
+number as written (8.3: its formula is 0 / 0 there).
 
 A port cannot be right or wrong there: each host gives what it gives. llvmpipe's LLVM may
 fold an undefined value into the other side of a branch (so a colour written under a
@@ -35,12 +36,14 @@ GONE = None  # the state after return, break, continue or discard: no path goes 
 class Undefined:
     name: str
     pos: Pos
-    what: str  # "read" or "returned"
+    what: str  # "read", "returned" or "edges"
 
     def __str__(self) -> str:
         where = f"{self.pos.line}:{self.pos.col}"
         if self.what == "read":
             return f"'{self.name}' may be read before it is written ({where})"
+        if self.what == "edges":
+            return f"{self.name}() with equal edges ({where}: 0 / 0, which 8.3 leaves undefined)"
         return f"the out parameter '{self.name}' may be returned unwritten ({where})"
 
 
@@ -52,12 +55,42 @@ def find(unit: A.Unit) -> list[Undefined]:
     for d in unit.decls:
         if isinstance(d, A.FunctionDef) and d.body is not None:
             out += Flow(d).found
+    out += reversed_edges(unit)
     entry = next((d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main"
                   and d.body is not None), None)
     tracked = uninitialised_globals(unit)
     if entry is not None and tracked:
         out += Descent(entry, tracked, frozenset(), {}).found
     return sorted(set(out), key=lambda u: (u.pos.line, u.pos.col, u.name))
+
+
+def reversed_edges(unit: A.Unit) -> list[Undefined]:
+    """Each smoothstep whose edges are the same number as written: ES 3.00 8.3 leaves it
+    undefined for edge0 >= edge1, and equal ones make its formula 0 / 0, where each host
+    gives its own (a public sweep's smoothstep(0.2, 0.2, d): NaN in one, 0 or 1 in
+    another). Reversed ones are an idiom every host computes by the formula alike
+    (smoothstep(0.49, 0.47, x), an inverted step): not named."""
+    out = []
+    for n in unit.walk():
+        if isinstance(n, A.Call) and n.name == "smoothstep" and n.fn == "builtin" \
+                and len(n.args) == 3:
+            lo, hi = number(n.args[0]), number(n.args[1])
+            if lo is not None and lo == hi:
+                out.append(Undefined("smoothstep", n.pos, "edges"))
+    return out
+
+
+def number(e) -> float | None:
+    """A float or int literal's value, signed and parenthesised as written, or None."""
+    if isinstance(e, A.Paren):
+        return number(e.inner)
+    if isinstance(e, A.Unary) and e.op in ("-", "+"):
+        v = number(e.operand)
+        return None if v is None else (-v if e.op == "-" else v)
+    if isinstance(e, A.Literal) and e.kind in ("float", "int"):
+        text = e.text.rstrip("fFuU")
+        return float(int_literal_value(e.text)) if e.kind == "int" else float(text)
+    return None
 
 
 def uninitialised_globals(unit: A.Unit) -> frozenset:
