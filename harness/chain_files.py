@@ -19,7 +19,6 @@ def emitted(mp, chosen: list, ports: Path) -> tuple[dict, list]:
     (NAME.passes.nuke.py, NAME.passes.nk); where a pass's port is refused by name, a
     note saying so instead of the files made of it, each note (the targets whose files
     it stands for, what it says)."""
-    from transpile import multipass
     from transpile.backends.blink import chain
     from transpile.backends.td import network
 
@@ -30,7 +29,7 @@ def emitted(mp, chosen: list, ports: Path) -> tuple[dict, list]:
         if why is not None:
             notes.append((("tdsetup",), f"no TouchDesigner network: {why}"))
         else:
-            target = ports / f"{mp.name}{multipass.SUFFIX[:-5]}.td.py"
+            target = own_path(mp, "tdsetup", ports)
             text = network.emit(mp)
             network.validate(text, str(target), run_setup)
             out[target] = text
@@ -60,11 +59,11 @@ def _nuke_chain(mp, ports: Path, which: set) -> dict:
     from .nuke_run import run as run_nuke
     out = {}
     if "nukesetup" in which:
-        target = ports / f"{mp.name}.passes.nuke.py"
+        target = own_path(mp, "nukesetup", ports)
         out[target] = chain.emit(mp)
         run_nuke(out[target], str(target))
     if "nk" in which:
-        target = ports / f"{mp.name}.passes.nk"
+        target = own_path(mp, "nk", ports)
         out[target] = chain_nk.emit(mp)
         chain_nk.validate(out[target], str(target), mp, paste_nk)
     return out
@@ -107,11 +106,14 @@ def static_rows(mp, chosen: list, ports: Path) -> list[dict]:
     return rows
 
 
+def own_path(mp, kind: str, ports: Path) -> Path:
+    """Where the chain's file of `kind` (tdsetup, nukesetup, nk) is in `ports`."""
+    return ports / (mp.name + next(e for e, k in CHAIN_FILES.items() if k == kind))
+
+
 def leftover(mp, kind: str, ports: Path) -> Path | None:
-    """The committed file of `kind` (tdsetup, nukesetup, nk) where the chain now has
-    none of it, or None."""
-    end = next(e for e, k in CHAIN_FILES.items() if k == kind)
-    path = ports / f"{mp.name}{end}"
+    """The committed file of `kind` where the chain now has none of it, or None."""
+    path = own_path(mp, kind, ports)
     return path if path.exists() else None
 
 

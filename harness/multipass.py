@@ -40,7 +40,7 @@ from . import render
 from .check import folder_name, keep_images, thresholds
 from .inputs import GENERATED, as_input
 
-PRECISE = "every variable precise"  # the nudged path a pass may not compile for (strict.py)
+UNIFORMS = "uniforms nudged"  # the nudged paths drawing the canonical's own programs
 SIZE = (160, 128)   # a chain renders every pass at every frame: half the card
 # frames a chain may step to reach t (FORMA_MULTIPASS_FRAMES): 10 s at 60 fps
 MAX_FRAMES = 600
@@ -154,13 +154,12 @@ def nudged_paths() -> list[RenderPath]:
     """The canonical chain with float32 itself moved, as harness/sensitivity.py moves one
     plate: in every pass, the pixel centre and every float uniform one ulp up, then down
     (the frame's time stays the frame's), and every transcendental builtin's result one
-    ulp up, then down (harness/ulp_nudge.py), our own asin, acos and atan in place of the
-    driver's (harness/own_libm.py), and every variable precise (harness/strict.py);
+    ulp up, then down (harness/ulp_nudge.py), our own asin, acos, atan and C's % in place
+    of the driver's (harness/own_libm.py), and every variable precise (harness/strict.py);
     each drawn on the GPU like the canonical."""
     from dataclasses import replace
 
-    from . import sensitivity, strict, ulp_nudge
-    from .own_libm import source as own_libm_source
+    from . import own_libm, sensitivity, strict, ulp_nudge
     from .gl import Shader
 
     def uniform_nudge(k):
@@ -170,31 +169,22 @@ def nudged_paths() -> list[RenderPath]:
             nudged = sensitivity.nudged_uniforms(u, sensitivity.float_uniforms(plate, u))[k][1]
             # the canonical's own program (its mediump printed highp), only the uniforms moved
             return replace(base, uniforms=nudged, what=base.what + " (nudged)")
-        return RenderPath(f"uniforms nudged {k}", None, shader)
+        return RenderPath(f"{UNIFORMS} {k}", None, shader)
 
-    def builtin_nudge(step):
+    def rewritten(name: str, text, vertex=None):
+        """The canonical tree rewritten: `text(plate)` its source ("" where it has
+        nothing to rewrite, the canonical's own then), with `vertex` or the canonical's."""
         def shader(plate, size, t):
             base = render.canonical_shader(plate, plate.defaults(), size, t)
-            called, source = ulp_nudge.source(plate, frozenset(), step)
-            return Shader(base.vertex, source if called else base.fragment, base.uniforms,
-                          base.samplers, base.what + " (builtins nudged)")
-        return RenderPath(f"builtins nudged {step}", None, shader)
-    def own_libm():  # harness/own_libm.py: the reference's asin, acos and atan
-        def shader(plate, size, t):
-            base = render.canonical_shader(plate, plate.defaults(), size, t)
-            called, source = own_libm_source(plate)
-            return Shader(base.vertex, source if called else base.fragment, base.uniforms,
-                          base.samplers, base.what + " (our own asin, acos, atan)")
-        return RenderPath("own libm", None, shader)
-
-    def precise():  # harness/strict.py: the compiler's rewrites
-        def shader(plate, size, t):
-            base = render.canonical_shader(plate, plate.defaults(), size, t)
-            return Shader(strict.VERTEX, strict.source(plate), base.uniforms, base.samplers,
-                          base.what + " (every variable precise)")
-        return RenderPath(PRECISE, None, shader)
-    return [uniform_nudge(0), uniform_nudge(1), builtin_nudge(1), builtin_nudge(-1), own_libm(),
-            precise()]
+            return Shader(vertex or base.vertex, text(plate) or base.fragment, base.uniforms,
+                          base.samplers, f"{base.what} ({name})")
+        return RenderPath(name, None, shader)
+    return [uniform_nudge(0), uniform_nudge(1)] + [
+        rewritten(f"builtins nudged {step}",
+                  lambda plate, step=step: ulp_nudge.source(plate, frozenset(), step)[1])
+        for step in (1, -1)] + [
+        rewritten("our own asin, acos, atan and %", lambda plate: own_libm.source(plate)[1]),
+        rewritten("every variable precise", strict.source, strict.VERTEX)]
 
 
 def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
@@ -206,7 +196,7 @@ def chain_map(mp: Multipass, ref: dict, size=SIZE) -> dict:
         try:
             nudged.append(at_times(mp, path, size, mp.times))
         except FormaError:  # a rewrite the driver does not take (strict.py, own_libm.py):
-            if path.name.startswith("uniforms nudged"):  # the map is then stricter
+            if path.name.startswith(UNIFORMS):  # the map is then stricter
                 raise
     out = {}
     for t in mp.times:

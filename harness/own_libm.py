@@ -23,9 +23,9 @@ The code is written here after Cephes' single-precision asinf, acosf and atanf (
 L. Moshier's Cephes Math Library, netlib.org/cephes: "may be used freely"), their
 polynomials' coefficients and ranges, in float operations only; outside [-1, 1], for a
 NaN or an infinity, and for atan on an axis the builtin's own value is kept: GLSL leaves
-most of those undefined, and the reference's value is what its render says. A plate
-that declares one of the helpers' names itself has no such render (ulp_nudge.rewritten_decls). The tree
-is the canonical one (render.canonical_decls), a copy, never a port's pass, and the
+most of those undefined, and the reference's value is what its render says. A plate's
+own `forma_atan` is moved aside first, as every back end moves it. The tree is the
+canonical one (render.canonical_decls), a copy, never a port's pass, and the
 replacement is our own fixed GLSL, printed by the same writer.
 """
 from __future__ import annotations
@@ -130,8 +130,8 @@ def remainder(e):
 
 
 def source(plate, off=frozenset()) -> tuple[set, str]:
-    """(the builtins replaced, the canonical source with ours in their place); (set(),
-    "") where the plate calls none of them."""
+    """(what was replaced: builtins, "%"; the canonical source with ours in their place);
+    (set(), "") where the plate has none of them."""
     return rewritten(plate, off, ours, helpers())
 
 

@@ -122,28 +122,22 @@ def sensitivity(plate, values: dict, size=render.CARD, t: float = 0.0, off=froze
     return measured(base, renders, libm)
 
 
-def rendered(plate, uniforms: dict, size, off, inputs, source: str) -> list:
+def rendered(plate, uniforms: dict, size, off, inputs, source: str,
+             vertex: str = render.ES_VERTEX) -> list:
     """[the canonical drawn from `source`, a rewrite of it], or [] where the driver does
-    not take the rewrite (a helper's call where GLSL wants a constant, a case label): the
-    map is then stricter, never looser."""
+    not take the rewrite (a helper's call where GLSL wants a constant, a case label, a
+    name ES 3.20 reserves): the map is then stricter, never looser."""
     from transpile.errors import FormaError
     try:
-        return [render.render_perturbed(plate, uniforms, size, off, inputs, source)]
+        return [render.render_perturbed(plate, uniforms, size, off, inputs, source, vertex)]
     except FormaError:
         return []
 
 
 def strict_render(plate, uniforms: dict, size, off=frozenset(), inputs=None) -> list:
-    """[the canonical with every variable precise (harness/strict.py)], or [] where the
-    driver does not take it as GLSL ES 3.20."""
-    from transpile.errors import FormaError
-
+    """[the canonical with every variable precise (harness/strict.py)], or []."""
     from . import strict
-    try:
-        return [render.render_perturbed(plate, uniforms, size, off, inputs,
-                                        strict.source(plate, off), strict.VERTEX)]
-    except FormaError:  # a name ES 3.20 reserves: the map as it was without it
-        return []
+    return rendered(plate, uniforms, size, off, inputs, strict.source(plate, off), strict.VERTEX)
 
 
 def measured(base, renders: list, libm: bool) -> Map:

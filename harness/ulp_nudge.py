@@ -29,6 +29,8 @@ from __future__ import annotations
 from dataclasses import fields
 
 from transpile import ast as A
+from transpile.passes import rename
+from transpile.passes.base import Namer
 from transpile.parser import parse
 from transpile.writer import Writer
 
@@ -94,13 +96,12 @@ def rewritten(plate, off, replace, helper_text: str) -> tuple[set, str]:
 
 def rewritten_decls(plate, off, replace, helper_text: str) -> tuple[set, list]:
     """rewritten()'s (what was rewritten, its declarations); where nothing was, the
-    canonical declarations as they are, and so where the plate declares a name the
-    helpers do (its own `forma_atan`): that plate's map has no such render."""
+    canonical declarations as they are. A plate's own forma_ names are moved out of the
+    helpers' way first, as every back end moves them (passes/rename.py: its own
+    `forma_atan` becomes `plate_forma_atan`)."""
     decls = render.canonical_decls(plate, off)
+    rename.helper_names(decls, Namer(decls))
     seen: set = set()
-    helpers = parse(helper_text).decls
-    if {d.name for d in helpers if isinstance(d, A.FunctionDef)} & declared(decls):
-        return seen, decls
 
     def one(e):
         got = replace(e)
@@ -113,21 +114,8 @@ def rewritten_decls(plate, off, replace, helper_text: str) -> tuple[set, list]:
             rewrite(fn.body, one)
     if seen:
         first = next(i for i, d in enumerate(decls) if isinstance(d, A.FunctionDef))
-        decls[first:first] = helpers
+        decls[first:first] = parse(helper_text).decls
     return seen, decls
-
-
-def declared(decls: list) -> set:
-    """The names the plate declares at file scope: its functions, structs and variables."""
-    out = set()
-    for d in decls:
-        if isinstance(d, A.FunctionDef):
-            out.add(d.name)
-        elif isinstance(d, A.VarDecl):
-            out |= {x.name for x in d.declarators}
-            if isinstance(d.type.struct, A.StructSpec) and d.type.struct.name:
-                out.add(d.type.struct.name)
-    return out
 
 
 def rewrite(node, replace) -> None:

@@ -99,18 +99,23 @@ def test_a_vector_is_ours_a_component_at_a_time():
         assert np.array_equal(drawn(vector, x, y), drawn(scalar, x, y)), vector
 
 
-def test_a_plate_with_a_helper_s_name_of_its_own_has_no_such_render(tmp_path):
-    """Its own forma_atan would clash with ours: the map goes without the render."""
+def test_a_plate_with_a_helper_s_name_of_its_own_keeps_it_moved_aside(tmp_path):
+    """Its own forma_atan would clash with ours: it is moved out of the helpers' way, as
+    every back end moves it, and the render is made (it crashed the map once)."""
     text = PLATE.read_text()
     mine = "float forma_atan(float y, float x){ return atan(y, x); }\n\nvec3 plate(vec2 uv){"
     path = tmp_path / "mine.glsl"
     path.write_text(text.replace("vec3 plate(vec2 uv){", mine).replace(
         "vec2(atan(q.x, q.z)", "vec2(forma_atan(q.x, q.z)"))
     plate = load_plate(path)
-    assert source(plate) == (set(), "")
+    called, text = source(plate)
+    assert called == {"acos", "atan"}
+    assert "float plate_forma_atan(float y, float x)" in text
+    assert "vec2(plate_forma_atan(q.x, q.z), forma_acos(q.y))" in text
+    assert "return forma_atan(y, x);" in text  # its own body's atan is ours now
     values = plate.tuples()[0]
     t = values.pop("u_t", 0.0)
-    assert sensitivity.sensitivity(plate, values, render.CARD, t).share >= 0.0
+    assert 0 < sensitivity.sensitivity(plate, values, render.CARD, t).share < 10.0
 
 
 def test_the_source_replaces_each_call():
