@@ -14,10 +14,11 @@ references that keep the caller's value. So the check cannot judge such a plate,
 its failing rows say why (harness/check.py); nothing is refused, since most such reads
 never happen on the paths a picture takes.
 
-The analysis is per function (globals: from main, through each call) and path-insensitive: a variable counts as written after
-a statement that writes it on every path (both sides of an if/else; a loop's body may
-run no times), any write to a part (`v.x = 1.0`) counts as the whole's, and a path
-that returns, breaks or discards reaches nothing after it. So it says "may".
+The analysis is per function (globals: from main, through each call) and
+path-insensitive: a variable counts as written after a statement that writes it on every
+path (both sides of an if/else; a loop's body may run no times), any write to a part
+(`v.x = 1.0`) counts as the whole's, and a path that returns, breaks or discards reaches
+nothing after it. So it says "may".
 """
 from __future__ import annotations
 
@@ -25,6 +26,7 @@ from dataclasses import dataclass
 
 from . import ast as A
 from .errors import Pos
+from .passes.constant import value_of
 from .typecheck import FunctionInfo, Symbol, int_literal_value
 from .types import OUT_PARAMS
 from .unsequenced import root
@@ -55,7 +57,7 @@ def find(unit: A.Unit) -> list[Undefined]:
     for d in unit.decls:
         if isinstance(d, A.FunctionDef) and d.body is not None:
             out += Flow(d).found
-    out += reversed_edges(unit)
+    out += equal_edges(unit)
     entry = next((d for d in unit.decls if isinstance(d, A.FunctionDef) and d.name == "main"
                   and d.body is not None), None)
     tracked = uninitialised_globals(unit)
@@ -64,9 +66,9 @@ def find(unit: A.Unit) -> list[Undefined]:
     return sorted(set(out), key=lambda u: (u.pos.line, u.pos.col, u.name))
 
 
-def reversed_edges(unit: A.Unit) -> list[Undefined]:
-    """Each smoothstep whose edges are the same number as written: ES 3.00 8.3 leaves it
-    undefined for edge0 >= edge1, and equal ones make its formula 0 / 0, where each host
+def equal_edges(unit: A.Unit) -> list[Undefined]:
+    """Each smoothstep whose edges are one constant (passes/constant.py): ES 3.00 8.3
+    leaves it undefined for edge0 >= edge1, and equal ones make its formula 0 / 0, where each host
     gives its own (a public sweep's smoothstep(0.2, 0.2, d): NaN in one, 0 or 1 in
     another). Reversed ones are an idiom every host computes by the formula alike
     (smoothstep(0.49, 0.47, x), an inverted step): not named."""
@@ -74,23 +76,10 @@ def reversed_edges(unit: A.Unit) -> list[Undefined]:
     for n in unit.walk():
         if isinstance(n, A.Call) and n.name == "smoothstep" and n.fn == "builtin" \
                 and len(n.args) == 3:
-            lo, hi = number(n.args[0]), number(n.args[1])
+            lo, hi = value_of(n.args[0], {}), value_of(n.args[1], {})
             if lo is not None and lo == hi:
                 out.append(Undefined("smoothstep", n.pos, "edges"))
     return out
-
-
-def number(e) -> float | None:
-    """A float or int literal's value, signed and parenthesised as written, or None."""
-    if isinstance(e, A.Paren):
-        return number(e.inner)
-    if isinstance(e, A.Unary) and e.op in ("-", "+"):
-        v = number(e.operand)
-        return None if v is None else (-v if e.op == "-" else v)
-    if isinstance(e, A.Literal) and e.kind in ("float", "int"):
-        text = e.text.rstrip("fFuU")
-        return float(int_literal_value(e.text)) if e.kind == "int" else float(text)
-    return None
 
 
 def uninitialised_globals(unit: A.Unit) -> frozenset:
