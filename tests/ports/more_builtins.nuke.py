@@ -62,7 +62,10 @@ local:
     template <class T> T forma_modf(T x, T& i){ i = forma_trunc(x); return x - i; }
     /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
        whole number (GLSL's roundEven; its round may pick either) */
-    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
+    float forma_roundEven(float x){
+        float r = floor(x + 0.5f);
+        return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r;
+    }
     template <class T> T forma_faceforward(T n, T i, T nref){ T r = n; if (!(dot(nref, i) < 0.0f)) r = -n; return r; }
     template <class T, class U, class S> T forma_refract(T i, U n, S eta){ float d = dot(n, i); float k = 1.0f - eta * eta * (1.0f - d * d); T r = i * 0.0f; if (k >= 0.0f) r = i * eta - n * (eta * d + sqrt(k)); return r; }
 

@@ -80,7 +80,10 @@ local:
     template <class T, class S> T forma_mod(T x, S y){ return x - y * floor(x / y); }
     /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
        whole number (GLSL's roundEven; its round may pick either) */
-    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
+    float forma_roundEven(float x){
+        float r = floor(x + 0.5f);
+        return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r;
+    }
 
     /* The order's ramp -- the same cosine formulation the JS kit uses, so a
        plate keeps its classification colour in either language. */

@@ -57,7 +57,10 @@ local:
        float functions, a vector's written a component at a time. */
     /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
        whole number (GLSL's roundEven; its round may pick either) */
-    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
+    float forma_roundEven(float x){
+        float r = floor(x + 0.5f);
+        return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r;
+    }
     // cells whose centres are exact halves, -8.5 to 7.5: round() meets a tie in every one
     float3 plate(float2 uv) {
         float x = floor(uv.x * 16.0f) - 8.0f + 0.5f;

@@ -113,7 +113,10 @@ local:
     template <class T, class U> float forma_distance(T a, U b){ return length(a - b); }
     /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
        whole number (GLSL's roundEven; its round may pick either) */
-    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
+    float forma_roundEven(float x){
+        float r = floor(x + 0.5f);
+        return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r;
+    }
 
     // License: Unknown, author: Matt Taylor (https://github.com/64), found: https://64.github.io/tonemapping/
     float3 aces_approx(float3 v) {

@@ -86,7 +86,10 @@ local:
        float functions, a vector's written a component at a time. */
     /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
        whole number (GLSL's roundEven; its round may pick either) */
-    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
+    float forma_roundEven(float x){
+        float r = floor(x + 0.5f);
+        return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r;
+    }
 
     // forma import: iFrame is u_t times 60, to the nearest frame; iResolution is vec3(u_res, 1.0): the canvas in pixels
     void mainImage(float4& fragColor, float2 fragCoord) {

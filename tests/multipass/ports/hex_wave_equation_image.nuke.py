@@ -87,7 +87,10 @@ local:
     float forma_exp2(float x){ return pow(2.0f, x); }
     /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
        whole number (GLSL's roundEven; its round may pick either) */
-    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
+    float forma_roundEven(float x){
+        float r = floor(x + 0.5f);
+        return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r;
+    }
 
     // The shader as imported from Shadertoy (forma import shadertoy HexWaveEquation.json); Shadertoy's inputs mapped to the plate's own, as the comment at each declaration says. Its Common tab comes first, as Shadertoy compiles it.
     // Shadertoy's Image pass of a multipass shader: hex_wave_equation.passes.json says what each channel reads.

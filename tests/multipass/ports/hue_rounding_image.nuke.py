@@ -96,7 +96,10 @@ local:
     template <class T, class U, class S> T forma_mix(T x, U y, S a){ return x * (1.0f - a) + y * a; }
     /* round half to even: floor(x + 0.5), one less where x was halfway to an odd
        whole number (GLSL's roundEven; its round may pick either) */
-    float forma_roundEven(float x){ float r = floor(x + 0.5f); return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }
+    float forma_roundEven(float x){
+        float r = floor(x + 0.5f);
+        return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r;
+    }
 
     // From https://www.shadertoy.com/view/lsS3Wc
     float3 hsv2rgb(float3 c) {

@@ -425,8 +425,9 @@ HELPERS: dict[str, tuple[str, tuple]] = {
     "forma_uintBitsToFloat": ("float forma_uintBitsToFloat(int b){ return forma_bits2f(b); }", ("forma_bits2f",)),
     "forma_roundEven": ("/* round half to even: floor(x + 0.5), one less where x was halfway to an odd\n"
                         "   whole number (GLSL's roundEven; its round may pick either) */\n"
-                        "float forma_roundEven(float x){ float r = floor(x + 0.5f); "
-                        "return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r; }", ()),
+                        "float forma_roundEven(float x){\n"
+                        "    float r = floor(x + 0.5f);\n"
+                        "    return (r - x == 0.5f && fmod(r, 2.0f) != 0.0f) ? r - 1.0f : r;\n}", ()),
 }
 GROUPS = [  # the order helpers are emitted in, each group under its comment: every helper
     # after the helpers it calls (forma_smoothstep calls forma_clamp), as the published
